@@ -1,0 +1,93 @@
+// The `chute` command line: run | check | --help | --version. Exit status: 0 done, 2 bad input,
+// 3 broken invariant, 1 anything else (e.g. the output cannot be written).
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/world.hpp"
+#include "io/h5_writer.hpp"
+#include "io/run.hpp"
+#include "io/scene.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: chute run SCENE.toml [-o OUT.h5] [--set key.path=value]... [--seed N] [--quiet] [--resume]\n"
+    "       chute check SCENE.toml [--set key.path=value]...\n"
+    "       chute --help | --version\n"
+    "Exit status: 0 done, 2 bad input, 3 broken invariant, 1 other failure.\n";
+
+struct Args {
+  std::string command, scene, output;
+  std::vector<std::string> sets;
+  bool quiet = false, resume = false;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw chute::InputError(std::string("missing command\n") + kUsage);
+  a.command = argv[1];
+  if (a.command != "run" && a.command != "check")
+    throw chute::InputError("unknown command '" + a.command + "'\n" + kUsage);
+  for (int k = 2; k < argc; ++k) {
+    const std::string s = argv[k];
+    auto value = [&](const char* what) {
+      if (k + 1 >= argc) throw chute::InputError(s + ": missing " + what);
+      return std::string(argv[++k]);
+    };
+    if (s == "-o" && a.command == "run") a.output = value("output file");
+    else if (s == "--set") a.sets.push_back(value("key.path=value"));
+    else if (s == "--seed" && a.command == "run") {
+      const std::string v = value("seed");
+      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos)
+        throw chute::InputError("--seed: expected a non-negative integer, got '" + v + "'");
+      a.sets.push_back("run.seed=" + v);
+    } else if (s == "--quiet" && a.command == "run") a.quiet = true;
+    else if (s == "--resume" && a.command == "run") a.resume = true;
+    else if (!s.empty() && s[0] == '-') throw chute::InputError("unknown option '" + s + "'\n" + kUsage);
+    else if (a.scene.empty()) a.scene = s;
+    else throw chute::InputError("unexpected argument '" + s + "'\n" + kUsage);
+  }
+  if (a.scene.empty()) throw chute::InputError(std::string("missing scene file\n") + kUsage);
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
+    std::printf("chute %s (%s)\n", CHUTE_VERSION, CHUTE_GIT_COMMIT);
+    return 0;
+  }
+  try {
+    const Args a = parse_args(argc, argv);
+    const chute::Scene scene = chute::parse_scene(a.scene, a.sets);
+    if (a.command == "check") {
+      std::fputs(scene.resolved_toml.c_str(), stdout);
+      return 0;
+    }
+    chute::RunOptions o;
+    o.output = a.output.empty() ? scene.name + ".h5" : a.output;
+    o.quiet = a.quiet;
+    if (a.resume && std::filesystem::exists(o.output + ".ckpt"))
+      throw chute::InputError(o.output + ".ckpt: resuming from checkpoints is not implemented yet");
+    chute::run_scene(scene, o);
+    return 0;
+  } catch (const chute::InputError& e) {
+    std::fprintf(stderr, "chute: %s\n", e.what());
+    return 2;
+  } catch (const chute::InvariantError& e) {
+    std::fprintf(stderr, "chute: broken invariant: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "chute: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,91 @@
+// The event loop: pop the earliest grain event, skip it if its partner has moved on (counters),
+// advance the grains it names, apply it, predict again. It never names an effect beyond Mode.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/calendar.hpp"
+#include "core/flight.hpp"
+#include "core/neighbours.hpp"
+#include "core/predict.hpp"
+#include "core/rng.hpp"
+#include "core/world.hpp"
+
+namespace chute {
+
+template <int D, Mode M>
+class Engine {
+  static constexpr bool kGravity = M == Mode::gravity;
+  static constexpr bool kGrowth = M == Mode::growth;
+  enum Kind : std::uint8_t { kPair, kFace, kApex, kCube };
+  static constexpr double kRestHorizon = 1.0;  // look-ahead of a pair with one resting grain
+  struct Event {
+    std::int32_t partner = -1;  // grain (kPair) or face index into faces_ (kFace, kApex)
+    std::uint32_t partner_count = 0;
+    Kind kind = kCube;
+  };
+
+ public:
+  Engine(const World<D>& w, const State<D>& s);
+
+  // Process events up to absolute time t; on return every grain is at t.
+  void run_until(double t);
+  double time() const { return origin_ + now_; }
+  State<D> state() const;
+
+  void set_sink(CollisionSink* sink) { sink_ = sink; }
+  void set_progress(double every_seconds, double t_total) {
+    progress_every_ = every_seconds;
+    t_total_ = t_total;
+  }
+
+  Counters counters;
+  std::array<FaceTally, 6> tally{};  // indexed 2 * axis + side
+
+ private:
+  double scale_at(double t) const { return kGrowth ? scale0_ + w_.gamma * t : 1.0; }
+  double pad_scale() const { return kGrowth ? scale_at(t_rebase_) : 1.0; }
+  bool resting(int i) const { return kGravity && resting_[i]; }
+  double acc_y(int i) const { return kGravity && !resting_[i] ? -w_.g : 0.0; }
+  void advance_grain(int i) { advance<D, kGravity>(g_[i], resting(i), w_.g, now_); }
+  void pos_at(int k, Vec<D>& r, Vec<D>& v) const {
+    position_at<D, kGravity>(g_[k], resting(k), w_.g, now_, r, v);
+  }
+
+  void predict(int i);
+  void collide(int i, int j);
+  void hit_face(int i, int f, bool apex);
+  void exit_cube(int i);
+  void reenter(int i);
+  void recentre(int i);
+  void rebase(double t);
+  void thermostat();
+  void report_progress();
+
+  World<D> w_;
+  int n_ = 0;
+  std::vector<Grain<D>> g_;
+  std::vector<double> mass_, last_;
+  std::vector<std::uint32_t> count_;
+  std::vector<std::uint8_t> resting_, near_;
+  std::vector<Event> ev_;
+  Calendar cal_;
+  Neighbours<D> nb_;
+  double now_ = 0.0, origin_ = 0.0, scale0_ = 1.0, t_rebase_ = 0.0, rmax_ = 0.0;
+  CollisionSink* sink_ = nullptr;
+  double progress_every_ = 0.0, t_total_ = 0.0, last_progress_wall_ = 0.0;
+  long long last_progress_events_ = 0;
+  double stuck_check_time_ = -1.0;
+  std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace chute
+
+#include "core/engine_events.hpp"
+#include "core/engine_setup.hpp"

@@ -1,0 +1,192 @@
+// The four grain events: prediction, a pair collision (paper Eq. 1), a face hit (reflect, lossy,
+// sieve, floor rest), and a neighbour-cube exit. Each leaves the grains it touched predicted anew.
+#pragma once
+#include "core/engine.hpp"
+
+namespace chute {
+
+template <int D, Mode M>
+void Engine<D, M>::predict(int i) {
+  const Grain<D>& p = g_[i];
+  const double ay = acc_y(i);
+  Event e;
+  double best = kNever;
+  for (int a = 0; a < D; ++a) {
+    const double t = cube_exit_time(p.r[a], p.v[a], a == 1 ? ay : 0.0, nb_.centre(i)[a], w_.h);
+    best = t < best ? t : best;
+  }
+  const double s_now = scale_at(now_), rho_dot = kGrowth ? w_.gamma * p.R : 0.0;
+  for (std::uint8_t mask = near_[i]; mask; mask &= mask - 1) {
+    const int f = __builtin_ctz(mask);
+    const Face& F = w_.faces[f];
+    if (resting(i) && F.axis == 1 && F.side == 0) continue;
+    const Exit x = face_time(F.side, p.r[F.axis], p.v[F.axis], F.axis == 1 ? ay : 0.0,
+                             w_.L[F.axis], p.R * s_now, rho_dot);
+    if (x.t < best) {
+      best = x.t;
+      e.kind = x.apex ? kApex : kFace;
+      e.partner = f;
+    }
+  }
+  for (const std::int32_t* it = nb_.begin(i); it != nb_.end(i); ++it) {
+    const int k = *it;
+    Vec<D> rk, vk;
+    pos_at(k, rk, vk);
+    const Vec<D> dr = nb_.image(rk - p.r), dv = vk - p.v;
+    const double S = p.R + g_[k].R;
+    double t;
+    if (kGravity && resting_[i] != resting_[k]) {
+      Vec<D> acc = Vec<D>::Zero();
+      acc[1] = resting_[i] ? -w_.g : w_.g;
+      if (best > kRestHorizon) {  // look ahead a bounded time; predict again at its end
+        best = kRestHorizon;
+        e.kind = kCube;
+        e.partner = -1;
+      }
+      t = pair_time_accelerated<D>(dr, dv, acc, S, best);
+    } else {
+      t = pair_time<D>(dr, dv, S, s_now, kGrowth ? w_.gamma : 0.0);
+    }
+    if (t < best) {
+      best = t;
+      e.kind = kPair;
+      e.partner = k;
+      e.partner_count = count_[k];
+    }
+  }
+  ev_[i] = e;
+  cal_.update(i, now_ + best);
+}
+
+template <int D, Mode M>
+void Engine<D, M>::collide(int i, int j) {
+  advance_grain(i);
+  advance_grain(j);
+  Grain<D>&a = g_[i], &b = g_[j];
+  const Vec<D> dr = nb_.image(b.r - a.r);
+  const double dist = dr.norm(), s_now = scale_at(now_);
+  const double S = (a.R + b.R) * s_now;
+  const double overlap = S - dist;
+  if (overlap > counters.max_overlap) counters.max_overlap = overlap;
+  if (overlap > w_.overlap_tolerance)
+    throw InvariantError("grains " + std::to_string(i) + " and " + std::to_string(j) +
+                         " overlap by " + std::to_string(overlap) + " a at t = " +
+                         std::to_string(time()));
+  const Vec<D> q = dr / dist;
+  const double u = (a.v - b.v).dot(q);                       // approach speed v_n
+  const double u_eff = u + (kGrowth ? w_.gamma * (a.R + b.R) : 0.0);
+  double mu = kGrowth ? 1.0 : w_.law(u);
+  if (w_.tc > 0.0 && (now_ - last_[i] < w_.tc || now_ - last_[j] < w_.tc)) {
+    mu = 1.0;
+    ++counters.tc_elastic;
+  }
+  double J = 0.0;
+  if (u_eff > 0.0) {
+    const double mi = mass_[i], mj = mass_[j];
+    J = (1.0 + mu) * mi * mj / (mi + mj) * u_eff;            // Eq. 1: |J|
+    a.v -= (J / mi) * q;
+    b.v += (J / mj) * q;
+  } else {
+    ++counters.grazing;
+  }
+  if constexpr (kGravity) resting_[i] = resting_[j] = 0;
+  last_[i] = last_[j] = now_;
+  ++count_[i];
+  ++count_[j];
+  ++counters.collisions;
+  if (sink_) {
+    const Vec<D> c = a.r + q * (a.R * s_now);
+    sink_->collision(time(), i, j, J, c.data(), D);
+  }
+  predict(i);
+  predict(j);
+}
+
+template <int D, Mode M>
+void Engine<D, M>::hit_face(int i, int f, bool apex) {
+  advance_grain(i);
+  const Face& F = w_.faces[f];
+  Grain<D>& p = g_[i];
+  const int a = F.axis;
+  const double rho = p.R * scale_at(now_), rho_dot = kGrowth ? w_.gamma * p.R : 0.0;
+  if (apex) {  // inside the face by round-off and turned back: put it on the surface
+    p.r[a] = F.side == 0 ? rho : w_.L[a] - rho;
+    p.v[a] = 0.0;
+    ++counters.apexes;
+  }
+  FaceTally& tal = tally[2 * a + F.side];
+  ++count_[i];
+  if (F.kind == WallKind::sieve && uniform(w_.seed, Stream::sieve, i, count_[i]) >= F.p) {
+    reenter(i);
+    return;
+  }
+  const Vec<D> before = p.v;
+  const double vn = F.side == 0 ? -p.v[a] : p.v[a];
+  const double mu = kGrowth ? 1.0 : F.law(vn);
+  const double v_out = mu * std::max(vn + rho_dot, 0.0) + rho_dot;
+  p.v[a] = F.side == 0 ? v_out : -v_out;
+  if (F.kind == WallKind::lossy) p.v[1] *= 1.0 - F.loss;
+  if (kGravity && a == 1 && F.side == 0 && v_out <= F.rest_speed) {
+    resting_[i] = 1;
+    p.v[1] = 0.0;
+    p.r[1] = rho;
+    ++tal.rests;
+    ++counters.rests;
+  }
+  for (int k = 0; k < D; ++k) tal.momentum[k] += mass_[i] * (before[k] - p.v[k]);
+  ++tal.hits;
+  ++counters.face_hits;
+  predict(i);
+}
+
+template <int D, Mode M>
+void Engine<D, M>::exit_cube(int i) {
+  advance_grain(i);
+  recentre(i);
+  nb_.rebuild(i);
+  ++counters.cube_exits;
+  predict(i);
+}
+
+// Sieve transmission: the grain keeps x, z and velocity and re-enters just below the lid. If that
+// spot is taken, random x (and z) are tried, one layer lower every 16 tries; failing 64, it reflects.
+template <int D, Mode M>
+void Engine<D, M>::reenter(int i) {
+  Grain<D>& p = g_[i];
+  const double rho = p.R;
+  FaceTally& tal = tally[2];
+  Vec<D> c = p.r;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    c[1] = w_.L[1] - rho - 2.0 * rmax_ * (attempt / 16);
+    if (attempt > 0)
+      for (int a = 0; a < D; ++a) {
+        if (a == 1) continue;
+        const double u = uniform(w_.seed, Stream::reentry, i, (std::uint64_t{count_[i]} << 8) + 4 * attempt + a);
+        c[a] = w_.inv_period[a] != 0.0 ? u * w_.L[a] : rho + u * (w_.L[a] - 2.0 * rho);
+      }
+    bool free = true;
+    nb_.for_cells_around(c, [&](int k) {
+      if (!free || k == i) return;
+      Vec<D> rk, vk;
+      pos_at(k, rk, vk);
+      const double s = rho + g_[k].R;
+      free = nb_.image(rk - c).squaredNorm() >= s * s;
+    });
+    if (free) {
+      p.r = c;
+      p.t = now_;
+      resting_[i] = 0;
+      ++tal.transmitted;
+      ++counters.reentries;
+      exit_cube(i);
+      return;
+    }
+  }
+  ++tal.blocked;
+  ++tal.hits;
+  tal.momentum[1] += 2.0 * mass_[i] * p.v[1];
+  p.v[1] = -p.v[1];
+  predict(i);
+}
+
+}  // namespace chute

@@ -1,0 +1,156 @@
+// Engine set-up and global events: construction, clock rebase (all grains brought to the
+// present, times shifted to 0, cubes and lists rebuilt, every event predicted afresh), output.
+#pragma once
+#include "core/engine.hpp"
+
+namespace chute {
+
+template <int D, Mode M>
+Engine<D, M>::Engine(const World<D>& w, const State<D>& s) : w_(w), n_(s.size()) {
+  g_.resize(n_);
+  mass_ = s.mass;
+  last_.assign(n_, -1e300);
+  count_.assign(n_, 0);
+  resting_.assign(n_, 0);
+  near_.assign(n_, 0);
+  ev_.assign(n_, Event{});
+  scale0_ = kGrowth ? w.scale : 1.0;
+  for (int i = 0; i < n_; ++i) {
+    g_[i].r = s.r[i];
+    g_[i].v = s.v[i];
+    g_[i].t = 0.0;
+    g_[i].R = kGrowth ? s.radius[i] / w.scale : s.radius[i];
+    rmax_ = std::max(rmax_, g_[i].R);
+  }
+  for (const Face& f : w_.faces)
+    if (f.kind == WallKind::lossy && f.axis == 1)
+      throw std::runtime_error("a lossy face must be a side face (x or z)");
+  cal_.reset(n_);
+  nb_.setup(w_.L, w_.inv_period, w_.h, rmax_ * std::max(1.0, scale0_), n_);
+  rebase(0.0);
+}
+
+template <int D, Mode M>
+void Engine<D, M>::recentre(int i) {
+  Vec<D>& r = g_[i].r;
+  for (int a = 0; a < D; ++a)
+    if (w_.inv_period[a] != 0.0) r[a] -= w_.L[a] * std::floor(r[a] * w_.inv_period[a]);
+  const double pad = g_[i].R * pad_scale();
+  nb_.place(i, r, pad);
+  std::uint8_t mask = 0;
+  for (std::size_t f = 0; f < w_.faces.size(); ++f) {
+    const Face& F = w_.faces[f];
+    const double x = r[F.axis];
+    const bool reach = F.side == 0 ? x - w_.h - pad <= 0.0 : x + w_.h + pad >= w_.L[F.axis];
+    if (reach) mask |= static_cast<std::uint8_t>(1u << f);
+  }
+  near_[i] = mask;
+}
+
+template <int D, Mode M>
+void Engine<D, M>::rebase(double t) {
+  now_ = t;
+  for (int i = 0; i < n_; ++i) advance_grain(i);
+  origin_ += t;
+  scale0_ = scale_at(t);
+  for (int i = 0; i < n_; ++i) {
+    g_[i].t = 0.0;
+    last_[i] -= t;
+  }
+  now_ = 0.0;
+  if constexpr (kGrowth) {
+    thermostat();
+    t_rebase_ = std::min(w_.rebase_every, 0.01 / w_.gamma);
+  } else {
+    t_rebase_ = w_.rebase_every;
+  }
+  for (int i = 0; i < n_; ++i) recentre(i);
+  nb_.rebuild_all(n_);
+  for (int i = 0; i < n_; ++i) predict(i);
+  ++counters.rebases;
+}
+
+// Growth pumps energy in; rescale to the preparation temperature at each rebase.
+template <int D, Mode M>
+void Engine<D, M>::thermostat() {
+  double e = 0.0;
+  for (int i = 0; i < n_; ++i) e += mass_[i] * g_[i].v.squaredNorm();
+  const double kT = e / (D * std::max(n_, 1));
+  if (kT <= 0.0) return;
+  const double f = std::sqrt(w_.temperature / kT);
+  for (int i = 0; i < n_; ++i) g_[i].v *= f;
+}
+
+template <int D, Mode M>
+State<D> Engine<D, M>::state() const {
+  State<D> s;
+  s.r.resize(n_);
+  s.v.resize(n_);
+  s.radius.resize(n_);
+  s.mass = mass_;
+  const double sc = scale_at(now_);
+  for (int i = 0; i < n_; ++i) {
+    pos_at(i, s.r[i], s.v[i]);
+    for (int a = 0; a < D; ++a)
+      if (w_.inv_period[a] != 0.0) s.r[i][a] -= w_.L[a] * std::floor(s.r[i][a] * w_.inv_period[a]);
+    s.radius[i] = g_[i].R * sc;
+  }
+  return s;
+}
+
+template <int D, Mode M>
+void Engine<D, M>::report_progress() {
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  if (wall - last_progress_wall_ < progress_every_) return;
+  const double rate = (counters.events - last_progress_events_) / (wall - last_progress_wall_);
+  const double t = time(), frac = t_total_ > 0.0 ? t / t_total_ : 0.0;
+  const double eta = frac > 0.0 ? wall * (1.0 - frac) / frac : 0.0;
+  std::fprintf(stderr, "t = %.4g / %.4g (%.1f%%), %.3g events/s, ETA %.0f s\n", t, t_total_,
+               100.0 * frac, rate, eta);
+  last_progress_wall_ = wall;
+  last_progress_events_ = counters.events;
+}
+
+template <int D, Mode M>
+void Engine<D, M>::run_until(double t_abs) {
+  while (true) {
+    const double t_stop = t_abs - origin_;
+    const int i = cal_.top();
+    const double t = cal_.time(i);
+    if (t >= t_rebase_ && t_rebase_ < t_stop) {
+      rebase(t_rebase_);
+      continue;
+    }
+    if (t >= t_stop) break;
+    now_ = t;
+    const Event e = ev_[i];
+    switch (e.kind) {
+      case kPair:
+        if (count_[e.partner] != e.partner_count) {
+          ++counters.stale;
+          predict(i);
+          continue;
+        }
+        collide(i, e.partner);
+        break;
+      case kFace: hit_face(i, e.partner, false); break;
+      case kApex: hit_face(i, e.partner, true); break;
+      case kCube: exit_cube(i); break;
+    }
+    if ((++counters.events & 0xFFFF) == 0) {
+      if (progress_every_ > 0.0) report_progress();
+      if ((counters.events & 0x3FFFFF) == 0) {
+        const double t_now = time();
+        if (t_now - stuck_check_time_ < 1e-12)
+          throw InvariantError("simulated time is not advancing at t = " + std::to_string(t_now) +
+                               " (inelastic collapse?): enable the TC model ([restitution] tc)");
+        stuck_check_time_ = t_now;
+      }
+    }
+  }
+  now_ = t_abs - origin_;
+  for (int k = 0; k < n_; ++k) advance_grain(k);
+}
+
+}  // namespace chute

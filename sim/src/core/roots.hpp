@@ -1,0 +1,45 @@
+// One root solver for every event: first t >= 0 at which f(t) = A t^2 + B t + C leaves the
+// allowed side f >= 0 (pairs: f = |dr|^2 - s^2; walls: f = gap; cell boxes: f = distance to face).
+#pragma once
+#include <cmath>
+#include <limits>
+
+namespace chute {
+
+inline constexpr double kNever = std::numeric_limits<double>::infinity();
+
+struct Exit {
+  double t = kNever;
+  bool apex = false;  // f < 0 already and turns back before reaching 0: resolve at the apex
+};
+
+// Stable form: roots q/A and C/q with q = -(B + sign(B) sqrt(B^2 - 4AC))/2, never the
+// difference of two nearly equal numbers. Round-off rules (PHYSICS.md section 4):
+//  f <= 0 and moving out (B < 0, or B = 0 with A < 0): leave now (t = 0);
+//  f < 0 and moving in: the later crossing if f turns back down, else never, or the apex.
+inline Exit exit_time(double A, double B, double C) {
+  if (C <= 0.0) {
+    if (B < 0.0 || (B == 0.0 && A < 0.0)) return {0.0, false};
+    if (A >= 0.0) return {};
+    const double disc = B * B - 4.0 * A * C;
+    if (disc < 0.0) return {-B / (2.0 * A), true};
+    const double q = -0.5 * (B + std::sqrt(disc));
+    return {q / A, false};
+  }
+  if (A == 0.0) return B < 0.0 ? Exit{-C / B, false} : Exit{};
+  const double disc = B * B - 4.0 * A * C;
+  if (A > 0.0) {
+    if (B >= 0.0 || disc < 0.0) return {};
+    const double q = 0.5 * (-B + std::sqrt(disc));
+    return {C / q, false};
+  }
+  // A < 0, C > 0: exactly one positive root.
+  if (B > 0.0) {
+    const double q = -0.5 * (B + std::sqrt(disc));
+    return {q / A, false};
+  }
+  const double q = 0.5 * (-B + std::sqrt(disc));
+  return {C / q, false};
+}
+
+}  // namespace chute

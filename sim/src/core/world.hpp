@@ -1,0 +1,57 @@
+// What an engine is built from: the box and its faces, the laws, and the grains' state.
+// Built once from a Scene (io/build.hpp); the engine never reads the scene itself.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "core/vec.hpp"
+#include "effects/restitution.hpp"
+#include "effects/walls.hpp"
+
+namespace chute {
+
+// A broken invariant (overlap beyond tolerance, time not advancing): exit status 3.
+struct InvariantError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Mode { free, gravity, growth };
+
+template <int D>
+struct World {
+  Vec<D> L = Vec<D>::Ones();
+  Vec<D> inv_period = Vec<D>::Zero();   // 1/L on periodic axes, 0 elsewhere
+  std::vector<Face> faces;              // the non-periodic faces
+  double g = 0.0;                       // gravity along -y
+  Restitution law;                      // grain-grain restitution
+  double tc = 0.0;                      // TC model window (0 = off)
+  double h = 0.4;                       // neighbour cube half-width
+  double gamma = 0.0;                   // growth rate of the radius scale (preparation only)
+  double scale = 1.0;                   // radius scale at t = 0 (preparation only)
+  double temperature = 1.0;             // thermostat during growth
+  std::uint64_t seed = 1;
+  double rebase_every = 100.0;
+  double overlap_tolerance = 1e-9;
+};
+
+template <int D>
+struct State {
+  std::vector<Vec<D>> r, v;
+  std::vector<double> radius, mass;
+  int size() const { return static_cast<int>(r.size()); }
+};
+
+struct Counters {
+  long long events = 0, collisions = 0, face_hits = 0, cube_exits = 0, stale = 0;
+  long long tc_elastic = 0, rests = 0, apexes = 0, grazing = 0, reentries = 0, rebases = 0;
+  double max_overlap = 0.0;
+};
+
+// Receives each grain-grain collision (the raw log, observers).
+struct CollisionSink {
+  virtual ~CollisionSink() = default;
+  virtual void collision(double t, int i, int j, double impulse, const double* contact, int dim) = 0;
+};
+
+}  // namespace chute

@@ -1,0 +1,30 @@
+// Restitution mu(v_n) for the normal approach speed v_n > 0: elastic (1), constant mu, or the
+// paper's Eq. 2: mu = 1 - (1 - mu0) (v_n/v0)^0.7 for v_n < v0, mu0 above. Optional elastic threshold.
+#pragma once
+#include <cmath>
+
+#include "io/scene.hpp"
+
+namespace chute {
+
+struct Restitution {
+  LawKind law = LawKind::elastic;
+  double mu_const = 1.0, mu0 = 0.9, v0 = 1.0, exponent = 0.7, elastic_below = 0.0;
+
+  static Restitution from(const RestitutionSpec& s) {
+    return {s.law, s.mu, s.mu0, s.v0, s.exponent, s.elastic_below};
+  }
+
+  double operator()(double vn) const {
+    if (vn < elastic_below) return 1.0;
+    switch (law) {
+      case LawKind::elastic: return 1.0;
+      case LawKind::constant: return mu_const;
+      case LawKind::velocity_dependent:
+        return vn < v0 ? 1.0 - (1.0 - mu0) * std::pow(vn / v0, exponent) : mu0;
+    }
+    return 1.0;
+  }
+};
+
+}  // namespace chute

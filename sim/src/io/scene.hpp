@@ -1,0 +1,116 @@
+// Scene: the resolved, validated description of one run (TOML in, this struct out).
+// Contract: every field has its default here; parse_scene() refuses anything else (exit 2).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace chute {
+
+// Bad input: carries "file:line: key 'a.b': message" and maps to exit status 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class LawKind { elastic, constant, velocity_dependent };
+
+// mu(v_n): elastic (1), constant (mu), or paper Eq. 2 (mu0, v0, exponent 0.7).
+struct RestitutionSpec {
+  LawKind law = LawKind::elastic;
+  double mu = 1.0;                      // constant law
+  double mu0 = 0.9;                     // velocity-dependent law, Eq. 2
+  double v0 = 1.4142135623730951;       // sqrt(2 g a)
+  double exponent = 0.7;
+  std::optional<double> tc;             // TC model (Luding & McNamara): off when absent
+  double elastic_below = 0.0;           // elastic threshold velocity (0 = off)
+  bool operator==(const RestitutionSpec&) const = default;
+};
+
+enum class WallKind { reflecting, lossy, periodic, sieve };
+
+// One face (or both faces) of an axis. Normal component: restitution law (elastic if absent);
+// lossy: tangential-vertical velocity scaled by (1 - loss); sieve: reflect with probability p.
+struct WallSpec {
+  WallKind kind = WallKind::reflecting;
+  double loss = 0.1;                    // lossy: fraction of v_y removed at each hit
+  double p = 0.1;                       // sieve: reflection probability
+  std::optional<RestitutionSpec> restitution;  // normal restitution; elastic when absent
+  double rest_speed = 1e-9;             // floor rest rule: below this outgoing speed, rest
+  bool operator==(const WallSpec&) const = default;
+};
+
+// Radii: uniform a(1 + delta u), u in [-1, 1]; one-sided a(1 - delta u), u in [0, 1];
+// gaussian a(1 + delta z), z normal, redrawn outside |z| <= 3 or below r = 0.05 a.
+enum class Polydispersity { uniform, one_sided, gaussian };
+inline constexpr double gaussian_cut = 3.0;       // gaussian radii: |z| <= 3 std
+inline constexpr double gaussian_min_radius = 0.05;  // gaussian radii: r >= 0.05 a
+
+struct GrainsSpec {
+  std::int64_t count = 0;
+  double radius = 1.0;
+  double polydispersity = 0.0;          // delta
+  Polydispersity form = Polydispersity::uniform;
+  std::string placement = "grow";       // "grow" (Lubachevsky-Stillinger) or "random"
+  double temperature = 1.0;             // initial kT per grain (velocities from the seed)
+  double growth_rate = 0.01;            // LS: d(radius scale)/dt during preparation
+  bool operator==(const GrainsSpec&) const = default;
+};
+
+struct ExplicitGrain {
+  std::vector<double> position, velocity;
+  double radius = 1.0;
+  int line = 0;                         // source line, for messages
+};
+
+struct RunSpec {
+  double warmup = 0.0;
+  double duration = 0.0;
+  std::uint64_t seed = 1;
+  double rebase_every = 100.0;          // clock rebase / full resync interval
+  double shell = 0.4;                   // neighbour box half-width, in units of a
+  double progress_every = 5.0;          // wall seconds between progress lines
+  double overlap_tolerance = 1e-9;      // invariant check (units of a), exit 3 beyond it
+  bool operator==(const RunSpec&) const = default;
+};
+
+struct OutputSpec {
+  bool collision_log = false;
+  bool operator==(const OutputSpec&) const = default;
+};
+
+struct Scene {
+  std::string file;                     // path it came from
+  std::string name;                     // file stem
+  int dimension = 3;
+  std::vector<double> box;              // size per axis, D entries
+  double g = 0.0;                       // gravity along -y; 0 = absent section
+  bool has_gravity = false;
+  RestitutionSpec restitution;
+  // faces: [axis][0 = low, 1 = high]; axis 0 = x, 1 = y, 2 = z
+  std::array<std::array<WallSpec, 2>, 3> walls{};
+  std::optional<GrainsSpec> grains;
+  std::vector<ExplicitGrain> grain_list;
+  RunSpec run;
+  OutputSpec output;
+  std::optional<double> checkpoint_every;
+  std::string resolved_toml;            // the resolved scene, re-emitted for HDF5 and `check`
+};
+
+// Parse and validate; `sets` are "key.path=value" overrides applied before validation.
+// Errors throw InputError; a --set value is reported with "--set" in place of FILE:LINE.
+Scene parse_scene(const std::string& path, const std::vector<std::string>& sets = {});
+
+// The scene as TOML with every default explicit; parse_scene() of it gives the same Scene
+// (x and z walls are written from their low face; seed must stay below 2^63).
+std::string to_toml(const Scene& scene);
+
+// Largest radius the [grains] distribution draws: a(1 + delta), a, a(1 + 3 delta).
+double largest_radius(const GrainsSpec& grains);
+
+// Mean of r^D over the [grains] radius distribution (the packing check's grain volume).
+double mean_radius_power(const GrainsSpec& grains, int dimension);
+
+}  // namespace chute
