@@ -129,6 +129,7 @@ void Engine<D, M>::run_until(double t_abs) {
       case kPair:
         if (count_[e.partner] != e.partner_count) {
           ++counters.stale;
+          advance_grain(i);
           predict(i);
           continue;
         }
