@@ -25,6 +25,7 @@ class Engine {
   static constexpr bool kGrowth = M == Mode::growth;
   enum Kind : std::uint8_t { kPair, kFace, kApex, kCube };
   static constexpr double kRestHorizon = 1.0;  // look-ahead of a pair with one resting grain
+  static constexpr double kCollapseRate = 1e7;  // events per grain per time unit: collapse
   struct Event {
     std::int32_t partner = -1;  // grain (kPair) or face index into faces_ (kFace, kApex)
     std::uint32_t partner_count = 0;

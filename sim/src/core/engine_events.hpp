@@ -109,8 +109,9 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
   Grain<D>& p = g_[i];
   const int a = F.axis;
   const double rho = p.R * scale_at(now_), rho_dot = kGrowth ? w_.gamma * p.R : 0.0;
-  if (apex) {  // inside the face by round-off and turned back: put it on the surface
-    p.r[a] = F.side == 0 ? rho : w_.L[a] - rho;
+  const Vec<D> before = p.v;
+  p.r[a] = F.side == 0 ? rho : w_.L[a] - rho;  // on the surface exactly: no drift of round-off
+  if (apex) {  // it was inside the face by round-off and turned back there
     p.v[a] = 0.0;
     ++counters.apexes;
   }
@@ -120,7 +121,6 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
     reenter(i);
     return;
   }
-  const Vec<D> before = p.v;
   const double vn = F.side == 0 ? -p.v[a] : p.v[a];
   const double mu = kGrowth ? 1.0 : F.law(vn);
   const double v_out = mu * std::max(vn + rho_dot, 0.0) + rho_dot;

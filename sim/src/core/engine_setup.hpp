@@ -141,11 +141,12 @@ void Engine<D, M>::run_until(double t_abs) {
     }
     if ((++counters.events & 0xFFFF) == 0) {
       if (progress_every_ > 0.0) report_progress();
-      if ((counters.events & 0x3FFFFF) == 0) {
+      if ((counters.events & 0x3FFFFF) == 0) {  // every 2^22 events: is time still advancing?
         const double t_now = time();
-        if (t_now - stuck_check_time_ < 1e-12)
+        if ((t_now - stuck_check_time_) * kCollapseRate * n_ < 0x400000)
           throw InvariantError("simulated time is not advancing at t = " + std::to_string(t_now) +
-                               " (inelastic collapse?): enable the TC model ([restitution] tc)");
+                               " (more than 1e7 events per grain per time unit: inelastic "
+                               "collapse): enable the TC model ([restitution] tc)");
         stuck_check_time_ = t_now;
       }
     }

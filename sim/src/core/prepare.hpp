@@ -121,7 +121,10 @@ State<D> prepare_grains(const GrainsSpec& g, const World<D>& w, const std::strin
     for (int i = 0; i < n; ++i) st.v[i] -= p / m;
   if (s0 < 1.0) {
     World<D> gw = w;
-    for (Face& f : gw.faces) f = Face{WallKind::reflecting, f.axis, f.side};
+    for (Face& f : gw.faces) {
+      f.kind = WallKind::reflecting;
+      f.law = Restitution{};
+    }
     gw.g = 0.0;
     gw.law = Restitution{};
     gw.tc = 0.0;

@@ -1,0 +1,141 @@
+// parse_scene: a TOML scene file plus --set overrides in, a validated Scene out (scenes/REFERENCE.md).
+// Contract: absent sections keep the defaults of scene.hpp; anything unknown, unused or impossible throws.
+#include "io/scene.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/scene_reader.hpp"
+
+namespace chute {
+using namespace scene_io;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (std::filesystem::is_directory(path, ec) || !in) throw InputError(path + ": cannot read scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read scene file");
+  return text.str();
+}
+
+// mu(v_n) of [restitution] or of a wall's `restitution = { ... }` (which has no tc).
+RestitutionSpec read_law(SceneReader r, bool with_tc) {
+  RestitutionSpec law;
+  law.law = static_cast<LawKind>(r.choice("law", 0, law_names));
+  if (law.law == LawKind::constant) law.mu = r.number("mu", law.mu, unit);
+  if (law.law == LawKind::velocity_dependent) {
+    law.mu0 = r.number("mu0", law.mu0, unit);
+    law.v0 = r.number("v0", law.v0, positive);
+    law.exponent = r.number("exponent", law.exponent, positive);
+  }
+  if (!with_tc && r.has("tc")) r.fail("tc", "the TC model is set in [restitution] only");
+  if (law.law != LawKind::elastic) {
+    law.elastic_below = r.number("elastic_below", law.elastic_below, non_negative);
+    if (with_tc) law.tc = r.optional_number("tc", non_negative);
+  }
+  r.finish({"mu", "mu0", "v0", "exponent", "tc", "elastic_below"},
+           "with law = " + quoted(law_names[static_cast<int>(law.law)]));
+  return law;
+}
+
+// One wall table; `face` is x, y, z (both faces) or bottom, top (one y face).
+WallSpec read_wall(SceneReader r, std::string_view face) {
+  WallSpec wall;
+  wall.kind = static_cast<WallKind>(r.choice("type", 0, wall_names));
+  const bool one_face = face == "bottom" || face == "top";
+  if (wall.kind == WallKind::sieve && face != "bottom")
+    r.fail("type", "sieve is allowed only on [walls.bottom]");
+  if (wall.kind == WallKind::periodic && one_face)
+    r.fail("type", "periodic needs both faces of the axis: use [walls.y]");
+  if (wall.kind == WallKind::lossy) wall.loss = r.number("loss", wall.loss, unit);
+  if (wall.kind == WallKind::sieve) wall.p = r.number("p", wall.p, unit);
+  if (wall.kind != WallKind::periodic) {
+    if (auto law = r.table("restitution")) wall.restitution = read_law(*law, false);
+    wall.rest_speed = r.number("rest_speed", wall.rest_speed, non_negative);
+  }
+  r.finish({"loss", "p", "restitution", "rest_speed"},
+           "with type = " + quoted(wall_names[static_cast<int>(wall.kind)]));
+  return wall;
+}
+
+void read_walls(SceneReader& top, Scene& s) {
+  auto walls = top.table("walls");
+  if (!walls) return;
+  if (s.dimension == 2 && walls->has("z")) walls->fail("z", "dimension = 2 has no z axis");
+  if (walls->has("y") && (walls->has("bottom") || walls->has("top")))
+    walls->fail("y", "give [walls.y] or [walls.bottom]/[walls.top], not both");
+  const std::array<std::string_view, 3> axes{"x", "y", "z"};
+  for (int axis = 0; axis < 3; ++axis)
+    if (auto t = walls->table(axes[axis])) s.walls[axis][0] = s.walls[axis][1] = read_wall(*t, axes[axis]);
+  if (auto t = walls->table("bottom")) s.walls[1][0] = read_wall(*t, "bottom");
+  if (auto t = walls->table("top")) s.walls[1][1] = read_wall(*t, "top");
+  walls->finish();
+}
+
+void read_run(SceneReader& top, RunSpec& run) {
+  auto r = top.table("run");
+  if (!r) return;
+  run.warmup = r->number("warmup", run.warmup, non_negative);
+  run.duration = r->number("duration", run.duration, non_negative);
+  run.seed = static_cast<std::uint64_t>(r->integer("seed", static_cast<std::int64_t>(run.seed), 0,
+                                                   std::numeric_limits<std::int64_t>::max()));
+  run.rebase_every = r->number("rebase_every", run.rebase_every, positive);
+  run.shell = r->number("shell", run.shell, positive);
+  run.progress_every = r->number("progress_every", run.progress_every, positive);
+  run.overlap_tolerance = r->number("overlap_tolerance", run.overlap_tolerance, positive);
+  r->finish();
+}
+
+void read_sections(SceneReader& top, Scene& s) {
+  s.dimension = static_cast<int>(top.required_integer("dimension", 2, 3));
+  auto box = top.table("box");
+  if (!box) top.fail("box", "required section [box] is missing");
+  s.box = box->numbers("size", static_cast<std::size_t>(s.dimension), positive);
+  box->finish();
+  read_grains(top, s);
+  if (auto gravity = top.table("gravity")) {
+    s.has_gravity = true;
+    s.g = gravity->required_number("g", non_negative);
+    gravity->finish();
+  }
+  if (auto law = top.table("restitution")) s.restitution = read_law(*law, true);
+  read_walls(top, s);
+  read_run(top, s.run);
+  if (auto output = top.table("output")) {
+    s.output.collision_log = output->boolean("collision_log", s.output.collision_log);
+    output->finish();
+  }
+  if (auto checkpoint = top.table("checkpoint")) {
+    s.checkpoint_every = checkpoint->required_number("every", positive);
+    checkpoint->finish();
+  }
+  top.finish();
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& path, const std::vector<std::string>& sets) {
+  const std::string text = read_text(path);
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) +
+                     ": syntax error: " + std::string(e.description()));
+  }
+  for (const auto& set : sets) apply_set(root, set);
+  Scene s;
+  s.file = path;
+  s.name = std::filesystem::path(path).stem().string();
+  SceneReader top(root, "", path);
+  read_sections(top, s);
+  s.resolved_toml = to_toml(s);
+  return s;
+}
+
+}  // namespace chute

@@ -1,0 +1,55 @@
+// Small builders for tests: a box World with chosen faces, a State from explicit grains,
+// and a World/State pair from a committed test scene.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/engine.hpp"
+#include "io/build.hpp"
+#include "io/scene.hpp"
+
+namespace chute::test {
+
+// Box of size L; every non-periodic axis gets reflecting elastic faces.
+template <int D>
+World<D> box_world(const Vec<D>& L, std::vector<bool> periodic = {}) {
+  World<D> w;
+  w.L = L;
+  periodic.resize(D, false);
+  for (int a = 0; a < D; ++a) {
+    if (periodic[a]) w.inv_period[a] = 1.0 / L[a];
+    else
+      for (int side = 0; side < 2; ++side) {
+        Face f;
+        f.axis = a;
+        f.side = side;
+        w.faces.push_back(f);
+      }
+  }
+  return w;
+}
+
+template <int D>
+Face& face(World<D>& w, int axis, int side) {
+  for (Face& f : w.faces)
+    if (f.axis == axis && f.side == side) return f;
+  throw std::runtime_error("no such face");
+}
+
+template <int D>
+struct Grains {
+  State<D> s;
+  Grains& add(const Vec<D>& r, const Vec<D>& v, double radius, double mass = -1.0) {
+    s.r.push_back(r);
+    s.v.push_back(v);
+    s.radius.push_back(radius);
+    s.mass.push_back(mass > 0.0 ? mass : std::pow(radius, D));
+    return *this;
+  }
+};
+
+inline std::string scene_path(const std::string& name) {
+  return std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/" + name;
+}
+
+}  // namespace chute::test

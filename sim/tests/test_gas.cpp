@@ -1,0 +1,585 @@
+// Physics of the elastic hard-grain gas, disks (D = 2) and spheres (D = 3): conservation laws, the
+// Carnahan-Starling / Henderson pressure, Enskog collision rates and free times, the barometric law.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "core/engine.hpp"
+#include "core/prepare.hpp"
+#include "effects/walls.hpp"
+#include "io/scene.hpp"
+
+using namespace chute;
+
+namespace {
+
+// Units: grain radius a = 1 (diameter sigma = 2), mass m = 1, kT = 1 at preparation, g = 1.
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSigma = 2.0;
+
+// ---------------------------------------------------------------------------------------------
+// Theory.
+//
+// Virial pressure. For hard grains the only forces are the impulses J_i = -J_j at contact, along
+// r_ij = r_i - r_j (minimum image). The virial theorem over a run of length T gives
+//   P V = (2/D) <K> + (1/(D T)) sum_coll r_ij . J_i,
+// and at contact r_ij . J_i = sigma |J| (J_i points along r_ij, |r_ij| = sigma). With N kT = 2<K>/D,
+//   Z = P V/(N kT) = 1 + (1/(D N kT T)) sum_coll sigma |J|.
+// The same virial written with the pair distribution, g(r) jumping to g(sigma) at contact, gives
+//   3D: Z = 1 + (2 pi/3) n sigma^3 g(sigma) = 1 + 4 phi g(sigma)   (phi = pi n sigma^3/6),
+//   2D: Z = 1 + (pi/2) n sigma^2 g(sigma)   = 1 + 2 phi g(sigma)   (phi = pi n sigma^2/4),
+// so g(sigma) = (Z - 1)/(2^(D-1) phi), with Z from Carnahan-Starling (3D) or Henderson (2D):
+//   Z_CS = (1 + phi + phi^2 - phi^3)/(1 - phi)^3,   Z_H = (1 + phi^2/8)/(1 - phi)^2.
+double z_theory(int dim, double phi) {
+  if (dim == 3) return (1.0 + phi + phi * phi - phi * phi * phi) / std::pow(1.0 - phi, 3);
+  return (1.0 + phi * phi / 8.0) / ((1.0 - phi) * (1.0 - phi));
+}
+double g_contact(int dim, double phi) { return (z_theory(dim, phi) - 1.0) / (std::pow(2.0, dim - 1) * phi); }
+
+// Excess chemical potential beta mu_ex = int_0^phi (Z - 1)/phi' dphi' + Z - 1:
+//   CS: (8 phi - 9 phi^2 + 3 phi^3)/(1 - phi)^3;
+//   Henderson: (Z - 1)/phi = (9/8)/(1 - phi)^2 + (7/8)/(1 - phi), so
+//   beta mu_ex = (9/8)(1/(1 - phi) - 1) - (7/8) ln(1 - phi) + Z - 1.
+// Both start as 2 B2 n = 2^D phi (8 phi in 3D, 4 phi in 2D).
+double mu_excess(int dim, double phi) {
+  if (dim == 3) return (8.0 * phi - 9.0 * phi * phi + 3.0 * phi * phi * phi) / std::pow(1.0 - phi, 3);
+  return 9.0 / 8.0 * (1.0 / (1.0 - phi) - 1.0) - 7.0 / 8.0 * std::log(1.0 - phi) + z_theory(2, phi) - 1.0;
+}
+
+// Enskog collision rate of one grain: partners sit at contact with density n g(sigma), and a partner
+// of relative velocity u is hit at rate n g(sigma) S |u|, with the cross-section S = pi sigma^2 (3D)
+// or the width 2 sigma (2D). The relative velocity is Maxwellian with the reduced mass m/2:
+//   3D <|u|> = sqrt(8 kT/(pi m/2)) = 4 sqrt(kT/(pi m)),  2D <|u|> = sqrt(pi kT/(2 m/2)) = sqrt(pi kT/m),
+//   3D Gamma = n g pi sigma^2 4 sqrt(kT/(pi m)) = 4 sqrt(pi) n sigma^2 g(sigma) sqrt(kT/m),
+//   2D Gamma = n g 2 sigma sqrt(pi kT/m)        = 2 sqrt(pi) n sigma g(sigma) sqrt(kT/m).
+double cross_section(int dim) { return dim == 3 ? kPi * kSigma * kSigma : 2.0 * kSigma; }
+double mean_relative_speed_all(int dim) { return dim == 3 ? 4.0 / std::sqrt(kPi) : std::sqrt(kPi); }
+double enskog_rate(int dim, double n, double phi, double kT) {
+  return n * g_contact(dim, phi) * cross_section(dim) * mean_relative_speed_all(dim) * std::sqrt(kT);
+}
+
+// Speeds in units of sqrt(kT/m): c = |v| sqrt(m/kT). Maxwell speed densities
+//   3D f(c) = sqrt(2/pi) c^2 exp(-c^2/2),   2D f(c) = c exp(-c^2/2).
+double maxwell(int dim, double c) {
+  return dim == 3 ? std::sqrt(2.0 / kPi) * c * c * std::exp(-0.5 * c * c) : c * std::exp(-0.5 * c * c);
+}
+
+// <|v - v'|> over a Maxwellian v' (units sqrt(kT/m)), the speed-dependent rate being
+// lambda(v) = n g(sigma) S <|v - v'|>.
+//   3D, u0 = sqrt(2), x = c/u0: u0 [(x + 1/(2x)) erf(x) + exp(-x^2)/sqrt(pi)] (2/sqrt(pi) u0 at c = 0).
+//   2D: (1/2 pi) int d^2w exp(-w^2/2) |c - w|, the mean of a Rice variable of offset c and unit width:
+//       sqrt(pi/2) exp(-y) [(1 + 2y) I0(y) + 2y I1(y)], y = c^2/4.
+double mean_relative_speed(int dim, double c) {
+  if (dim == 3) {
+    const double u0 = std::sqrt(2.0), x = c / u0;
+    if (x < 1e-6) return u0 * 2.0 / std::sqrt(kPi) * (1.0 + x * x / 3.0);
+    return u0 * ((x + 0.5 / x) * std::erf(x) + std::exp(-x * x) / std::sqrt(kPi));
+  }
+  const double y = 0.25 * c * c;
+  return std::sqrt(kPi / 2.0) * std::exp(-y) *
+         ((1.0 + 2.0 * y) * std::cyl_bessel_i(0.0, y) + 2.0 * y * std::cyl_bessel_i(1.0, y));
+}
+
+// int_0^inf f(c) h(c) dc by Simpson's rule on [0, 12].
+template <class F>
+double maxwell_average(int dim, F h) {
+  const int n = 4000;
+  const double cmax = 12.0, dc = cmax / n;
+  double s = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double c = k * dc, w = k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    s += w * maxwell(dim, c) * h(c);
+  }
+  return s * dc / 3.0;
+}
+
+// Free times. Between collisions a grain's speed v is constant and it collides at rate lambda(v)
+// (molecular chaos), so an interval that starts at speed v lasts tau with density
+// lambda e^(-lambda tau). Intervals are started by collisions; in equilibrium the speeds leaving
+// collisions are distributed as those entering them, f(v) lambda(v)/<lambda>. Hence:
+//   intervals between consecutive collisions: P(tau) = <lambda^2 e^(-lambda tau)>/<lambda>,
+//     mean 1/<lambda> (the Enskog free time), P(tau > x/<lambda>) = <lambda e^(-x lambda/<lambda>)>/<lambda>;
+//   time from a fixed instant to a grain's next collision (speed then Maxwellian):
+//     P(w) = <lambda e^(-lambda w)> (the plain Maxwell-weighted mixture), mean <1/lambda>,
+//     P(w > x/<lambda>) = <e^(-x lambda/<lambda>)>.
+// Both are universal in units of 1/<lambda>: lambda is proportional to <|v - v'|>.
+struct FreeTimeTheory {
+  int dim;
+  double mean_rel;  // <lambda> / (n g S), in units of sqrt(kT/m)
+  explicit FreeTimeTheory(int d)
+      : dim(d), mean_rel(maxwell_average(d, [d](double c) { return mean_relative_speed(d, c); })) {}
+  double interval_tail(double x) const {
+    return maxwell_average(dim, [&](double c) {
+             const double l = mean_relative_speed(dim, c) / mean_rel;
+             return l * std::exp(-x * l);
+           });
+  }
+  double wait_tail(double x) const {
+    return maxwell_average(dim, [&](double c) { return std::exp(-x * mean_relative_speed(dim, c) / mean_rel); });
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Set-up and measurement helpers.
+
+template <int D>
+double box_side(int n, double phi) {
+  return std::pow(n * grain_volume<D>(1.0) / phi, 1.0 / D);
+}
+
+template <int D>
+World<D> periodic_world(double side, double h, std::uint64_t seed) {
+  World<D> w;
+  w.L = Vec<D>::Constant(side);
+  w.inv_period = Vec<D>::Constant(1.0 / side);
+  w.h = h;
+  w.seed = seed;
+  return w;
+}
+
+// Monodisperse grains (a = 1, m = 1) at kT = 1, placed at random and grown (Lubachevsky-Stillinger)
+// to the world's packing fraction.
+template <int D>
+State<D> gas(int n, const World<D>& w) {
+  GrainsSpec g;
+  g.count = n;
+  g.placement = "grow";
+  return prepare_grains<D>(g, w, "test_gas");
+}
+
+template <int D>
+double kinetic(const State<D>& s) {
+  double k = 0.0;
+  for (int i = 0; i < s.size(); ++i) k += 0.5 * s.mass[i] * s.v[i].squaredNorm();
+  return k;
+}
+
+template <int D>
+Vec<D> momentum(const State<D>& s) {
+  Vec<D> p = Vec<D>::Zero();
+  for (int i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i];
+  return p;
+}
+
+// Collision log: count and virial after `start`; optionally each grain's free times (intervals
+// between its consecutive collisions that start in [start, cut)) and the waits from fixed
+// sampling instants (pushed by the driver) to each grain's next collision.
+struct GasLog : CollisionSink {
+  GasLog(const std::vector<double>& radius, bool free_times)
+      : radius_(radius), free_times_(free_times), last_(radius.size(), -1.0), next_sample_(radius.size(), 0) {}
+
+  double start = 0.0, cut = 1e300;
+  long long count = 0;
+  double virial = 0.0;                    // sum sigma_ij |J|
+  std::vector<double> taus, tau_starts;   // free times and the time each began
+  std::vector<double> samples;            // sampling instants
+  std::vector<double> waits, wait_starts;
+
+  void sample(double t) { samples.push_back(t); }
+
+  void collision(double t, int i, int j, double impulse, const double*, int) override {
+    if (t >= start) {
+      ++count;
+      virial += (radius_[i] + radius_[j]) * impulse;
+    }
+    if (!free_times_) return;
+    for (int k : {i, j}) {
+      if (last_[k] >= start && last_[k] < cut) {
+        taus.push_back(t - last_[k]);
+        tau_starts.push_back(last_[k]);
+      }
+      last_[k] = t;
+      for (std::size_t s = next_sample_[k]; s < samples.size(); ++s) {
+        waits.push_back(t - samples[s]);
+        wait_starts.push_back(samples[s]);
+      }
+      next_sample_[k] = samples.size();
+    }
+  }
+
+ private:
+  std::vector<double> radius_;
+  bool free_times_;
+  std::vector<double> last_;
+  std::vector<std::size_t> next_sample_;
+};
+
+// Fraction of x above a threshold, with its statistical error: the larger of the binomial error
+// and the spread over `blocks` consecutive time blocks (by the time each sample began).
+struct Tail {
+  double p = 0.0, err = 0.0;
+};
+Tail tail_fraction(const std::vector<double>& x, const std::vector<double>& t0, double threshold, double t_begin,
+                   double t_end, int blocks = 10) {
+  std::vector<double> above(blocks, 0.0), all(blocks, 0.0);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const int b = std::clamp(static_cast<int>((t0[k] - t_begin) / (t_end - t_begin) * blocks), 0, blocks - 1);
+    all[b] += 1.0;
+    if (x[k] > threshold) above[b] += 1.0;
+  }
+  double na = 0.0, n = 0.0;
+  for (int b = 0; b < blocks; ++b) {
+    na += above[b];
+    n += all[b];
+  }
+  Tail r;
+  r.p = na / n;
+  double var = 0.0;
+  for (int b = 0; b < blocks; ++b) var += (above[b] / all[b] - r.p) * (above[b] / all[b] - r.p);
+  const double block_err = std::sqrt(var / (blocks - 1) / blocks);
+  r.err = std::max(block_err, std::sqrt(r.p * (1.0 - r.p) / n));
+  return r;
+}
+
+double mean(const std::vector<double>& x) {
+  double s = 0.0;
+  for (double v : x) s += v;
+  return s / static_cast<double>(x.size());
+}
+
+// Means of x over `blocks` consecutive time blocks (by the time each sample began).
+std::vector<double> block_means(const std::vector<double>& x, const std::vector<double>& t0, double t_begin,
+                                double t_end, int blocks) {
+  std::vector<double> sum(blocks, 0.0), count(blocks, 0.0);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const int b = std::clamp(static_cast<int>((t0[k] - t_begin) / (t_end - t_begin) * blocks), 0, blocks - 1);
+    sum[b] += x[k];
+    count[b] += 1.0;
+  }
+  for (int b = 0; b < blocks; ++b) sum[b] /= count[b];
+  return sum;
+}
+
+// Mean of block values and its standard error.
+struct Estimate {
+  double mean = 0.0, err = 0.0;
+};
+Estimate mean_and_error(const std::vector<double>& x) {
+  Estimate r;
+  r.mean = mean(x);
+  double var = 0.0;
+  for (double v : x) var += (v - r.mean) * (v - r.mean);
+  r.err = std::sqrt(var / static_cast<double>((x.size() - 1) * x.size()));
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Elastic periodic gas: E_kin and P conserved to round-off over >= 1e6 collisions.
+
+template <int D>
+void check_conservation(int n, double phi) {
+  const World<D> w = periodic_world<D>(box_side<D>(n, phi), 0.4, 11);
+  const State<D> s0 = gas<D>(n, w);
+  const double e0 = kinetic(s0);
+  const Vec<D> p0 = momentum(s0);
+  Engine<D, Mode::free> e(w, s0);
+  double de = 0.0, dp = 0.0, t = 0.0;
+  while (e.counters.collisions < 1000000) {
+    t += 20.0;
+    e.run_until(t);
+    const State<D> s = e.state();
+    de = std::max(de, std::abs(kinetic(s) / e0 - 1.0));
+    dp = std::max(dp, (momentum(s) - p0).norm() / n);
+  }
+  std::printf("[D=%d] %lld collisions in t = %g: max |dE/E| = %.3g (tol 1e-10), max |dP|/N = %.3g (tol 1e-10)\n", D,
+              e.counters.collisions, t, de, dp);
+  EXPECT_GE(e.counters.collisions, 1000000);
+  EXPECT_LT(de, 1e-10);
+  EXPECT_LT(dp, 1e-10);
+  EXPECT_LT(e.counters.max_overlap, 1e-9);
+}
+
+TEST(GasConservation, Disks) { check_conservation<2>(500, 0.5); }
+TEST(GasConservation, Spheres) { check_conservation<3>(500, 0.3); }
+
+// ---------------------------------------------------------------------------------------------
+// 2. Dense elastic gas: virial pressure vs Carnahan-Starling / Henderson (2%), collision rate vs
+// Enskog (3%), after equilibration. Errors from 10 time blocks. (At phi = 0.3 CS itself is 0.26%
+// below the more accurate Kolafa-Labik-Malijevsky Z = (1 + phi + phi^2 - 2 phi^3 (1 + phi)/3)/(1 - phi)^3.)
+
+template <int D>
+void check_pressure(int n, double phi, double warmup, double duration) {
+  const World<D> w = periodic_world<D>(box_side<D>(n, phi), 0.4, 21);
+  const State<D> s0 = gas<D>(n, w);
+  Engine<D, Mode::free> e(w, s0);
+  GasLog log(s0.radius, false);
+  log.start = warmup;
+  e.set_sink(&log);
+  const double kT = 2.0 * kinetic(s0) / (D * n);  // conserved exactly
+  const double nd = n / w.L.prod(), z_th = z_theory(D, phi), rate_th = enskog_rate(D, nd, phi, kT);
+  const int blocks = 10;
+  const double dt = duration / blocks;
+  std::vector<double> z, rate;
+  double virial = 0.0;
+  long long count = 0;
+  for (int b = 1; b <= blocks; ++b) {
+    e.run_until(warmup + b * dt);
+    z.push_back(1.0 + (log.virial - virial) / (D * n * kT * dt));
+    rate.push_back(2.0 * static_cast<double>(log.count - count) / (n * dt));
+    virial = log.virial;
+    count = log.count;
+  }
+  const Estimate zm = mean_and_error(z), rm = mean_and_error(rate);
+  std::printf("[D=%d] phi = %g, kT = %.4f, %lld collisions: Z = %.4f +- %.4f vs %.4f (%+.2f%%, tol 2%%); "
+              "rate = %.4f +- %.4f vs Enskog %.4f (%+.2f%%, tol 3%%)\n",
+              D, phi, kT, log.count, zm.mean, zm.err, z_th, 100.0 * (zm.mean / z_th - 1.0), rm.mean, rm.err, rate_th,
+              100.0 * (rm.mean / rate_th - 1.0));
+  EXPECT_NEAR(zm.mean / z_th, 1.0, 0.02);
+  EXPECT_NEAR(rm.mean / rate_th, 1.0, 0.03);
+}
+
+TEST(GasPressure, DisksHenderson) { check_pressure<2>(500, 0.4, 20.0, 1000.0); }
+TEST(GasPressure, SpheresCarnahanStarling) { check_pressure<3>(500, 0.3, 20.0, 200.0); }
+
+// ---------------------------------------------------------------------------------------------
+// 3. Dilute elastic gas. (a) At phi = 0.01 (3D), 0.02 (2D) the mean free time is the Enskog
+// 1/Gamma (3%). (b) Free-time distributions in the Boltzmann limit (phi = 0.003 in 3D, 0.002 in 2D):
+// the tails of the intervals follow the collision-weighted mixture, and those of the waits from
+// fixed instants the Maxwell-weighted one (5% at 2 and 4 mean free times; three standard errors,
+// 11-18%, at 6, where 1e5-1e6 samples leave 3-6% errors). The intervals are not one exponential:
+// P(tau > 6 <tau>) is more than three standard errors from e^-6, and <wait>/<tau> = <lambda><1/lambda>
+// (1 for an exponential) within 1% and more than five standard errors above 1. At phi = 0.01-0.02
+// the long tails fall below the mixture (P(tau > 6 <tau>) by about 7%): correlated collisions beyond
+// molecular chaos, a finite-density effect that fades as phi -> 0 (within 1% at phi = 0.002 in 2D).
+
+struct DiluteRun {
+  double kT = 0.0, tau_enskog = 0.0, warmup = 0.0, cut = 0.0;
+  std::vector<double> taus, tau_starts, waits, wait_starts;
+};
+
+template <int D>
+DiluteRun run_dilute(int n, double phi, double h, double duration, bool sample_waits) {
+  const World<D> w = periodic_world<D>(box_side<D>(n, phi), h, 31);
+  const State<D> s0 = gas<D>(n, w);
+  DiluteRun r;
+  r.kT = 2.0 * kinetic(s0) / (D * n);
+  r.tau_enskog = 1.0 / enskog_rate(D, n / w.L.prod(), phi, r.kT);
+  r.warmup = 3.0 * r.tau_enskog;
+  const double end = r.warmup + duration;
+  r.cut = end - 25.0 * r.tau_enskog;  // every interval or wait begun before the cut has ended
+  Engine<D, Mode::free> e(w, s0);
+  GasLog log(s0.radius, true);
+  log.start = r.warmup;
+  log.cut = r.cut;
+  e.set_sink(&log);
+  e.run_until(r.warmup);
+  const double dt = 0.5 * r.tau_enskog;
+  for (double t = r.warmup; sample_waits && t < r.cut; t += dt) {
+    e.run_until(t);
+    log.sample(t);
+  }
+  e.run_until(end);
+  r.taus = std::move(log.taus);
+  r.tau_starts = std::move(log.tau_starts);
+  r.waits = std::move(log.waits);
+  r.wait_starts = std::move(log.wait_starts);
+  return r;
+}
+
+template <int D>
+void check_mean_free_time(int n, double phi, double h, double duration) {
+  const DiluteRun r = run_dilute<D>(n, phi, h, duration, false);
+  const double tau = mean(r.taus);
+  std::printf("[D=%d] phi = %g, kT = %.4f: %zu free times, <tau> = %.4f vs Enskog %.4f (%+.2f%%, tol 3%%; "
+              "g(sigma) = %.4f)\n",
+              D, phi, r.kT, r.taus.size(), tau, r.tau_enskog, 100.0 * (tau / r.tau_enskog - 1.0), g_contact(D, phi));
+  EXPECT_NEAR(tau / r.tau_enskog, 1.0, 0.03);
+}
+
+TEST(GasFreeTimes, MeanDisks) { check_mean_free_time<2>(500, 0.02, 3.0, 5000.0); }
+TEST(GasFreeTimes, MeanSpheres) { check_mean_free_time<3>(500, 0.01, 1.5, 2000.0); }
+
+template <int D>
+void check_free_time_distribution(int n, double phi, double h, double duration) {
+  const DiluteRun r = run_dilute<D>(n, phi, h, duration, true);
+  const double tau = mean(r.taus);
+  const FreeTimeTheory th(D);
+  EXPECT_NEAR(th.mean_rel, mean_relative_speed_all(D), 1e-9);  // the mixture's <lambda> is Enskog's
+  std::printf("[D=%d] phi = %g: %zu free times, %zu waits, <tau> = %.3f (Enskog %.3f)\n", D, phi, r.taus.size(),
+              r.waits.size(), tau, r.tau_enskog);
+  for (double x : {2.0, 4.0, 6.0}) {
+    const Tail ti = tail_fraction(r.taus, r.tau_starts, x * tau, r.warmup, r.cut);
+    const Tail tw = tail_fraction(r.waits, r.wait_starts, x * tau, r.warmup, r.cut);
+    const double pi = th.interval_tail(x), pw = th.wait_tail(x);
+    const double tol_i = x < 5.0 ? 0.05 * pi : 3.0 * ti.err, tol_w = x < 5.0 ? 0.05 * pw : 3.0 * tw.err;
+    std::printf("  x = %g: P(tau > x<tau>) = %.5f +- %.5f vs collision-weighted mixture %.5f (%+.1f%%, tol "
+                "%.1f%%), exp(-x) = %.5f; P(wait > x<tau>) = %.5f +- %.5f vs Maxwell-weighted mixture %.5f "
+                "(%+.1f%%, tol %.1f%%)\n",
+                x, ti.p, ti.err, pi, 100.0 * (ti.p / pi - 1.0), 100.0 * tol_i / pi, std::exp(-x), tw.p, tw.err, pw,
+                100.0 * (tw.p / pw - 1.0), 100.0 * tol_w / pw);
+    EXPECT_NEAR(ti.p, pi, tol_i) << "intervals, x = " << x;
+    EXPECT_NEAR(tw.p, pw, tol_w) << "waits, x = " << x;
+    if (x == 6.0) {
+      EXPECT_GT(std::abs(ti.p - std::exp(-x)), 3.0 * ti.err);
+    }
+  }
+  const std::vector<double> bw = block_means(r.waits, r.wait_starts, r.warmup, r.cut, 10);
+  const std::vector<double> bt = block_means(r.taus, r.tau_starts, r.warmup, r.cut, 10);
+  std::vector<double> ratios;
+  for (std::size_t b = 0; b < bw.size(); ++b) ratios.push_back(bw[b] / bt[b]);
+  const Estimate ratio = mean_and_error(ratios);
+  const double ratio_th = th.mean_rel * maxwell_average(D, [](double c) { return 1.0 / mean_relative_speed(D, c); });
+  std::printf("  <wait>/<tau> = %.4f +- %.4f vs <lambda><1/lambda> = %.4f (%+.2f%%, tol 1%%; exponential: 1)\n",
+              ratio.mean, ratio.err, ratio_th, 100.0 * (ratio.mean / ratio_th - 1.0));
+  EXPECT_NEAR(ratio.mean / ratio_th, 1.0, 0.01);
+  EXPECT_GT(ratio.mean - 1.0, 5.0 * ratio.err);
+}
+
+TEST(GasFreeTimes, DistributionDisks) { check_free_time_distribution<2>(500, 0.002, 10.0, 150000.0); }
+TEST(GasFreeTimes, DistributionSpheres) { check_free_time_distribution<3>(500, 0.003, 3.0, 15000.0); }
+
+// ---------------------------------------------------------------------------------------------
+// 4. Elastic gas under gravity in a closed box (all faces reflecting): E_kin + E_pot conserved,
+// the floor and lid together carry the weight, and the density of the dilute upper part follows
+// the barometric law with kT from the mean kinetic energy.
+//
+// Hydrostatic equilibrium at uniform temperature: ln n(y) + beta mu_ex(n(y)) + m g y/kT = const
+// (local density approximation; the scale height kT/(m g) is 10-14 a here). In the dilute limit
+// beta mu_ex -> 2 B2 n -> 0 and n ~ exp(-m g y/kT); but at phi = 0.03 beta mu_ex = 0.24 (3D), so the
+// fit takes psi(y) = ln n(y) + beta mu_ex(phi_eff(y)) and compares its slope with -m g/kT (5%).
+// The first-order term is exact when the centre density n is counted in the region the centres can
+// reach, A' = prod over the other axes of (L_a - 2a), and the excluded volume of a grain is averaged
+// over that region: beta mu_ex = n <|B_sigma(r) cap A'|>, |B_sigma| = 2 B2, which for d uniform in the
+// ball |d| < sigma is 2 B2 <(1 - |d_x|/s_x)(1 - |d_z|/s_z)> with s_a = L_a - 2a:
+//   3D <|d_x|> = 3 sigma/8, <|d_x||d_z|> = (3 sigma^2/5) <|u_x u_z|>_sphere = 2 sigma^2/(5 pi),
+//      factor = 1 - (3 sigma/8)(1/s_x + 1/s_z) + 2 sigma^2/(5 pi s_x s_z);
+//   2D <|d_x|> = 4 sigma/(3 pi), factor = 1 - 4 sigma/(3 pi s_x).
+// So phi_eff = factor * n v_grain; CS (3D) and Henderson (2D) carry it to higher order. The fit
+// covers the slabs (2a thick) from the first with phi_eff < 0.05 up to the lid, weighted by counts;
+// its error comes from 10 time blocks.
+// The grains start uniform in the box at kT = 1 and fall, so kT ~ m g L_y/(D + 2) after mixing.
+// N = 150-200 keeps the microcanonical bias (a high grain takes m g y from the others' kinetic
+// energy E_kin ~ N kT: relative slope change ~ m g (y - <y>)/((D/2 + 1) N kT)) below 0.5%.
+// Momentum: the faces give the grains P_y(T) - P_y(0) + N m g T in y over a run of length T.
+
+template <int D>
+double wall_factor(const Vec<D>& L) {
+  if constexpr (D == 3) {
+    const double sx = L[0] - 2.0, sz = L[2] - 2.0;
+    return 1.0 - 3.0 * kSigma / 8.0 * (1.0 / sx + 1.0 / sz) + 2.0 * kSigma * kSigma / (5.0 * kPi * sx * sz);
+  } else {
+    return 1.0 - 4.0 * kSigma / (3.0 * kPi * (L[0] - 2.0));
+  }
+}
+
+struct Fit {
+  double slope = 0.0, intercept = 0.0;
+};
+Fit weighted_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& w) {
+  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    sw += w[k];
+    sx += w[k] * x[k];
+    sy += w[k] * y[k];
+    sxx += w[k] * x[k] * x[k];
+    sxy += w[k] * x[k] * y[k];
+  }
+  Fit f;
+  f.slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
+  f.intercept = (sy - f.slope * sx) / sw;
+  return f;
+}
+
+template <int D>
+void check_barometric(int n, const Vec<D>& L, double h, double warmup, double duration, double phi_max) {
+  World<D> w;
+  w.L = L;
+  w.g = 1.0;
+  w.h = h;
+  w.seed = 41;
+  for (int a = 0; a < D; ++a)
+    for (int side = 0; side < 2; ++side) {
+      Face f;
+      f.kind = WallKind::reflecting;
+      f.axis = a;
+      f.side = side;
+      w.faces.push_back(f);
+    }
+  const State<D> s0 = gas<D>(n, w);
+  auto energy = [&](const State<D>& s) {
+    double e = kinetic(s);
+    for (int i = 0; i < s.size(); ++i) e += s.mass[i] * w.g * s.r[i][1];
+    return e;
+  };
+  const double e0 = energy(s0), py0 = momentum(s0)[1];
+  Engine<D, Mode::gravity> e(w, s0);
+  e.run_until(warmup);
+
+  // Centre counts in slabs of 2a between y = a and L_y - a, in `blocks` time blocks.
+  const double bin = 2.0, dt = 0.5;
+  const int nbins = static_cast<int>((L[1] - 2.0) / bin), blocks = 10;
+  std::vector<std::vector<double>> counts(blocks, std::vector<double>(nbins, 0.0));
+  double two_k = 0.0, de = 0.0;
+  long long samples = 0;
+  const long long total = static_cast<long long>(duration / dt);
+  for (long long k = 1; k <= total; ++k) {
+    e.run_until(warmup + k * dt);
+    const State<D> s = e.state();
+    de = std::max(de, std::abs(energy(s) / e0 - 1.0));
+    const int b = static_cast<int>((k - 1) * blocks / total);
+    for (int i = 0; i < n; ++i) {
+      const int j = static_cast<int>((s.r[i][1] - 1.0) / bin);
+      if (j >= 0 && j < nbins) counts[b][j] += 1.0;
+      two_k += s.mass[i] * s.v[i].squaredNorm();
+    }
+    ++samples;
+  }
+  const double kT = two_k / (D * n * samples);
+  const double t_total = warmup + duration;
+  const double faces_y = -(e.tally[2].momentum[1] + e.tally[3].momentum[1]);
+  const double weight = momentum(e.state())[1] - py0 + n * w.g * t_total;
+
+  double area = 1.0;
+  for (int a = 0; a < D; ++a)
+    if (a != 1) area *= L[a] - 2.0;
+  const double factor = wall_factor<D>(L), v1 = grain_volume<D>(1.0);
+  auto slopes = [&](const std::vector<double>& c, double nsamp, double& raw) {
+    std::vector<double> y, psi, lnn, wt;
+    bool upper = false;
+    for (int j = 0; j < nbins; ++j) {
+      const double nd = c[j] / (nsamp * area * bin), phi_eff = factor * nd * v1;
+      upper = upper || phi_eff < phi_max;
+      if (!upper || c[j] <= 0.0) continue;
+      y.push_back(1.0 + (j + 0.5) * bin);
+      lnn.push_back(std::log(nd));
+      psi.push_back(std::log(nd) + mu_excess(D, phi_eff));
+      wt.push_back(c[j]);
+    }
+    raw = weighted_line(y, lnn, wt).slope;
+    return weighted_line(y, psi, wt).slope;
+  };
+  std::vector<double> all(nbins, 0.0);
+  std::vector<double> block_slopes;
+  for (int b = 0; b < blocks; ++b) {
+    double raw = 0.0;
+    block_slopes.push_back(slopes(counts[b], static_cast<double>(samples) / blocks, raw));
+    for (int j = 0; j < nbins; ++j) all[j] += counts[b][j];
+  }
+  double raw = 0.0;
+  const double slope = slopes(all, static_cast<double>(samples), raw), expected = -w.g / kT;
+  double var = 0.0;
+  for (double s : block_slopes) var += (s - slope) * (s - slope);
+  const double err = std::sqrt(var / (blocks - 1) / blocks);
+
+  std::printf("[D=%d] %d grains, box", D, n);
+  for (int a = 0; a < D; ++a) std::printf(" %g", L[a]);
+  std::printf(", %lld collisions: max |dE/E| = %.3g (tol 1e-9); "
+              "face impulse / (N m g T + dP_y) - 1 = %.3g (tol 1e-9)\n",
+              e.counters.collisions, de, faces_y / weight - 1.0);
+  std::printf("  kT = %.4f: fitted slope of ln n + beta mu_ex = %.5f +- %.5f vs -m g/kT = %.5f (%+.2f%%, tol 5%%); "
+              "of ln n alone %.5f (%+.2f%%)\n",
+              kT, slope, err, expected, 100.0 * (slope / expected - 1.0), raw, 100.0 * (raw / expected - 1.0));
+  EXPECT_LT(de, 1e-9);
+  EXPECT_NEAR(faces_y / weight, 1.0, 1e-9);
+  EXPECT_NEAR(slope / expected, 1.0, 0.05);
+}
+
+TEST(GasGravity, Disks) { check_barometric<2>(150, Vec<2>(300.0, 60.0), 1.0, 200.0, 2000.0, 0.05); }
+TEST(GasGravity, Spheres) { check_barometric<3>(200, Vec<3>(20.0, 60.0, 20.0), 1.0, 200.0, 1500.0, 0.05); }
+
+}  // namespace
