@@ -67,12 +67,18 @@ class Engine {
   void recentre(int i);
   void rebase(double t);
   void thermostat();
+  void sort_by_cell();
+  void wrap(Vec<D>& r) const {  // into [0, L) on periodic axes
+    for (int a = 0; a < D; ++a)
+      if (w_.inv_period[a] != 0.0) r[a] -= w_.L[a] * std::floor(r[a] * w_.inv_period[a]);
+  }
   void report_progress();
 
   World<D> w_;
   int n_ = 0;
   std::vector<Grain<D>> g_;
   std::vector<double> mass_, last_;
+  std::vector<std::int32_t> id_;  // grain identity (input order); storage is sorted by cell
   std::vector<std::uint32_t> count_;
   std::vector<std::uint8_t> resting_, near_;
   std::vector<Event> ev_;

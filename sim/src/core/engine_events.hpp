@@ -29,10 +29,10 @@ void Engine<D, M>::predict(int i) {
     }
   }
   for (const std::int32_t* it = nb_.begin(i); it != nb_.end(i); ++it) {
-    const int k = *it;
+    const int k = Neighbours<D>::partner(*it);
     Vec<D> rk, vk;
     pos_at(k, rk, vk);
-    const Vec<D> dr = nb_.image(rk - p.r), dv = vk - p.v;
+    const Vec<D> dr = rk - p.r + nb_.offset(*it), dv = vk - p.v;
     const double S = p.R + g_[k].R;
     double t;
     if (kGravity && resting_[i] != resting_[k]) {
@@ -69,7 +69,7 @@ void Engine<D, M>::collide(int i, int j) {
   const double overlap = S - dist;
   if (overlap > counters.max_overlap) counters.max_overlap = overlap;
   if (overlap > w_.overlap_tolerance)
-    throw InvariantError("grains " + std::to_string(i) + " and " + std::to_string(j) +
+    throw InvariantError("grains " + std::to_string(id_[i]) + " and " + std::to_string(id_[j]) +
                          " overlap by " + std::to_string(overlap) + " a at t = " +
                          std::to_string(time()));
   const Vec<D> q = dr / dist;
@@ -96,7 +96,7 @@ void Engine<D, M>::collide(int i, int j) {
   ++counters.collisions;
   if (sink_) {
     const Vec<D> c = a.r + q * (a.R * s_now);
-    sink_->collision(time(), i, j, J, c.data(), D);
+    sink_->collision(time(), id_[i], id_[j], J, c.data(), D);
   }
   predict(i);
   predict(j);
@@ -117,7 +117,7 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
   }
   FaceTally& tal = tally[2 * a + F.side];
   ++count_[i];
-  if (F.kind == WallKind::sieve && uniform(w_.seed, Stream::sieve, i, count_[i]) >= F.p) {
+  if (F.kind == WallKind::sieve && uniform(w_.seed, Stream::sieve, id_[i], count_[i]) >= F.p) {
     reenter(i);
     return;
   }
@@ -161,7 +161,7 @@ void Engine<D, M>::reenter(int i) {
     if (attempt > 0)
       for (int a = 0; a < D; ++a) {
         if (a == 1) continue;
-        const double u = uniform(w_.seed, Stream::reentry, i, (std::uint64_t{count_[i]} << 8) + 4 * attempt + a);
+        const double u = uniform(w_.seed, Stream::reentry, id_[i], (std::uint64_t{count_[i]} << 8) + 4 * attempt + a);
         c[a] = w_.inv_period[a] != 0.0 ? u * w_.L[a] : rho + u * (w_.L[a] - 2.0 * rho);
       }
     bool free = true;

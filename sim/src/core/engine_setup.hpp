@@ -14,6 +14,8 @@ Engine<D, M>::Engine(const World<D>& w, const State<D>& s) : w_(w), n_(s.size())
   resting_.assign(n_, 0);
   near_.assign(n_, 0);
   ev_.assign(n_, Event{});
+  id_.resize(n_);
+  for (int i = 0; i < n_; ++i) id_[i] = i;
   scale0_ = kGrowth ? w.scale : 1.0;
   for (int i = 0; i < n_; ++i) {
     g_[i].r = s.r[i];
@@ -33,8 +35,7 @@ Engine<D, M>::Engine(const World<D>& w, const State<D>& s) : w_(w), n_(s.size())
 template <int D, Mode M>
 void Engine<D, M>::recentre(int i) {
   Vec<D>& r = g_[i].r;
-  for (int a = 0; a < D; ++a)
-    if (w_.inv_period[a] != 0.0) r[a] -= w_.L[a] * std::floor(r[a] * w_.inv_period[a]);
+  wrap(r);
   const double pad = g_[i].R * pad_scale();
   nb_.place(i, r, pad);
   std::uint8_t mask = 0;
@@ -64,10 +65,34 @@ void Engine<D, M>::rebase(double t) {
   } else {
     t_rebase_ = w_.rebase_every;
   }
+  for (int i = 0; i < n_; ++i) wrap(g_[i].r);
+  sort_by_cell();
+  nb_.clear();
   for (int i = 0; i < n_; ++i) recentre(i);
   nb_.rebuild_all(n_);
   for (int i = 0; i < n_; ++i) predict(i);
   ++counters.rebases;
+}
+
+// Storage order follows the cell grid, so a grain's neighbours sit nearby in memory (counting
+// sort by cell; stable, so the order is a pure function of the state). Identities move along.
+template <int D, Mode M>
+void Engine<D, M>::sort_by_cell() {
+  std::vector<int> start(nb_.cell_count() + 1, 0), order(n_);
+  std::vector<int> key(n_);
+  for (int i = 0; i < n_; ++i) ++start[(key[i] = nb_.cell_index(g_[i].r)) + 1];
+  for (int c = 0; c < nb_.cell_count(); ++c) start[c + 1] += start[c];
+  for (int i = 0; i < n_; ++i) order[start[key[i]]++] = i;
+  auto permute = [&](auto& v) {
+    auto old = v;
+    for (int k = 0; k < n_; ++k) v[k] = old[order[k]];
+  };
+  permute(g_);
+  permute(mass_);
+  permute(last_);
+  permute(count_);
+  permute(resting_);
+  permute(id_);
 }
 
 // Growth pumps energy in; rescale to the preparation temperature at each rebase.
@@ -87,13 +112,15 @@ State<D> Engine<D, M>::state() const {
   s.r.resize(n_);
   s.v.resize(n_);
   s.radius.resize(n_);
-  s.mass = mass_;
+  s.mass.resize(n_);
   const double sc = scale_at(now_);
   for (int i = 0; i < n_; ++i) {
-    pos_at(i, s.r[i], s.v[i]);
+    const int id = id_[i];
+    pos_at(i, s.r[id], s.v[id]);
     for (int a = 0; a < D; ++a)
-      if (w_.inv_period[a] != 0.0) s.r[i][a] -= w_.L[a] * std::floor(s.r[i][a] * w_.inv_period[a]);
-    s.radius[i] = g_[i].R * sc;
+      if (w_.inv_period[a] != 0.0) s.r[id][a] -= w_.L[a] * std::floor(s.r[id][a] * w_.inv_period[a]);
+    s.radius[id] = g_[i].R * sc;
+    s.mass[id] = mass_[i];
   }
   return s;
 }

@@ -1,6 +1,8 @@
 // Neighbour boxes: grain i owns the cube |x - r0_i|_inf <= h; two grains are neighbours when their
 // cubes come closer than the sum of their (padded) radii, so a pair outside the list cannot collide
 // before one of them leaves its cube. Built from a cell grid keyed by the cube centres r0.
+// An entry packs the partner and its periodic image: (partner << 5) | image code; positions are
+// not wrapped while a grain stays in its cube, so the image of a listed pair cannot change.
 #pragma once
 #include <array>
 #include <cmath>
@@ -32,6 +34,12 @@ class Neighbours {
       stride_[a] = ncells_;
       ncells_ *= n_[a];
     }
+    if (n >= (1 << 26)) throw std::runtime_error("more than 2^26 grains");
+    for (int code = 0; code < 27; ++code) {
+      int c = code;
+      for (int a = 0; a < 3; ++a, c /= 3)
+        if (a < D) offset_[code][a] = (c % 3 - 1) * L[a];
+    }
     head_.assign(ncells_, -1);
     next_.assign(n, -1);
     prev_.assign(n, -1);
@@ -43,10 +51,24 @@ class Neighbours {
   }
 
   const Vec<D>& centre(int i) const { return r0_[i]; }
+  void clear() {  // no grain placed, no lists
+    std::fill(head_.begin(), head_.end(), -1);
+    std::fill(cell_of_.begin(), cell_of_.end(), -1);
+    std::fill(count_.begin(), count_.end(), 0);
+  }
+  int cell_count() const { return ncells_; }
+  int cell_index(const Vec<D>& r) const {
+    int idx = 0;
+    for (int a = 0; a < D; ++a) idx += axis_cell(r[a], a) * stride_[a];
+    return idx;
+  }
   double h() const { return h_; }
   int size(int i) const { return count_[i]; }
   const std::int32_t* begin(int i) const { return &list_[static_cast<std::size_t>(i) * kCap]; }
   const std::int32_t* end(int i) const { return begin(i) + count_[i]; }
+  static int partner(std::int32_t entry) { return entry >> 5; }
+  // Offset to add to r_partner - r_i for the minimum image of a listed pair.
+  const Vec<D>& offset(std::int32_t entry) const { return offset_[entry & 31]; }
 
   // Minimum-image difference b - a (periodic axes only).
   Vec<D> image(Vec<D> d) const {
@@ -69,13 +91,10 @@ class Neighbours {
 
   // Rebuild i's list after place(): drop i from old partners, scan the cells around r0_i.
   void rebuild(int i) {
-    for (const std::int32_t* k = begin(i); k != end(i); ++k) remove_from(*k, i);
+    for (const std::int32_t* k = begin(i); k != end(i); ++k) remove_from(partner(*k), i);
     count_[i] = 0;
     for_cells_around(r0_[i], [&](int j) {
-      if (j != i && touching(i, j)) {
-        push(i, j);
-        push(j, i);
-      }
+      if (j != i) link(i, j);
     });
   }
 
@@ -84,10 +103,7 @@ class Neighbours {
     std::fill(count_.begin(), count_.end(), 0);
     for (int i = 0; i < n; ++i)
       for_cells_around(r0_[i], [&](int j) {
-        if (j > i && touching(i, j)) {
-          push(i, j);
-          push(j, i);
-        }
+        if (j > i) link(i, j);
       });
   }
 
@@ -126,11 +142,6 @@ class Neighbours {
     const int k = static_cast<int>(std::floor(x / cell_[a]));
     return std::min(std::max(k, 0), n_[a] - 1);
   }
-  int cell_index(const Vec<D>& r) const {
-    int idx = 0;
-    for (int a = 0; a < D; ++a) idx += axis_cell(r[a], a) * stride_[a];
-    return idx;
-  }
   void unlink(int i) {
     const int c = cell_of_[i];
     if (c < 0) return;
@@ -139,26 +150,34 @@ class Neighbours {
     if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
     cell_of_[i] = -1;
   }
-  bool touching(int i, int j) const {
-    const Vec<D> d = image(r0_[j] - r0_[i]);
+  // List i and j for each other if their cubes come closer than the sum of the pads.
+  void link(int i, int j) {
+    Vec<D> d = r0_[j] - r0_[i];
+    int code = 0, place = 1;
     double s2 = 0.0;
-    for (int a = 0; a < D; ++a) {
+    for (int a = 0; a < D; ++a, place *= 3) {
+      const double shift = -std::nearbyint(d[a] * inv_period_[a]);
+      d[a] += shift * L_[a];
+      code += (static_cast<int>(shift) + 1) * place;
       const double gap = std::max(0.0, std::abs(d[a]) - 2.0 * h_);
       s2 += gap * gap;
     }
     const double reach = (pad_[i] + pad_[j]) * (1.0 + 1e-9);
-    return s2 < reach * reach;
+    if (s2 >= reach * reach) return;
+    push(i, (j << 5) | code);
+    push(j, (i << 5) | (kMirror - code));
   }
-  void push(int i, int j) {
+  static constexpr int kMirror = D == 2 ? 8 : 26;  // code of the opposite image
+  void push(int i, std::int32_t entry) {
     if (count_[i] == kCap)
       throw std::runtime_error("neighbour list of grain " + std::to_string(i) + " exceeds " +
                                std::to_string(kCap) + " entries: lower run.shell");
-    list_[static_cast<std::size_t>(i) * kCap + count_[i]++] = j;
+    list_[static_cast<std::size_t>(i) * kCap + count_[i]++] = entry;
   }
   void remove_from(int k, int i) {
     std::int32_t* b = &list_[static_cast<std::size_t>(k) * kCap];
     for (int q = 0; q < count_[k]; ++q)
-      if (b[q] == i) {
+      if (partner(b[q]) == i) {
         b[q] = b[--count_[k]];
         return;
       }
@@ -172,6 +191,7 @@ class Neighbours {
   std::vector<std::int32_t> head_, next_, prev_, cell_of_, count_, list_;
   std::vector<Vec<D>> r0_;
   std::vector<double> pad_;
+  std::array<Vec<D>, 27> offset_{};
 };
 
 }  // namespace chute

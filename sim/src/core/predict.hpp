@@ -14,10 +14,7 @@ namespace chute {
 template <int D>
 inline double pair_time(const Vec<D>& dr, const Vec<D>& dv, double S, double s0, double gamma) {
   const double b = dr.dot(dv);
-  if (gamma == 0.0) {
-    if (b >= 0.0) return kNever;
-    return exit_time(dv.squaredNorm(), 2.0 * b, dr.squaredNorm() - S * S).t;
-  }
+  if (gamma == 0.0) return pair_exit_time(dv.squaredNorm(), b, dr.squaredNorm() - S * S);
   const double Ss = S * s0, Sg = S * gamma;
   return exit_time(dv.squaredNorm() - Sg * Sg, 2.0 * (b - Ss * Sg), dr.squaredNorm() - Ss * Ss).t;
 }

@@ -1,7 +1,10 @@
 // One root solver for every event: first t >= 0 at which f(t) = A t^2 + B t + C leaves the
 // allowed side f >= 0 (pairs: f = |dr|^2 - s^2; walls: f = gap; cell boxes: f = distance to face).
 #pragma once
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace chute {
@@ -17,7 +20,7 @@ struct Exit {
 // difference of two nearly equal numbers. Round-off rules (PHYSICS.md section 4):
 //  f <= 0 and moving out (B < 0, or B = 0 with A < 0): leave now (t = 0);
 //  f < 0 and moving in: the later crossing if f turns back down, else never, or the apex.
-inline Exit exit_time(double A, double B, double C) {
+[[gnu::always_inline]] inline Exit exit_time(double A, double B, double C) {
   if (C <= 0.0) {
     if (B < 0.0 || (B == 0.0 && A < 0.0)) return {0.0, false};
     if (A >= 0.0) return {};
@@ -40,6 +43,16 @@ inline Exit exit_time(double A, double B, double C) {
   }
   const double q = 0.5 * (-B + std::sqrt(disc));
   return {C / q, false};
+}
+
+// exit_time() for a convex f (A = |dv|^2 >= 0, B = 2b, C): the pair case, branch-free so that the
+// half of all pairs that recede cost no mispredicted branch. Same stable form, same numbers.
+[[gnu::always_inline]] inline double pair_exit_time(double v2, double b, double C) {
+  const double disc = b * b - v2 * C;
+  const double t = std::max(C / (std::sqrt(std::max(disc, 0.0)) - b), 0.0);
+  const std::uint64_t hit = -static_cast<std::uint64_t>((b < 0.0) & (disc >= 0.0));
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(t) & hit) |
+                               (std::bit_cast<std::uint64_t>(kNever) & ~hit));
 }
 
 }  // namespace chute

@@ -1,0 +1,191 @@
+// chute_bench: throughput, scaling, effect cost and memory of the engine; prints its figures.
+// Not a test: nothing here passes or fails. Usage in sim/bench/README.md.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/engine.hpp"
+#include "core/prepare.hpp"
+#include "io/build.hpp"
+#include "io/scene.hpp"
+
+namespace chute {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+// Elastic monodisperse spheres in a periodic cube at packing fraction phi, grown (LS) from RSA.
+State<3> grown_cube(int n, double phi, World<3>& w) {
+  const double L = std::cbrt(n * grain_volume<3>(1.0) / phi);
+  w = World<3>{};
+  w.L = Vec<3>::Constant(L);
+  w.inv_period = Vec<3>::Constant(1.0 / L);
+  GrainsSpec g;
+  g.count = n;
+  g.growth_rate = 0.02;
+  return prepare_grains<3>(g, w, "bench");
+}
+
+struct Rate {
+  double per_second, collisions_per_second, seconds, stale_fraction;
+};
+
+// Run the engine for `seconds` of wall time (in chunks of simulated time) and report rates.
+template <Mode M>
+Rate measure(Engine<3, M>& e, double seconds) {
+  const Counters c0 = e.counters;
+  const auto t0 = std::chrono::steady_clock::now();
+  double dt = 0.01;
+  while (seconds_since(t0) < seconds) {
+    const auto t1 = std::chrono::steady_clock::now();
+    e.run_until(e.time() + dt);
+    if (seconds_since(t1) < 0.2) dt *= 2.0;
+  }
+  const double s = seconds_since(t0);
+  const double ev = e.counters.events - c0.events, co = e.counters.collisions - c0.collisions;
+  return {ev / s, co / s, s, (e.counters.stale - c0.stale) / std::max(ev, 1.0)};
+}
+
+void cube(int n, const std::vector<double>& phis, double seconds) {
+  std::printf("# (a) elastic monodisperse spheres, periodic cube, N = %d, single thread\n", n);
+  std::printf("%6s %12s %14s %10s %10s\n", "phi", "prepare_s", "collisions/s", "events/s", "stale/ev");
+  for (double phi : phis) {
+    World<3> w;
+    const auto t0 = std::chrono::steady_clock::now();
+    const State<3> s = grown_cube(n, phi, w);
+    const double prep = seconds_since(t0);
+    Engine<3, Mode::free> e(w, s);
+    measure(e, 2.0);  // equilibrate after growth
+    const Rate r = measure(e, seconds);
+    std::printf("%6.2f %12.1f %14.4g %10.4g %10.3f\n", phi, prep, r.collisions_per_second, r.per_second,
+                r.stale_fraction);
+    std::fflush(stdout);
+  }
+}
+
+void scaling(const std::vector<int>& ns, double phi, double seconds) {
+  std::printf("# (c) cost per event against N, elastic periodic cube at phi = %.2f\n", phi);
+  std::printf("%9s %12s %12s %14s\n", "N", "events/s", "ns/event", "peak_RSS_MB");
+  for (int n : ns) {
+    World<3> w;
+    const State<3> s = grown_cube(n, phi, w);
+    Engine<3, Mode::free> e(w, s);
+    measure(e, 1.0);
+    const Rate r = measure(e, seconds);
+    std::printf("%9d %12.4g %12.1f %14.1f\n", n, r.per_second, 1e9 / r.per_second, peak_rss_mb());
+    std::fflush(stdout);
+  }
+}
+
+// A scene's engine after warm-up, measured for `seconds` of wall time.
+template <Mode M>
+Rate run_scene_engine(const Scene& sc, double warmup, double seconds) {
+  const World<3> w = build_world<3>(sc);
+  Engine<3, M> e(w, initial_state<3>(sc, w));
+  e.run_until(warmup);
+  return measure(e, seconds);
+}
+
+Rate scene_rate(const Scene& sc, double warmup, double seconds) {
+  return sc.has_gravity ? run_scene_engine<Mode::gravity>(sc, warmup, seconds)
+                        : run_scene_engine<Mode::free>(sc, warmup, seconds);
+}
+
+void chute_scene(const std::string& path, double warmup, double seconds) {
+  const Scene sc = parse_scene(path);
+  std::printf("# (b) %s: %lld grains, after %.0f time units of warm-up\n", path.c_str(),
+              static_cast<long long>(sc.grains ? sc.grains->count : 0), warmup);
+  const World<3> w = build_world<3>(sc);
+  const auto t0 = std::chrono::steady_clock::now();
+  Engine<3, Mode::gravity> e(w, initial_state<3>(sc, w));
+  std::printf("prepare_s %.1f\n", seconds_since(t0));
+  const auto t1 = std::chrono::steady_clock::now();
+  e.run_until(warmup);
+  std::printf("warmup_s %.1f\n", seconds_since(t1));
+  const double tsim0 = e.time();
+  const Rate r = measure(e, seconds);
+  const double per_hour = (e.time() - tsim0) / r.seconds * 3600.0;
+  std::printf("events/s %.4g\ncollisions/s %.4g\nstale/event %.3f\nsim_time_per_wall_hour %.4g\n"
+              "peak_RSS_MB %.1f\nbytes_per_grain %.0f\n",
+              r.per_second, r.collisions_per_second, r.stale_fraction, per_hour, peak_rss_mb(),
+              peak_rss_mb() * 1048576.0 / std::max<long long>(sc.grains ? sc.grains->count : 1, 1));
+}
+
+// (d) the scene as given against the same scene with one effect present but inert.
+void effects(const std::string& path, double warmup, double seconds, int repeats) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
+      {"baseline", {}},
+      {"baseline (again: noise floor)", {}},
+      {"restitution.tc = 1e-300 (TC present, never acts)", {"restitution.tc=1e-300"}},
+  };
+  std::printf("# (d) effect cost on %s: events/s, %d repeats of %.0f s each\n", path.c_str(), repeats,
+              seconds);
+  for (const auto& [name, sets] : variants) {
+    const Scene sc = parse_scene(path, sets);
+    std::vector<double> r;
+    for (int k = 0; k < repeats; ++k) r.push_back(scene_rate(sc, warmup, seconds).per_second);
+    double m = 0.0, v = 0.0;
+    for (double x : r) m += x / r.size();
+    for (double x : r) v += (x - m) * (x - m) / std::max<std::size_t>(r.size() - 1, 1);
+    std::printf("%-55s %10.4g +- %.2g\n", name.c_str(), m, std::sqrt(v / r.size()));
+    std::fflush(stdout);
+  }
+}
+
+std::vector<double> doubles(const char* s) {
+  std::vector<double> out;
+  for (const char* p = s; *p;) {
+    char* end;
+    out.push_back(std::strtod(p, &end));
+    p = *end ? end + 1 : end;
+  }
+  return out;
+}
+
+}  // namespace
+}  // namespace chute
+
+int main(int argc, char** argv) {
+  using namespace chute;
+  const std::string what = argc > 1 ? argv[1] : "";
+  try {
+    if (what == "cube") {
+      cube(argc > 3 ? std::atoi(argv[3]) : 32000, doubles(argc > 2 ? argv[2] : "0.3,0.5,0.58"),
+           argc > 4 ? std::atof(argv[4]) : 10.0);
+    } else if (what == "scaling") {
+      std::vector<int> ns;
+      for (double x : doubles(argc > 2 ? argv[2] : "1000,10000,100000,1000000")) ns.push_back(static_cast<int>(x));
+      scaling(ns, 0.5, argc > 3 ? std::atof(argv[3]) : 5.0);
+    } else if (what == "chute" && argc > 2) {
+      chute_scene(argv[2], argc > 3 ? std::atof(argv[3]) : 100.0, argc > 4 ? std::atof(argv[4]) : 20.0);
+    } else if (what == "effects" && argc > 2) {
+      effects(argv[2], argc > 3 ? std::atof(argv[3]) : 20.0, argc > 4 ? std::atof(argv[4]) : 3.0,
+              argc > 5 ? std::atoi(argv[5]) : 5);
+    } else {
+      std::fputs(
+          "usage: chute_bench cube [PHIS [N [SECONDS]]]\n"
+          "       chute_bench scaling [NS [SECONDS]]\n"
+          "       chute_bench chute SCENE.toml [WARMUP [SECONDS]]\n"
+          "       chute_bench effects SCENE.toml [WARMUP [SECONDS [REPEATS]]]\n",
+          stderr);
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "chute_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
