@@ -113,12 +113,23 @@ class Grid {
         EXPECT_GT(std::fabs(dist - reach), 1e-7 * reach) << "test configuration on the threshold";
         if (dist < reach) want.push_back(j);
       }
-      std::vector<int> got(nb_.begin(i), nb_.end(i));
+      std::vector<int> got;
+      for (const std::int32_t* e = nb_.begin(i); e != nb_.end(i); ++e) {
+        const int j = Neighbours<D>::partner(*e);
+        got.push_back(j);
+        // the packed image offset turns r0_j - r0_i into the minimum image
+        const Vec<D> d = nb_.centre(j) - nb_.centre(i);
+        EXPECT_LT((d + nb_.offset(*e) - nb_.image(d)).norm(), 1e-12) << i << " " << j;
+      }
       std::sort(got.begin(), got.end());
       EXPECT_EQ(got, want) << "grain " << i;
       if (got != want) return -1;
-      for (int j : got)
-        EXPECT_NE(std::find(nb_.begin(j), nb_.end(j), i), nb_.end(j)) << i << " " << j;
+      for (int j : got) {
+        bool back = false;
+        for (const std::int32_t* e = nb_.begin(j); e != nb_.end(j); ++e)
+          back |= Neighbours<D>::partner(*e) == i;
+        EXPECT_TRUE(back) << i << " " << j;
+      }
       EXPECT_EQ(nb_.size(i), static_cast<int>(got.size()));
       pairs += static_cast<int>(got.size());
     }

@@ -371,7 +371,7 @@ TYPED_TEST(PredictDim, AcceleratedPairTouchingAndRecedingIsNoEvent) {
 TYPED_TEST(PredictDim, AcceleratedPairSmallGapReachesContact) {
   // Falling from rest through a small gap (dense piles): contact at sqrt(2 gap / g).
   constexpr int D = TypeParam::value;
-  for (const auto [g, gap] : {std::pair{9.81, 1e-8}, std::pair{1.0, 1e-10}}) {
+  for (const auto& [g, gap] : {std::pair{9.81, 1e-8}, std::pair{1.0, 1e-10}}) {
     const double t =
         pair_time_accelerated<D>(vec<D>(0.0, 1.0 + gap), Vec<D>::Zero(), vec<D>(0.0, -g), 1.0, 1.0);
     EXPECT_LT(rel_err(t, std::sqrt(2.0L * gap / g)), 1e-4) << "g=" << g << " gap=" << gap;
