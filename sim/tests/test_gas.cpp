@@ -169,7 +169,7 @@ Vec<D> momentum(const State<D>& s) {
 // Collision log: count and virial after `start`; optionally each grain's free times (intervals
 // between its consecutive collisions that start in [start, cut)) and the waits from fixed
 // sampling instants (pushed by the driver) to each grain's next collision.
-struct GasLog : CollisionSink {
+struct GasLog : EventSink {
   GasLog(const std::vector<double>& radius, bool free_times)
       : radius_(radius), free_times_(free_times), last_(radius.size(), -1.0), next_sample_(radius.size(), 0) {}
 
@@ -182,7 +182,9 @@ struct GasLog : CollisionSink {
 
   void sample(double t) { samples.push_back(t); }
 
-  void collision(double t, int i, int j, double impulse, const double*, int) override {
+  void pair(const PairHit& h) override {
+    const double t = h.t, impulse = h.impulse;
+    const int i = h.i, j = h.j;
     if (t >= start) {
       ++count;
       virial += (radius_[i] + radius_[j]) * impulse;
@@ -309,7 +311,7 @@ void check_pressure(int n, double phi, double warmup, double duration) {
   Engine<D, Mode::free> e(w, s0);
   GasLog log(s0.radius, false);
   log.start = warmup;
-  e.set_sink(&log);
+  e.add_sink(&log, true, false);
   const double kT = 2.0 * kinetic(s0) / (D * n);  // conserved exactly
   const double nd = n / w.L.prod(), z_th = z_theory(D, phi), rate_th = enskog_rate(D, nd, phi, kT);
   const int blocks = 10;
@@ -366,7 +368,7 @@ DiluteRun run_dilute(int n, double phi, double h, double duration, bool sample_w
   GasLog log(s0.radius, true);
   log.start = r.warmup;
   log.cut = r.cut;
-  e.set_sink(&log);
+  e.add_sink(&log, true, false);
   e.run_until(r.warmup);
   const double dt = 0.5 * r.tau_enskog;
   for (double t = r.warmup; sample_waits && t < r.cut; t += dt) {

@@ -40,7 +40,11 @@ class Engine {
   double time() const { return origin_ + now_; }
   State<D> state() const;
 
-  void set_sink(CollisionSink* sink) { sink_ = sink; }
+  // Deliver pair collisions and/or face hits to `sink` from now on.
+  void add_sink(EventSink* sink, bool pairs, bool faces) {
+    if (pairs) pair_sinks_.push_back(sink);
+    if (faces) face_sinks_.push_back(sink);
+  }
   void set_progress(double every_seconds, double t_total) {
     progress_every_ = every_seconds;
     t_total_ = t_total;
@@ -85,7 +89,7 @@ class Engine {
   Calendar cal_;
   Neighbours<D> nb_;
   double now_ = 0.0, origin_ = 0.0, scale0_ = 1.0, t_rebase_ = 0.0, rmax_ = 0.0;
-  CollisionSink* sink_ = nullptr;
+  std::vector<EventSink*> pair_sinks_, face_sinks_;
   double progress_every_ = 0.0, t_total_ = 0.0, last_progress_wall_ = 0.0;
   long long last_progress_events_ = 0;
   double stuck_check_time_ = -1.0;

@@ -94,9 +94,10 @@ void Engine<D, M>::collide(int i, int j) {
   ++count_[i];
   ++count_[j];
   ++counters.collisions;
-  if (sink_) {
-    const Vec<D> c = a.r + q * (a.R * s_now);
-    sink_->collision(time(), id_[i], id_[j], J, c.data(), D);
+  if (!pair_sinks_.empty()) {
+    const Vec<D> rj = a.r + dr;
+    const PairHit hit{time(), id_[i], id_[j], J, q.data(), a.r.data(), rj.data(), a.R * s_now, b.R * s_now};
+    for (EventSink* s : pair_sinks_) s->pair(hit);
   }
   predict(i);
   predict(j);
@@ -118,6 +119,11 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
   FaceTally& tal = tally[2 * a + F.side];
   ++count_[i];
   if (F.kind == WallKind::sieve && uniform(w_.seed, Stream::sieve, id_[i], count_[i]) >= F.p) {
+    if (!face_sinks_.empty()) {
+      const Vec<D> zero = Vec<D>::Zero();
+      const FaceHit hit{time(), id_[i], 2 * a + F.side, true, zero.data(), p.r.data()};
+      for (EventSink* s : face_sinks_) s->face(hit);
+    }
     reenter(i);
     return;
   }
@@ -133,9 +139,14 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
     ++tal.rests;
     ++counters.rests;
   }
-  for (int k = 0; k < D; ++k) tal.momentum[k] += mass_[i] * (before[k] - p.v[k]);
+  const Vec<D> dp = mass_[i] * (before - p.v);
+  for (int k = 0; k < D; ++k) tal.momentum[k] += dp[k];
   ++tal.hits;
   ++counters.face_hits;
+  if (!face_sinks_.empty()) {
+    const FaceHit hit{time(), id_[i], 2 * a + F.side, false, dp.data(), p.r.data()};
+    for (EventSink* s : face_sinks_) s->face(hit);
+  }
   predict(i);
 }
 

@@ -48,10 +48,30 @@ struct Counters {
   double max_overlap = 0.0;
 };
 
-// Receives each grain-grain collision (the raw log, observers).
-struct CollisionSink {
-  virtual ~CollisionSink() = default;
-  virtual void collision(double t, int i, int j, double impulse, const double* contact, int dim) = 0;
+// One grain-grain collision as observers see it: q is the unit normal from i to j, the impulse on
+// i is -impulse q and on j +impulse q; ri, rj the centres (rj the image of j nearest ri).
+struct PairHit {
+  double t;
+  int i, j;
+  double impulse;
+  const double *q, *ri, *rj;
+  double Ri, Rj;
+};
+
+// One face hit: face = 2 axis + side; dp the momentum the face took, m (v_before - v_after)
+// (zero when the sieve let the grain through); r the grain's centre at the hit.
+struct FaceHit {
+  double t;
+  int i, face;
+  bool transmitted;
+  const double *dp, *r;
+};
+
+// Receives events from the engine (the raw log, observers). Only sinks a scene names exist.
+struct EventSink {
+  virtual ~EventSink() = default;
+  virtual void pair(const PairHit&) {}
+  virtual void face(const FaceHit&) {}
 };
 
 }  // namespace chute

@@ -8,21 +8,24 @@
 
 namespace chute {
 
-class CollisionLog : public CollisionSink {
+class CollisionLog : public EventSink {
  public:
   CollisionLog(H5Writer& w, int dim)
       : t_(w, "/log/collisions/t", 0, "sqrt(a/g)"),
         i_(w, "/log/collisions/i", 0, "1"),
         j_(w, "/log/collisions/j", 0, "1"),
         impulse_(w, "/log/collisions/impulse", 0, "M sqrt(g a)"),
-        position_(w, "/log/collisions/position", dim, "a") {}
+        position_(w, "/log/collisions/position", dim, "a"),
+        dim_(dim) {}
 
-  void collision(double t, int i, int j, double impulse, const double* contact, int) override {
-    const std::int64_t ii = i, jj = j;
-    t_.append(&t);
+  void pair(const PairHit& h) override {
+    const std::int64_t ii = h.i, jj = h.j;
+    double contact[3];
+    for (int a = 0; a < dim_; ++a) contact[a] = h.ri[a] + h.q[a] * h.Ri;
+    t_.append(&h.t);
     i_.append(&ii);
     j_.append(&jj);
-    impulse_.append(&impulse);
+    impulse_.append(&h.impulse);
     position_.append(contact);
   }
 
@@ -38,6 +41,7 @@ class CollisionLog : public CollisionSink {
   H5DoubleAppender t_;
   H5Int64Appender i_, j_;
   H5DoubleAppender impulse_, position_;
+  int dim_;
 };
 
 }  // namespace chute

@@ -4,12 +4,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <memory>
 
 #include "core/engine.hpp"
 #include "io/build.hpp"
 #include "io/collision_log.hpp"
 #include "io/h5_writer.hpp"
+#include "observers/observer.hpp"
 
 namespace chute {
 namespace {
@@ -65,9 +67,24 @@ void run_engine(const Scene& s, const RunOptions& o, H5Writer& out) {
   std::unique_ptr<CollisionLog> log;
   if (s.output.collision_log) {
     log = std::make_unique<CollisionLog>(out, D);
-    engine.set_sink(log.get());
+    engine.add_sink(log.get(), true, false);
   }
+  const Window<D> window{s.run.warmup, s.run.duration, world};
+  const auto observers = make_observers<D>(s, window);
+  std::vector<std::pair<double, Observer<D>*>> samples;
+  for (const auto& ob : observers) {
+    engine.add_sink(ob.get(), ob->wants_pairs(), ob->wants_faces());
+    for (double t : ob->sample_times()) samples.emplace_back(t, ob.get());
+  }
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   const auto wall1 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < samples.size();) {  // sampling times, shared by the observers
+    const double t = samples[k].first;
+    engine.run_until(t);
+    const State<D> now = engine.state();
+    for (; k < samples.size() && samples[k].first == t; ++k) samples[k].second->sample(t, now);
+  }
   engine.run_until(s.run.warmup + s.run.duration);
   const double measured_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall1).count();
@@ -83,6 +100,7 @@ void run_engine(const Scene& s, const RunOptions& o, H5Writer& out) {
   out.attr("/run", "measured_seconds", measured_seconds);
   out.attr("/run", "wall_seconds",
            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+  for (const auto& ob : observers) ob->write(out, "/observers/" + ob->name());
   for (const Face& f : world.faces) {
     const int idx = 2 * f.axis + f.side;
     const FaceTally& t = engine.tally[idx];

@@ -76,6 +76,50 @@ struct RunSpec {
   bool operator==(const RunSpec&) const = default;
 };
 
+// [observe.profiles]: slabs of height dy along y, sampled every `every` after warm-up.
+struct ProfilesSpec {
+  double dy = 2.0;
+  double every = 0.1;
+};
+
+// [observe.width]: bins of width dx along x in windows [h - half_height, h + half_height].
+struct WidthSpec {
+  std::vector<double> heights;
+  double half_height = 2.0;
+  double dx = 1.0;
+  double every = 0.1;
+};
+
+// A region of the chute: x in [x[0], x[1]], y in [y[0], y[1]], all z.
+struct RegionSpec {
+  std::string name;
+  std::vector<double> x, y;
+};
+
+// [observe.collision_times]: per-grain intervals between collisions, impulses, (tau, |J|) pairs.
+struct CollisionTimesSpec {
+  std::vector<RegionSpec> regions;
+  double tau_min = 1e-8, tau_max = 1e4;   // log bins
+  int per_decade = 20;
+  double linear_max = 20.0;               // linear bins on [0, linear_max]
+  int linear_bins = 200;
+  double impulse_min = 1e-8, impulse_max = 1e2;
+  int blocks = 10;                        // histograms kept per block of time
+  std::vector<double> cutoffs;            // reading B: intervals between collisions above J_c
+};
+
+// [observe.snapshots]: positions, radii and velocities at these times (with an XDMF sidecar).
+struct SnapshotsSpec {
+  std::vector<double> times;
+};
+
+struct ObserveSpec {
+  std::optional<ProfilesSpec> profiles;
+  std::optional<WidthSpec> width;
+  std::optional<CollisionTimesSpec> collision_times;
+  std::optional<SnapshotsSpec> snapshots;
+};
+
 struct OutputSpec {
   bool collision_log = false;
   bool operator==(const OutputSpec&) const = default;
@@ -95,6 +139,7 @@ struct Scene {
   std::vector<ExplicitGrain> grain_list;
   RunSpec run;
   OutputSpec output;
+  ObserveSpec observe;
   std::optional<double> checkpoint_every;
   std::string resolved_toml;            // the resolved scene, re-emitted for HDF5 and `check`
 };

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The test command of README.md (`bash envs/test.sh`, from the repository root; CI: .ci/run).
+# Stages: setup, configure, build, C++ tests, Python tests, smoke workflow; each timed.
+# Stops at the first failing stage and exits with its status.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+summary=()
+
+now_ns() { date +%s%N; }
+
+print_summary() {
+  echo
+  echo "== stage times"
+  local line
+  for line in "${summary[@]}"; do echo "  $line"; done
+}
+
+# stage NAME COMMAND...: runs the command, records its time and result.
+stage() {
+  local name=$1 t0 t1 ms rc=0
+  shift
+  echo
+  echo "== $name: $*"
+  t0=$(now_ns)
+  "$@" || rc=$?
+  t1=$(now_ns)
+  ms=$(((t1 - t0) / 1000000))
+  local took
+  took=$(printf '%d.%d s' $((ms / 1000)) $((ms % 1000 / 100)))
+  if ((rc == 0)); then
+    summary+=("$(printf '%-10s %10s  ok' "$name" "$took")")
+  else
+    summary+=("$(printf '%-10s %10s  FAILED (exit status %d)' "$name" "$took" "$rc")")
+    print_summary
+    exit "$rc"
+  fi
+}
+
+skip() {
+  echo
+  echo "== $1: skipped ($2)"
+  summary+=("$(printf '%-10s %10s  skipped (%s)' "$1" "-" "$2")")
+}
+
+total0=$(now_ns)
+
+stage setup bash envs/setup.sh
+stage configure cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+stage build cmake --build build -j2
+stage ctest ctest --test-dir build --output-on-failure -j2
+
+if [[ -d tests ]] && [[ -n "$(find tests \( -name 'test_*.py' -o -name '*_test.py' \) -print -quit)" ]]; then
+  stage pytest /usr/bin/python3 -m pytest -q tests
+else
+  skip pytest "no pytest files in tests/"
+fi
+
+if [[ -f Snakefile ]]; then
+  stage snakemake /usr/bin/snakemake --cores 2 --config scale=smoke test
+else
+  skip snakemake "no Snakefile"
+fi
+
+total_ms=$((($(now_ns) - total0) / 1000000))
+summary+=("$(printf '%-10s %10s' total "$(printf '%d.%d s' $((total_ms / 1000)) $((total_ms % 1000 / 100)))")")
+print_summary
+echo "envs/test.sh: all stages passed"
