@@ -28,7 +28,7 @@ double peak_rss_mb() {
 }
 
 // Elastic monodisperse spheres in a periodic cube at packing fraction phi, grown (LS) from RSA.
-State<3> grown_cube(int n, double phi, World<3>& w) {
+State<3> grown_cube(int n, double phi, World<3>& w, const char* placement = "grow") {
   const double L = std::cbrt(n * grain_volume<3>(1.0) / phi);
   w = World<3>{};
   w.L = Vec<3>::Constant(L);
@@ -36,6 +36,7 @@ State<3> grown_cube(int n, double phi, World<3>& w) {
   GrainsSpec g;
   g.count = n;
   g.growth_rate = 0.02;
+  g.placement = placement;
   return prepare_grains<3>(g, w, "bench");
 }
 
@@ -77,11 +78,11 @@ void cube(int n, const std::vector<double>& phis, double seconds) {
 }
 
 void scaling(const std::vector<int>& ns, double phi, double seconds) {
-  std::printf("# (c) cost per event against N, elastic periodic cube at phi = %.2f\n", phi);
+  std::printf("# (c) cost per event against N, elastic periodic cube at phi = %.2f (random placement)\n", phi);
   std::printf("%9s %12s %12s %14s\n", "N", "events/s", "ns/event", "peak_RSS_MB");
   for (int n : ns) {
     World<3> w;
-    const State<3> s = grown_cube(n, phi, w);
+    const State<3> s = grown_cube(n, phi, w, "random");
     Engine<3, Mode::free> e(w, s);
     measure(e, 1.0);
     const Rate r = measure(e, seconds);
@@ -127,21 +128,27 @@ void chute_scene(const std::string& path, double warmup, double seconds) {
 // (d) the scene as given against the same scene with one effect present but inert.
 void effects(const std::string& path, double warmup, double seconds, int repeats) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
-      {"baseline", {}},
-      {"baseline (again: noise floor)", {}},
-      {"restitution.tc = 1e-300 (TC present, never acts)", {"restitution.tc=1e-300"}},
+      {"base (all optional effects absent)", {}},
+      {"base again (noise floor)", {}},
+      {"+ gravity, g = 0", {"gravity.g=0"}},
+      {"+ lossy side walls, loss = 0", {"walls.x.type=lossy", "walls.x.loss=0"}},
+      {"+ sieve, p = 1", {"walls.bottom.type=sieve", "walls.bottom.p=1"}},
+      {"+ constant restitution, mu = 1", {"restitution.law=constant", "restitution.mu=1"}},
+      {"+ constant mu = 1 and TC, t_c = 1e-300",
+       {"restitution.law=constant", "restitution.mu=1", "restitution.tc=1e-300"}},
   };
   std::printf("# (d) effect cost on %s: events/s, %d repeats of %.0f s each\n", path.c_str(), repeats,
               seconds);
-  for (const auto& [name, sets] : variants) {
-    const Scene sc = parse_scene(path, sets);
-    std::vector<double> r;
-    for (int k = 0; k < repeats; ++k) r.push_back(scene_rate(sc, warmup, seconds).per_second);
-    double m = 0.0, v = 0.0;
-    for (double x : r) m += x / r.size();
-    for (double x : r) v += (x - m) * (x - m) / std::max<std::size_t>(r.size() - 1, 1);
-    std::printf("%-55s %10.4g +- %.2g\n", name.c_str(), m, std::sqrt(v / r.size()));
-    std::fflush(stdout);
+  std::vector<std::vector<double>> r(variants.size());
+  for (int k = 0; k < repeats; ++k)  // interleaved, so drifts of the machine hit all alike
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      r[v].push_back(scene_rate(parse_scene(path, variants[v].second), warmup, seconds).per_second);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    double m = 0.0, var = 0.0;
+    for (double x : r[v]) m += x / r[v].size();
+    for (double x : r[v]) var += (x - m) * (x - m) / std::max<std::size_t>(r[v].size() - 1, 1);
+    std::printf("%-45s %10.4g +- %.2g events/s\n", variants[v].first.c_str(), m,
+                std::sqrt(var / r[v].size()));
   }
 }
 
@@ -160,6 +167,7 @@ std::vector<double> doubles(const char* s) {
 
 int main(int argc, char** argv) {
   using namespace chute;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
   const std::string what = argc > 1 ? argv[1] : "";
   try {
     if (what == "cube") {
@@ -168,7 +176,7 @@ int main(int argc, char** argv) {
     } else if (what == "scaling") {
       std::vector<int> ns;
       for (double x : doubles(argc > 2 ? argv[2] : "1000,10000,100000,1000000")) ns.push_back(static_cast<int>(x));
-      scaling(ns, 0.5, argc > 3 ? std::atof(argv[3]) : 5.0);
+      scaling(ns, 0.25, argc > 3 ? std::atof(argv[3]) : 5.0);
     } else if (what == "chute" && argc > 2) {
       chute_scene(argv[2], argc > 3 ? std::atof(argv[3]) : 100.0, argc > 4 ? std::atof(argv[4]) : 20.0);
     } else if (what == "effects" && argc > 2) {

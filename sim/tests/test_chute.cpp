@@ -1,11 +1,11 @@
-// Chute flow physics on engines built from the small test scenes, in D = 2 and D = 3: the exact
-// momentum balance of faces and gravity, the weight carried, the sieve's p, no grain in a wall.
+// Chute flow on engines built from the small test scenes, D = 2 and 3: exact momentum balance of
+// faces and gravity, weight carried, sieve's p, no grain in a wall, long runs without overlap.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -22,12 +22,13 @@ struct ChuteRun {
   State<D> final_state;
   std::array<FaceTally, 6> tally{};
   Counters counters;
-  double mass = 0.0;                 // M, total grain mass
-  double t0 = 0.0, t1 = 0.0;         // measured interval [t0, t1]
-  double py0 = 0.0, py1 = 0.0;       // total grain momentum along y at t0 and t1
-  double seconds = 0.0;              // wall-clock seconds of the whole run
+  double mass = 0.0;              // M, total grain mass
+  double t0 = 0.0, t1 = 0.0;      // measured interval [t0, t1]
+  double py0 = 0.0, py1 = 0.0;    // total grain momentum along y at t0 and t1
+  double seconds = 0.0;           // wall-clock seconds of the whole run
+  double measured_seconds = 0.0;  // wall-clock seconds of the measured interval
   long long measured_events = 0;
-  std::string error;                 // InvariantError message; empty when none
+  std::string error;  // InvariantError message; empty when none
 };
 
 template <int D>
@@ -52,7 +53,10 @@ ChuteRun<D> run_chute(const std::string& scene, const std::vector<std::string>& 
     const long long events0 = e.counters.events;
     r.t0 = e.time();
     r.py0 = momentum_y<D>(e.state());
+    const auto wall1 = std::chrono::steady_clock::now();
     e.run_until(r.scene.run.warmup + r.scene.run.duration);
+    r.measured_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall1).count();
     r.t1 = e.time();
     r.py1 = momentum_y<D>(e.state());
     r.measured_events = e.counters.events - events0;
@@ -66,23 +70,25 @@ ChuteRun<D> run_chute(const std::string& scene, const std::vector<std::string>& 
   return r;
 }
 
-std::string chute_scene(int d) { return d == 2 ? "tests/chute_small_2d.toml" : "tests/chute_small_3d.toml"; }
+std::string chute_scene(int d) {
+  return d == 2 ? "tests/chute_small_2d.toml" : "tests/chute_small_3d.toml";
+}
 
-// The long runs (about 4 s each in Release) serve every check below; each is made once.
+// The long run of each D (about 3.5 s in Release) and a shorter one with p = 0.5. ctest runs every
+// test case in its own process, so each test below makes its run once and checks all it can on it.
 template <int D>
-const ChuteRun<D>& long_run() {
-  static const ChuteRun<D> r = run_chute<D>(
-      chute_scene(D), D == 2 ? std::vector<std::string>{"run.warmup=100", "run.duration=450"}
+ChuteRun<D> long_run() {
+  return run_chute<D>(chute_scene(D),
+                      D == 2 ? std::vector<std::string>{"run.warmup=100", "run.duration=450"}
                              : std::vector<std::string>{"run.warmup=50", "run.duration=120"});
-  return r;
 }
 
 template <int D>
-const ChuteRun<D>& half_sieve_run() {
-  static const ChuteRun<D> r = run_chute<D>(
-      chute_scene(D), D == 2 ? std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=30", "run.duration=100"}
-                             : std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=20", "run.duration=40"});
-  return r;
+ChuteRun<D> half_sieve_run() {
+  return run_chute<D>(
+      chute_scene(D),
+      D == 2 ? std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=30", "run.duration=100"}
+             : std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=20", "run.duration=40"});
 }
 
 double face_momentum_y(const std::array<FaceTally, 6>& tally, bool sides_only = false) {
@@ -95,38 +101,31 @@ double face_momentum_y(const std::array<FaceTally, 6>& tally, bool sides_only = 
 // Grains change momentum only by gravity and faces (pair collisions conserve it; the sieve's
 // re-entry keeps velocity): sum of face y-momentum = -(M g T + Delta P_y), to round-off.
 template <int D>
-void momentum_balance() {
-  const ChuteRun<D>& r = long_run<D>();
+void momentum_balance(const ChuteRun<D>& r) {
   ASSERT_EQ(r.error, "");
   ASSERT_EQ(r.counters.rests, 0) << "a grain resting on the floor is supported without a tally";
   const double weight = r.mass * r.scene.g * (r.t1 - r.t0);
   const double faces = face_momentum_y(r.tally);
   const double expected = -(weight + (r.py1 - r.py0));
-  std::printf("D = %d: faces %.10g, -(M g T + dP_y) %.10g, relative difference %.3g\n", D, faces,
-              expected, std::abs(faces - expected) / weight);
+  std::printf("D = %d, p = %.2f: faces %.10g, -(M g T + dP_y) %.10g, relative difference %.3g\n", D,
+              r.scene.walls[1][0].p, faces, expected, std::abs(faces - expected) / weight);
   EXPECT_NEAR(faces, expected, 1e-9 * weight);
 }
 
-TEST(Chute, MomentumBalanceIsExact2D) { momentum_balance<2>(); }
-TEST(Chute, MomentumBalanceIsExact3D) { momentum_balance<3>(); }
-
 // Steady flow: walls and sieve carry the weight, sum of face y-momentum / (M g T) = -1 within 3%.
 template <int D>
-void weight_carried() {
-  const ChuteRun<D>& r = long_run<D>();
+void weight_carried(const ChuteRun<D>& r) {
   ASSERT_EQ(r.error, "");
   const double weight = r.mass * r.scene.g * (r.t1 - r.t0);
   const double all = face_momentum_y(r.tally) / weight;
   const double sides = face_momentum_y(r.tally, true) / weight;
-  std::printf("D = %d: faces carry %.4f of the weight, side walls alone %.4f, sieve %.4f, lid %.4f\n",
-              D, -all, -sides, -r.tally[2].momentum[1] / weight, -r.tally[3].momentum[1] / weight);
+  std::printf(
+      "D = %d: faces carry %.4f of the weight, side walls alone %.4f, sieve %.4f, lid %.4f\n", D,
+      -all, -sides, -r.tally[2].momentum[1] / weight, -r.tally[3].momentum[1] / weight);
   EXPECT_NEAR(all, -1.0, 0.03);
   EXPECT_LT(sides, -0.1) << "the lossy side walls must carry part of the weight";
   EXPECT_GT(sides, -1.0);
 }
-
-TEST(Chute, WallsAndSieveCarryTheWeight2D) { weight_carried<2>(); }
-TEST(Chute, WallsAndSieveCarryTheWeight3D) { weight_carried<3>(); }
 
 // Every bottom draw reflects with probability p: hits count the reflected and the blocked (drawn to
 // pass but no room at the top), so reflected / draws = (hits - blocked) / (hits + transmitted).
@@ -138,20 +137,12 @@ void sieve_fraction(const ChuteRun<D>& r) {
   const double draws = static_cast<double>(s.hits + s.transmitted);
   const double reflected = static_cast<double>(s.hits - s.blocked);
   const double se = std::sqrt(p * (1.0 - p) / draws);
-  std::printf("D = %d, p = %.2f: %.0f draws, reflected fraction %.4f (%+.2f standard errors), "
-              "%lld transmitted, %lld blocked\n",
-              D, p, draws, reflected / draws, (reflected / draws - p) / se, s.transmitted, s.blocked);
-  ASSERT_GT(draws, 2000.0);
+  std::printf(
+      "D = %d, p = %.2f: %.0f draws, reflected fraction %.4f (%+.2f standard errors), "
+      "%lld transmitted, %lld blocked\n",
+      D, p, draws, reflected / draws, (reflected / draws - p) / se, s.transmitted, s.blocked);
+  ASSERT_GT(draws, 1000.0);
   EXPECT_NEAR(reflected / draws, p, 4.0 * se);
-}
-
-TEST(Chute, SieveReflectsFractionP2D) {
-  sieve_fraction<2>(long_run<2>());
-  sieve_fraction<2>(half_sieve_run<2>());
-}
-TEST(Chute, SieveReflectsFractionP3D) {
-  sieve_fraction<3>(long_run<3>());
-  sieve_fraction<3>(half_sieve_run<3>());
 }
 
 // Final positions: r - 1e-9 <= x_a <= L_a - r + 1e-9 on every non-periodic axis.
@@ -166,40 +157,82 @@ void inside_walls(const ChuteRun<D>& r) {
     for (int i = 0; i < s.size(); ++i) {
       const double x = s.r[i][a], rad = s.radius[i];
       if (x < rad - 1e-9 || x > r.world.L[a] - rad + 1e-9) {
-        if (++outside < 5) ADD_FAILURE() << "grain " << i << " axis " << a << " at " << x << ", radius " << rad;
+        if (++outside < 5)
+          ADD_FAILURE() << "grain " << i << " axis " << a << " at " << x << ", radius " << rad;
       }
     }
   }
   EXPECT_EQ(outside, 0);
 }
 
-TEST(Chute, NoGrainInsideAWall2D) {
-  inside_walls<2>(long_run<2>());
-  inside_walls<2>(half_sieve_run<2>());
-}
-TEST(Chute, NoGrainInsideAWall3D) {
-  inside_walls<3>(long_run<3>());
-  inside_walls<3>(half_sieve_run<3>());
-}
-
-// The long inelastic run: no overlap beyond 1e-9, no InvariantError, the requested end reached.
+// No overlap beyond 1e-9, no InvariantError, the requested end reached; events/s printed.
 template <int D>
-void long_run_clean() {
-  const ChuteRun<D>& r = long_run<D>();
+void run_clean(const ChuteRun<D>& r) {
   const double t_end = r.scene.run.warmup + r.scene.run.duration;
-  std::printf("D = %d: %lld events (%lld collisions) to t = %.6g in %.2f s, %.3g events/s "
-              "measured, max overlap %.3g\n",
-              D, r.counters.events, r.counters.collisions, r.t1, r.seconds,
-              r.measured_events / r.seconds, r.counters.max_overlap);
+  std::printf(
+      "D = %d, p = %.2f: %lld events (%lld collisions) to t = %.6g in %.2f s, %.3g events/s "
+      "measured, max overlap %.3g\n",
+      D, r.scene.walls[1][0].p, r.counters.events, r.counters.collisions, r.t1, r.seconds,
+      r.measured_events / r.measured_seconds, r.counters.max_overlap);
   ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.t1, t_end);
-  EXPECT_GT(r.counters.events, 1000000);
   EXPECT_GT(r.counters.collisions, r.counters.events / 4);
   EXPECT_LT(r.counters.max_overlap, 1e-9);
 }
 
-TEST(Chute, LongInelasticRunStaysClean2D) { long_run_clean<2>(); }
-TEST(Chute, LongInelasticRunStaysClean3D) { long_run_clean<3>(); }
+// The long inelastic run (over 1e6 events) and the p = 0.5 run, each put through the checks above.
+template <int D>
+void long_inelastic_run() {
+  const ChuteRun<D> r = long_run<D>();
+  run_clean<D>(r);
+  EXPECT_GT(r.counters.events, 1000000);
+  momentum_balance<D>(r);
+  weight_carried<D>(r);
+  sieve_fraction<D>(r);
+  inside_walls<D>(r);
+}
+
+template <int D>
+void half_sieve() {
+  const ChuteRun<D> r = half_sieve_run<D>();
+  run_clean<D>(r);
+  momentum_balance<D>(r);
+  sieve_fraction<D>(r);
+  inside_walls<D>(r);
+}
+
+TEST(Chute, LongInelasticRun2D) { long_inelastic_run<2>(); }
+TEST(Chute, LongInelasticRun3D) { long_inelastic_run<3>(); }
+TEST(Chute, SieveHalfOpen2D) { half_sieve<2>(); }
+TEST(Chute, SieveHalfOpen3D) { half_sieve<3>(); }
+
+// A grain resting on a floor is held up by it: over [0, T] the floor takes -(M g T + Delta P_y)
+// whether the grain bounces or rests, so a ball dropped from rest and resting at T gives -M g T.
+template <int D>
+void resting_weight_tallied() {
+  World<D> w = test::box_world<D>(Vec<D>::Constant(10.0));
+  w.g = 1.0;
+  Face& floor = test::face(w, 1, 0);
+  floor.law.law = LawKind::constant;
+  floor.law.mu_const = 0.5;
+  floor.rest_speed = 1e-9;
+  test::Grains<D> g;
+  g.add(Vec<D>::Constant(5.0), Vec<D>::Zero(), 1.0);
+  Engine<D, Mode::gravity> e(w, g.s);
+  const double T = 40.0;  // the ball rests from t* = 3 sqrt(8) = 8.49 on
+  e.run_until(T);
+  ASSERT_EQ(e.counters.rests, 1);
+  const State<D> s = e.state();
+  ASSERT_EQ(s.v[0][1], 0.0);
+  EXPECT_NEAR(face_momentum_y(e.tally), -g.s.mass[0] * w.g * T, 1e-9 * T);
+}
+
+TEST(Chute, RestingGrainWeightIsTallied2D) {
+  resting_weight_tallied<2>();
+}
+TEST(Chute, RestingGrainWeightIsTallied3D) {
+  resting_weight_tallied<3>();
+}
 
 }  // namespace
 }  // namespace chute

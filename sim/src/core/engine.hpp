@@ -72,6 +72,11 @@ class Engine {
   void rebase(double t);
   void thermostat();
   void sort_by_cell();
+  // A resting grain is held up by the floor: it takes -m g per unit time (momentum along y).
+  void tally_rest(int i) {
+    tally[2].momentum[1] -= mass_[i] * w_.g * (now_ - rest_since_[i]);
+    rest_since_[i] = now_;
+  }
   void wrap(Vec<D>& r) const {  // into [0, L) on periodic axes
     for (int a = 0; a < D; ++a)
       if (w_.inv_period[a] != 0.0) r[a] -= w_.L[a] * std::floor(r[a] * w_.inv_period[a]);
@@ -81,7 +86,7 @@ class Engine {
   World<D> w_;
   int n_ = 0;
   std::vector<Grain<D>> g_;
-  std::vector<double> mass_, last_;
+  std::vector<double> mass_, last_, rest_since_;
   std::vector<std::int32_t> id_;  // grain identity (input order); storage is sorted by cell
   std::vector<std::uint32_t> count_;
   std::vector<std::uint8_t> resting_, near_;

@@ -89,7 +89,13 @@ void Engine<D, M>::collide(int i, int j) {
   } else {
     ++counters.grazing;
   }
-  if constexpr (kGravity) resting_[i] = resting_[j] = 0;
+  if constexpr (kGravity) {
+    for (int k : {i, j})
+      if (resting_[k]) {
+        tally_rest(k);
+        resting_[k] = 0;
+      }
+  }
   last_[i] = last_[j] = now_;
   ++count_[i];
   ++count_[j];
@@ -134,6 +140,7 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
   if (F.kind == WallKind::lossy) p.v[1] *= 1.0 - F.loss;
   if (kGravity && a == 1 && F.side == 0 && v_out <= F.rest_speed) {
     resting_[i] = 1;
+    rest_since_[i] = now_;
     p.v[1] = 0.0;
     p.r[1] = rho;
     ++tal.rests;

@@ -10,6 +10,7 @@ Engine<D, M>::Engine(const World<D>& w, const State<D>& s) : w_(w), n_(s.size())
   g_.resize(n_);
   mass_ = s.mass;
   last_.assign(n_, -1e300);
+  rest_since_.assign(n_, 0.0);
   count_.assign(n_, 0);
   resting_.assign(n_, 0);
   near_.assign(n_, 0);
@@ -57,6 +58,7 @@ void Engine<D, M>::rebase(double t) {
   for (int i = 0; i < n_; ++i) {
     g_[i].t = 0.0;
     last_[i] -= t;
+    rest_since_[i] -= t;
   }
   now_ = 0.0;
   if constexpr (kGrowth) {
@@ -92,6 +94,7 @@ void Engine<D, M>::sort_by_cell() {
   permute(last_);
   permute(count_);
   permute(resting_);
+  permute(rest_since_);
   permute(id_);
 }
 
@@ -179,7 +182,10 @@ void Engine<D, M>::run_until(double t_abs) {
     }
   }
   now_ = t_abs - origin_;
-  for (int k = 0; k < n_; ++k) advance_grain(k);
+  for (int k = 0; k < n_; ++k) {
+    advance_grain(k);
+    if (resting(k)) tally_rest(k);
+  }
 }
 
 }  // namespace chute

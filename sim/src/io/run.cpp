@@ -3,6 +3,7 @@
 #include "io/run.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <algorithm>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "io/collision_log.hpp"
 #include "io/h5_writer.hpp"
 #include "observers/observer.hpp"
+#include "observers/snapshots.hpp"
 
 namespace chute {
 namespace {
@@ -69,7 +71,7 @@ void run_engine(const Scene& s, const RunOptions& o, H5Writer& out) {
     log = std::make_unique<CollisionLog>(out, D);
     engine.add_sink(log.get(), true, false);
   }
-  const Window<D> window{s.run.warmup, s.run.duration, world};
+  const Window<D> window{s.run.warmup, s.run.duration, world, start.size()};
   const auto observers = make_observers<D>(s, window);
   std::vector<std::pair<double, Observer<D>*>> samples;
   for (const auto& ob : observers) {
@@ -96,6 +98,13 @@ void run_engine(const Scene& s, const RunOptions& o, H5Writer& out) {
   out.attr("/run", "sim_time", engine.time());
   out.attr("/run", "warmup", s.run.warmup);
   out.attr("/run", "duration", s.run.duration);
+  double rm = 0.0, r2 = 0.0;
+  for (double r : start.radius) {
+    rm += r / start.size();
+    r2 += r * r / start.size();
+  }
+  out.attr("/run", "radius_mean", rm);
+  out.attr("/run", "radius_std_over_mean", std::sqrt(std::max(r2 - rm * rm, 0.0)) / rm);
   out.attr("/run", "prepare_seconds", prep_seconds);
   out.attr("/run", "measured_seconds", measured_seconds);
   out.attr("/run", "wall_seconds",
@@ -112,6 +121,10 @@ void run_engine(const Scene& s, const RunOptions& o, H5Writer& out) {
     out.attr(g, "sieve_transmitted", static_cast<std::int64_t>(t.transmitted));
     out.attr(g, "sieve_blocked", static_cast<std::int64_t>(t.blocked));
   }
+  out.commit();
+  for (const auto& ob : observers)  // sidecars name the finished file, so they come after it
+    if (const auto* snaps = dynamic_cast<const Snapshots<D>*>(ob.get()))
+      snaps->write_xdmf(o.output, o.output + ".xmf");
   if (!o.quiet)
     std::fprintf(stderr, "done: %lld events, %lld collisions, %.3g s (%.3g events/s measured)\n",
                  engine.counters.events, engine.counters.collisions, measured_seconds,
@@ -134,7 +147,6 @@ void run_scene(const Scene& s, const RunOptions& o) {
     if (s.has_gravity) run_engine<3, Mode::gravity>(s, o, out);
     else run_engine<3, Mode::free>(s, o, out);
   }
-  out.commit();
 }
 
 }  // namespace chute

@@ -106,6 +106,7 @@ void read_sections(SceneReader& top, Scene& s) {
   if (auto law = top.table("restitution")) s.restitution = read_law(*law, true);
   read_walls(top, s);
   read_run(top, s.run);
+  read_observe(top, s);
   if (auto output = top.table("output")) {
     s.output.collision_log = output->boolean("collision_log", s.output.collision_log);
     output->finish();

@@ -80,6 +80,7 @@ struct RunSpec {
 struct ProfilesSpec {
   double dy = 2.0;
   double every = 0.1;
+  bool operator==(const ProfilesSpec&) const = default;
 };
 
 // [observe.width]: bins of width dx along x in windows [h - half_height, h + half_height].
@@ -88,12 +89,14 @@ struct WidthSpec {
   double half_height = 2.0;
   double dx = 1.0;
   double every = 0.1;
+  bool operator==(const WidthSpec&) const = default;
 };
 
 // A region of the chute: x in [x[0], x[1]], y in [y[0], y[1]], all z.
 struct RegionSpec {
   std::string name;
   std::vector<double> x, y;
+  bool operator==(const RegionSpec&) const = default;
 };
 
 // [observe.collision_times]: per-grain intervals between collisions, impulses, (tau, |J|) pairs.
@@ -106,11 +109,13 @@ struct CollisionTimesSpec {
   double impulse_min = 1e-8, impulse_max = 1e2;
   int blocks = 10;                        // histograms kept per block of time
   std::vector<double> cutoffs;            // reading B: intervals between collisions above J_c
+  bool operator==(const CollisionTimesSpec&) const = default;
 };
 
 // [observe.snapshots]: positions, radii and velocities at these times (with an XDMF sidecar).
 struct SnapshotsSpec {
-  std::vector<double> times;
+  std::vector<double> times;              // absolute times in (warmup, warmup + duration]
+  bool operator==(const SnapshotsSpec&) const = default;
 };
 
 struct ObserveSpec {
@@ -118,6 +123,7 @@ struct ObserveSpec {
   std::optional<WidthSpec> width;
   std::optional<CollisionTimesSpec> collision_times;
   std::optional<SnapshotsSpec> snapshots;
+  bool operator==(const ObserveSpec&) const = default;
 };
 
 struct OutputSpec {

@@ -54,6 +54,34 @@ void wall(std::ostream& out, std::string_view face, const WallSpec& w) {
   section(out, "walls." + std::string(face), e);
 }
 
+void observe(std::ostream& out, const ObserveSpec& o) {
+  if (const auto& p = o.profiles)
+    section(out, "observe.profiles",
+            {{"dy", format_number(p->dy)}, {"every", format_number(p->every)}});
+  if (const auto& w = o.width)
+    section(out, "observe.width",
+            {{"heights", list(w->heights)},
+             {"half_height", format_number(w->half_height)},
+             {"dx", format_number(w->dx)},
+             {"every", format_number(w->every)}});
+  if (const auto& c = o.collision_times) {
+    section(out, "observe.collision_times",
+            {{"tau_min", format_number(c->tau_min)},
+             {"tau_max", format_number(c->tau_max)},
+             {"per_decade", std::to_string(c->per_decade)},
+             {"linear_max", format_number(c->linear_max)},
+             {"linear_bins", std::to_string(c->linear_bins)},
+             {"impulse_min", format_number(c->impulse_min)},
+             {"impulse_max", format_number(c->impulse_max)},
+             {"blocks", std::to_string(c->blocks)},
+             {"cutoffs", list(c->cutoffs)}});
+    for (const auto& r : c->regions)
+      out << "\n[[observe.collision_times.region]]\nname = " << quoted(r.name)
+          << "\nx = " << list(r.x) << "\ny = " << list(r.y) << "\n";
+  }
+  if (const auto& sn = o.snapshots) section(out, "observe.snapshots", {{"times", list(sn->times)}});
+}
+
 }  // namespace
 
 std::string to_toml(const Scene& s) {
@@ -95,6 +123,7 @@ std::string to_toml(const Scene& s) {
            {"overlap_tolerance", format_number(r.overlap_tolerance)}});
   section(out, "output", {{"collision_log", s.output.collision_log ? "true" : "false"}});
   if (s.checkpoint_every) section(out, "checkpoint", {{"every", format_number(*s.checkpoint_every)}});
+  observe(out, s.observe);
   return out.str();
 }
 

@@ -175,6 +175,26 @@ std::vector<double> SceneReader::numbers(std::string_view key, std::size_t n, Ra
   return out;
 }
 
+std::vector<double> SceneReader::list(std::string_view key, Range range, std::size_t min_size) {
+  const toml::node& node = require(key);
+  auto a = node.as_array();
+  if (!a) fail(key, "must be an array of numbers, got " + show(node));
+  if (a->size() < min_size)
+    fail(key, "must have at least " + std::to_string(min_size) +
+                  (min_size == 1 ? " entry" : " entries") + ", got " + std::to_string(a->size()));
+  std::vector<double> out;
+  for (std::size_t k = 0; k < a->size(); ++k)
+    out.push_back(check(*a->get(k), path(key), range, "entry " + std::to_string(k) + " "));
+  return out;
+}
+
+std::string SceneReader::required_string(std::string_view key) {
+  const toml::node& n = require(key);
+  auto s = n.as_string();
+  if (!s) fail(key, "must be a string, got " + show(n));
+  return s->get();
+}
+
 std::optional<SceneReader> SceneReader::table(std::string_view key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

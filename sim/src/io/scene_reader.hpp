@@ -61,6 +61,9 @@ class SceneReader {
   // An array of exactly n numbers, each in range; `fallback` when absent (required if empty).
   std::vector<double> numbers(std::string_view key, std::size_t n, Range range,
                               const std::vector<double>& fallback = {});
+  // An array of at least `min_size` numbers, each in range; required.
+  std::vector<double> list(std::string_view key, Range range, std::size_t min_size = 1);
+  std::string required_string(std::string_view key);
   std::optional<SceneReader> table(std::string_view key);
 
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
@@ -86,8 +89,9 @@ inline const std::vector<std::string_view> wall_names{"reflecting", "lossy", "pe
 inline const std::vector<std::string_view> form_names{"uniform", "one-sided", "gaussian"};
 inline const std::vector<std::string_view> placement_names{"grow", "random"};
 
-// Parts of parse_scene (scene_grains.cpp, scene_set.cpp).
+// Parts of parse_scene (scene_grains.cpp, scene_set.cpp, scene_observe.cpp).
 void read_grains(SceneReader& top, Scene& scene);
+void read_observe(SceneReader& top, Scene& scene);  // after [box] and [run]
 void apply_set(toml::table& root, const std::string& set);
 
 }  // namespace chute::scene_io

@@ -11,11 +11,12 @@
 
 namespace chute {
 
-// The measured interval [t0, t0 + T] and the box, as every observer needs them.
+// The measured interval [t0, t0 + T], the box, and the number of grains (ids 0 .. n-1).
 template <int D>
 struct Window {
   double t0 = 0.0, T = 0.0;
   World<D> world;
+  int n = 0;
 };
 
 template <int D>
