@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     const chute::Scene scene = chute::parse_scene(a.scene, a.sets);
     if (a.command == "check") {
       std::fputs(scene.resolved_toml.c_str(), stdout);
+      if (!scene.resolved_toml.empty() && scene.resolved_toml.back() != '\n') std::fputc('\n', stdout);
       return 0;
     }
     chute::RunOptions o;

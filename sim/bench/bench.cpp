@@ -1,17 +1,21 @@
 // chute_bench: throughput, scaling, effect cost and memory of the engine; prints its figures.
 // Not a test: nothing here passes or fails. Usage in sim/bench/README.md.
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/engine.hpp"
 #include "core/prepare.hpp"
 #include "io/build.hpp"
+#include "io/h5_reader.hpp"
+#include "io/run.hpp"
 #include "io/scene.hpp"
 
 namespace chute {
@@ -91,18 +95,19 @@ void scaling(const std::vector<int>& ns, double phi, double seconds) {
   }
 }
 
-// A scene's engine after warm-up, measured for `seconds` of wall time.
-template <Mode M>
-Rate run_scene_engine(const Scene& sc, double warmup, double seconds) {
-  const World<3> w = build_world<3>(sc);
-  Engine<3, M> e(w, initial_state<3>(sc, w));
-  e.run_until(warmup);
-  return measure(e, seconds);
-}
-
-Rate scene_rate(const Scene& sc, double warmup, double seconds) {
-  return sc.has_gravity ? run_scene_engine<Mode::gravity>(sc, warmup, seconds)
-                        : run_scene_engine<Mode::free>(sc, warmup, seconds);
+// A scene run through the real driver (observers included) for `duration` after `warmup`; the
+// rate is the driver's own: measured events over measured wall seconds.
+double driver_rate(const std::string& path, std::vector<std::string> sets, double warmup,
+                   double duration) {
+  sets.push_back("run.warmup=" + std::to_string(warmup));
+  sets.push_back("run.duration=" + std::to_string(duration));
+  const std::string out = "/tmp/chute_bench_" + std::to_string(getpid()) + ".h5";
+  run_scene(parse_scene(path, sets), RunOptions{out, true});
+  const double rate = read_attr_int64(out, "/run", "measured_events") /
+                      read_attr_double(out, "/run", "measured_seconds");
+  std::filesystem::remove(out);
+  std::filesystem::remove(out + ".xmf");
+  return rate;
 }
 
 void chute_scene(const std::string& path, double warmup, double seconds) {
@@ -125,31 +130,49 @@ void chute_scene(const std::string& path, double warmup, double seconds) {
               peak_rss_mb() * 1048576.0 / std::max<long long>(sc.grains ? sc.grains->count : 1, 1));
 }
 
-// (d) the scene as given against the same scene with one effect present but inert.
-void effects(const std::string& path, double warmup, double seconds, int repeats) {
-  const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
-      {"base (all optional effects absent)", {}},
-      {"base again (noise floor)", {}},
-      {"+ gravity, g = 0", {"gravity.g=0"}},
-      {"+ lossy side walls, loss = 0", {"walls.x.type=lossy", "walls.x.loss=0"}},
-      {"+ sieve, p = 1", {"walls.bottom.type=sieve", "walls.bottom.p=1"}},
-      {"+ constant restitution, mu = 1", {"restitution.law=constant", "restitution.mu=1"}},
-      {"+ constant mu = 1 and TC, t_c = 1e-300",
-       {"restitution.law=constant", "restitution.mu=1", "restitution.tc=1e-300"}},
-  };
-  std::printf("# (d) effect cost on %s: events/s, %d repeats of %.0f s each\n", path.c_str(), repeats,
-              seconds);
+// (d) one scene against variants of it, each run `repeats` times, interleaved so that drifts of
+// the machine hit all alike; the spread of the repeats is the noise floor.
+struct Variant {
+  std::string name, path;
+  std::vector<std::string> sets;
+};
+
+void compare(const std::string& title, const std::vector<Variant>& variants, double warmup,
+             double duration, int repeats) {
+  std::printf("# (d) %s: events/s, mean +- standard error of %d repeats of %g time units\n",
+              title.c_str(), repeats, duration);
   std::vector<std::vector<double>> r(variants.size());
-  for (int k = 0; k < repeats; ++k)  // interleaved, so drifts of the machine hit all alike
+  for (int k = 0; k < repeats; ++k)
     for (std::size_t v = 0; v < variants.size(); ++v)
-      r[v].push_back(scene_rate(parse_scene(path, variants[v].second), warmup, seconds).per_second);
+      r[v].push_back(driver_rate(variants[v].path, variants[v].sets, warmup, duration));
+  std::vector<double> mean(variants.size(), 0.0), se(variants.size(), 0.0);
   for (std::size_t v = 0; v < variants.size(); ++v) {
-    double m = 0.0, var = 0.0;
-    for (double x : r[v]) m += x / r[v].size();
-    for (double x : r[v]) var += (x - m) * (x - m) / std::max<std::size_t>(r[v].size() - 1, 1);
-    std::printf("%-45s %10.4g +- %.2g events/s\n", variants[v].first.c_str(), m,
-                std::sqrt(var / r[v].size()));
+    for (double x : r[v]) mean[v] += x / r[v].size();
+    for (double x : r[v]) se[v] += (x - mean[v]) * (x - mean[v]) / std::max<std::size_t>(r[v].size() - 1, 1);
+    se[v] = std::sqrt(se[v] / r[v].size());
+    std::printf("%-50s %10.4g +- %.2g  (%+.1f%% vs first)\n", variants[v].name.c_str(), mean[v],
+                se[v], 100.0 * (mean[v] / mean[0] - 1.0));
   }
+}
+
+void effects(const std::string& dir, double warmup, double duration, int repeats) {
+  const std::string base = dir + "/inert_base.toml";
+  compare("optional effects present but inert, on " + base,
+          {{"base (all optional effects absent)", base, {}},
+           {"base again (noise floor)", base, {}},
+           {"+ gravity, g = 0", base, {"gravity.g=0"}},
+           {"+ lossy side walls, loss = 0", base, {"walls.x.type=lossy", "walls.x.loss=0"}},
+           {"+ sieve, p = 1", base, {"walls.bottom.type=sieve", "walls.bottom.p=1"}},
+           {"+ constant restitution, mu = 1", base, {"restitution.law=constant", "restitution.mu=1"}},
+           {"+ constant mu = 1 and TC, t_c = 1e-300", base,
+            {"restitution.law=constant", "restitution.mu=1", "restitution.tc=1e-300"}}},
+          warmup, duration, repeats);
+  const std::string on = dir + "/chute_observers_on.toml", off = dir + "/chute_observers_off.toml";
+  compare("observers on a small 3D chute",
+          {{"chute, no observers", off, {}},
+           {"chute, no observers again (noise floor)", off, {}},
+           {"chute, every observer on", on, {}}},
+          warmup, duration, repeats);
 }
 
 std::vector<double> doubles(const char* s) {
@@ -179,7 +202,7 @@ int main(int argc, char** argv) {
       scaling(ns, 0.25, argc > 3 ? std::atof(argv[3]) : 5.0);
     } else if (what == "chute" && argc > 2) {
       chute_scene(argv[2], argc > 3 ? std::atof(argv[3]) : 100.0, argc > 4 ? std::atof(argv[4]) : 20.0);
-    } else if (what == "effects" && argc > 2) {
+    } else if (what == "effects" && argc > 2) {  // argv[2]: the folder of the bench scenes
       effects(argv[2], argc > 3 ? std::atof(argv[3]) : 20.0, argc > 4 ? std::atof(argv[4]) : 3.0,
               argc > 5 ? std::atoi(argv[5]) : 5);
     } else {
@@ -187,7 +210,7 @@ int main(int argc, char** argv) {
           "usage: chute_bench cube [PHIS [N [SECONDS]]]\n"
           "       chute_bench scaling [NS [SECONDS]]\n"
           "       chute_bench chute SCENE.toml [WARMUP [SECONDS]]\n"
-          "       chute_bench effects SCENE.toml [WARMUP [SECONDS [REPEATS]]]\n",
+          "       chute_bench effects SCENE_DIR [WARMUP [DURATION [REPEATS]]]\n",
           stderr);
       return 2;
     }

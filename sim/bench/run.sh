@@ -9,4 +9,4 @@ echo "# commit: $(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)"
 "$bin" cube 0.3,0.5,0.58 32000 10
 "$bin" chute sim/scenes/paper/spheres3d_poly15.toml 200 30
 "$bin" scaling 1000,10000,100000,1000000 5
-"$bin" effects sim/scenes/bench/inert_base.toml 2 3 5
+"$bin" effects sim/scenes/bench 20 3 5
