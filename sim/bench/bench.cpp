@@ -95,12 +95,12 @@ void scaling(const std::vector<int>& ns, double phi, double seconds) {
   }
 }
 
-// A scene run through the real driver (observers included) for `duration` after `warmup`; the
-// rate is the driver's own: measured events over measured wall seconds.
+// A scene run through the real driver (observers included) for `duration` after `warmup` (both as
+// in the scene when negative); the rate is the driver's own: measured events over wall seconds.
 double driver_rate(const std::string& path, std::vector<std::string> sets, double warmup,
                    double duration) {
-  sets.push_back("run.warmup=" + std::to_string(warmup));
-  sets.push_back("run.duration=" + std::to_string(duration));
+  if (warmup >= 0.0) sets.push_back("run.warmup=" + std::to_string(warmup));
+  if (duration >= 0.0) sets.push_back("run.duration=" + std::to_string(duration));
   const std::string out = "/tmp/chute_bench_" + std::to_string(getpid()) + ".h5";
   run_scene(parse_scene(path, sets), RunOptions{out, true});
   const double rate = read_attr_int64(out, "/run", "measured_events") /
@@ -139,8 +139,7 @@ struct Variant {
 
 void compare(const std::string& title, const std::vector<Variant>& variants, double warmup,
              double duration, int repeats) {
-  std::printf("# (d) %s: events/s, mean +- standard error of %d repeats of %g time units\n",
-              title.c_str(), repeats, duration);
+  std::printf("# (d) %s: events/s, mean +- standard error of %d repeats\n", title.c_str(), repeats);
   std::vector<std::vector<double>> r(variants.size());
   for (int k = 0; k < repeats; ++k)
     for (std::size_t v = 0; v < variants.size(); ++v)
@@ -172,7 +171,7 @@ void effects(const std::string& dir, double warmup, double duration, int repeats
           {{"chute, no observers", off, {}},
            {"chute, no observers again (noise floor)", off, {}},
            {"chute, every observer on", on, {}}},
-          warmup, duration, repeats);
+          -1.0, -1.0, repeats);
 }
 
 std::vector<double> doubles(const char* s) {
