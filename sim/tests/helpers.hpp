@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/engine.hpp"
+#include "core/prepare.hpp"
 #include "io/build.hpp"
 #include "io/scene.hpp"
 
@@ -47,6 +48,39 @@ struct Grains {
     return *this;
   }
 };
+
+// Side of the cube holding n grains of radius 1 at packing fraction phi.
+template <int D>
+double box_side(int n, double phi) {
+  return std::pow(n * grain_volume<D>(1.0) / phi, 1.0 / D);
+}
+
+template <int D>
+World<D> periodic_world(double side, double h, std::uint64_t seed) {
+  World<D> w;
+  w.L = Vec<D>::Constant(side);
+  w.inv_period = Vec<D>::Constant(1.0 / side);
+  w.h = h;
+  w.seed = seed;
+  return w;
+}
+
+// Monodisperse grains (a = 1, m = 1) at kT = 1, placed at random and grown (Lubachevsky-Stillinger)
+// to the world's packing fraction.
+template <int D>
+State<D> gas(int n, const World<D>& w) {
+  GrainsSpec g;
+  g.count = n;
+  g.placement = "grow";
+  return prepare_grains<D>(g, w, "test gas");
+}
+
+template <int D>
+double kinetic(const State<D>& s) {
+  double k = 0.0;
+  for (int i = 0; i < s.size(); ++i) k += 0.5 * s.mass[i] * s.v[i].squaredNorm();
+  return k;
+}
 
 inline std::string scene_path(const std::string& name) {
   return std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/" + name;

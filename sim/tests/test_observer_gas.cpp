@@ -17,7 +17,13 @@
 #include "io/h5_writer.hpp"
 #include "observers/collision_times.hpp"
 
+#include "helpers.hpp"
+
 using namespace chute;
+using chute::test::box_side;
+using chute::test::gas;
+using chute::test::kinetic;
+using chute::test::periodic_world;
 
 namespace {
 
@@ -94,35 +100,9 @@ struct FreeTimeTheory {
 // ---------------------------------------------------------------------------------------------
 // Set-up (as in test_gas.cpp): N monodisperse grains in a periodic box at packing fraction phi.
 
-template <int D>
-double box_side(int n, double phi) {
-  return std::pow(n * grain_volume<D>(1.0) / phi, 1.0 / D);
-}
 
-template <int D>
-World<D> periodic_world(double side, double h, std::uint64_t seed) {
-  World<D> w;
-  w.L = Vec<D>::Constant(side);
-  w.inv_period = Vec<D>::Constant(1.0 / side);
-  w.h = h;
-  w.seed = seed;
-  return w;
-}
 
-template <int D>
-State<D> gas(int n, const World<D>& w) {
-  GrainsSpec g;
-  g.count = n;
-  g.placement = "grow";
-  return prepare_grains<D>(g, w, "test_observer_gas");
-}
 
-template <int D>
-double kinetic(const State<D>& s) {
-  double k = 0.0;
-  for (int i = 0; i < s.size(); ++i) k += 0.5 * s.mass[i] * s.v[i].squaredNorm();
-  return k;
-}
 
 // ---------------------------------------------------------------------------------------------
 // The observer's histograms of one run, read back from its HDF5 output.
