@@ -64,13 +64,15 @@ Rate measure(Engine<3, M>& e, double seconds) {
   return {ev / s, co / s, s, (e.counters.stale - c0.stale) / std::max(ev, 1.0)};
 }
 
-void cube(int n, const std::vector<double>& phis, double seconds) {
-  std::printf("# (a) elastic monodisperse spheres, periodic cube, N = %d, single thread\n", n);
+void cube(int n, const std::vector<double>& phis, double seconds, double shell) {
+  std::printf("# (a) elastic monodisperse spheres, periodic cube, N = %d, single thread, "
+              "neighbour cube half-width %.2f a\n", n, shell);
   std::printf("%6s %12s %14s %10s %10s\n", "phi", "prepare_s", "collisions/s", "events/s", "stale/ev");
   for (double phi : phis) {
     World<3> w;
     const auto t0 = std::chrono::steady_clock::now();
     const State<3> s = grown_cube(n, phi, w);
+    w.h = shell;
     const double prep = seconds_since(t0);
     Engine<3, Mode::free> e(w, s);
     measure(e, 2.0);  // equilibrate after growth
@@ -194,7 +196,7 @@ int main(int argc, char** argv) {
   try {
     if (what == "cube") {
       cube(argc > 3 ? std::atoi(argv[3]) : 32000, doubles(argc > 2 ? argv[2] : "0.3,0.5,0.58"),
-           argc > 4 ? std::atof(argv[4]) : 10.0);
+           argc > 4 ? std::atof(argv[4]) : 10.0, argc > 5 ? std::atof(argv[5]) : 0.4);
     } else if (what == "scaling") {
       std::vector<int> ns;
       for (double x : doubles(argc > 2 ? argv[2] : "1000,10000,100000,1000000")) ns.push_back(static_cast<int>(x));
@@ -206,7 +208,7 @@ int main(int argc, char** argv) {
               argc > 5 ? std::atoi(argv[5]) : 5);
     } else {
       std::fputs(
-          "usage: chute_bench cube [PHIS [N [SECONDS]]]\n"
+          "usage: chute_bench cube [PHIS [N [SECONDS [SHELL]]]]\n"
           "       chute_bench scaling [NS [SECONDS]]\n"
           "       chute_bench chute SCENE.toml [WARMUP [SECONDS]]\n"
           "       chute_bench effects SCENE_DIR [WARMUP [DURATION [REPEATS]]]\n",

@@ -14,37 +14,36 @@ class Calendar {
     n_ = n;
     leaves_ = 1;
     while (leaves_ < n) leaves_ <<= 1;
-    time_.assign(n, kInf);
-    node_.assign(2 * leaves_, -1);
-    for (int i = 0; i < n; ++i) node_[leaves_ + i] = i;
-    for (int k = leaves_ - 1; k >= 1; --k) node_[k] = winner(node_[2 * k], node_[2 * k + 1]);
+    tree_.assign(2 * leaves_, Node{kInf, -1});
+    for (int i = 0; i < n; ++i) tree_[leaves_ + i].i = i;
+    for (int k = leaves_ - 1; k >= 1; --k) tree_[k] = winner(tree_[2 * k], tree_[2 * k + 1]);
   }
 
   int size() const { return n_; }
-  int top() const { return node_[1]; }
-  double time(int i) const { return time_[i]; }
+  int top() const { return tree_[1].i; }
+  double time(int i) const { return tree_[leaves_ + i].t; }
 
+  // Each node holds its subtree's winner (time and grain), so a level costs one cache line.
   void update(int i, double t) {
-    time_[i] = t;
-    int k = (leaves_ + i) >> 1;
-    while (k >= 1) {
-      const int w = winner(node_[2 * k], node_[2 * k + 1]);
-      if (node_[k] == w && w != i) break;  // nothing above can change
-      node_[k] = w;
-      k >>= 1;
+    int k = leaves_ + i;
+    tree_[k].t = t;
+    for (k >>= 1; k >= 1; k >>= 1) {
+      const Node w = winner(tree_[2 * k], tree_[2 * k + 1]);
+      if (w.i == tree_[k].i && w.t == tree_[k].t) break;  // nothing above can change
+      tree_[k] = w;
     }
   }
 
  private:
   static constexpr double kInf = __builtin_inf();
-  int winner(int a, int b) const {
-    if (b < 0) return a;
-    if (a < 0) return b;
-    return time_[b] < time_[a] ? b : a;  // equal times: lower index (a < b) wins
-  }
+  struct Node {
+    double t;
+    std::int32_t i;
+  };
+  // The left subtree holds the lower indices, so an equal time keeps the left one.
+  static Node winner(const Node& a, const Node& b) { return b.t < a.t ? b : a; }
   int n_ = 0, leaves_ = 1;
-  std::vector<double> time_;
-  std::vector<std::int32_t> node_;
+  std::vector<Node> tree_;
 };
 
 }  // namespace chute
