@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command of README.md (`bash envs/test.sh`, from the repository root; CI: .ci/run).
-# Stages: setup, configure, build, C++ tests, Python tests, smoke workflow; each timed.
+# Stages: setup, configure, build, C++ tests, the fast C++ tests again under AddressSanitizer and
+# UndefinedBehaviorSanitizer (build-asan/), Python tests, smoke workflow; each timed.
 # Stops at the first failing stage and exits with its status.
 set -euo pipefail
 
@@ -50,6 +51,11 @@ stage setup bash envs/setup.sh
 stage configure cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 stage build cmake --build build -j2
 stage ctest ctest --test-dir build --output-on-failure -j2
+stage asan-conf cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHUTE_SANITIZE=ON
+stage asan-build cmake --build build-asan -j2 --target chute chute_tests
+# The long physics runs (gas statistics, long chutes) are left to the plain build.
+stage asan-test env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  build-asan/bin/chute_tests --gtest_brief=1 '--gtest_filter=-Gas*:ObserverGas*:Chute.Long*'
 
 if [[ -d tests ]] && [[ -n "$(find tests \( -name 'test_*.py' -o -name '*_test.py' \) -print -quit)" ]]; then
   stage pytest /usr/bin/python3 -m pytest -q tests
