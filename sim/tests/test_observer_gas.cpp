@@ -18,59 +18,18 @@
 #include "observers/collision_times.hpp"
 
 #include "helpers.hpp"
+#include "kinetic_theory.hpp"
 
 using namespace chute;
 using chute::test::box_side;
 using chute::test::gas;
 using chute::test::kinetic;
 using chute::test::periodic_world;
+using namespace chute::test;
 
 namespace {
 
-// Units: grain radius a = 1 (diameter sigma = 2), mass m = 1, kT = 1 at preparation.
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kSigma = 2.0;
 const std::string kGroup = "/observers/collision_times";
-
-// ---------------------------------------------------------------------------------------------
-// Theory (copied from test_gas.cpp, which derives it).
-//
-// Contact value from the virial: g(sigma) = (Z - 1)/(2^(D-1) phi), with Carnahan-Starling (3D) or
-// Henderson (2D)   Z_CS = (1 + phi + phi^2 - phi^3)/(1 - phi)^3,   Z_H = (1 + phi^2/8)/(1 - phi)^2.
-double z_theory(int dim, double phi) {
-  if (dim == 3) return (1.0 + phi + phi * phi - phi * phi * phi) / std::pow(1.0 - phi, 3);
-  return (1.0 + phi * phi / 8.0) / ((1.0 - phi) * (1.0 - phi));
-}
-double g_contact(int dim, double phi) { return (z_theory(dim, phi) - 1.0) / (std::pow(2.0, dim - 1) * phi); }
-
-// Enskog collision rate of one grain, Gamma = n g(sigma) S <|u|>, with S = pi sigma^2 (3D) or 2 sigma (2D)
-// and the Maxwellian relative speed (reduced mass m/2):
-//   3D Gamma = 4 sqrt(pi) n sigma^2 g(sigma) sqrt(kT/m),   2D Gamma = 2 sqrt(pi) n sigma g(sigma) sqrt(kT/m).
-// The Enskog mean free time is 1/Gamma.
-double cross_section(int dim) { return dim == 3 ? kPi * kSigma * kSigma : 2.0 * kSigma; }
-double mean_relative_speed_all(int dim) { return dim == 3 ? 4.0 / std::sqrt(kPi) : std::sqrt(kPi); }
-double enskog_rate(int dim, double n, double phi, double kT) {
-  return n * g_contact(dim, phi) * cross_section(dim) * mean_relative_speed_all(dim) * std::sqrt(kT);
-}
-
-// Maxwell speed densities (c = |v| sqrt(m/kT)):  3D f(c) = sqrt(2/pi) c^2 e^(-c^2/2),  2D f(c) = c e^(-c^2/2).
-double maxwell(int dim, double c) {
-  return dim == 3 ? std::sqrt(2.0 / kPi) * c * c * std::exp(-0.5 * c * c) : c * std::exp(-0.5 * c * c);
-}
-
-// Speed-dependent rate lambda(v) = n g(sigma) S <|v - v'|>_v' with
-//   3D, u0 = sqrt(2), x = c/u0: <|v - v'|> = u0 [(x + 1/(2x)) erf(x) + e^(-x^2)/sqrt(pi)],
-//   2D, y = c^2/4:              <|v - v'|> = sqrt(pi/2) e^(-y) [(1 + 2y) I0(y) + 2y I1(y)].
-double mean_relative_speed(int dim, double c) {
-  if (dim == 3) {
-    const double u0 = std::sqrt(2.0), x = c / u0;
-    if (x < 1e-6) return u0 * 2.0 / std::sqrt(kPi) * (1.0 + x * x / 3.0);
-    return u0 * ((x + 0.5 / x) * std::erf(x) + std::exp(-x * x) / std::sqrt(kPi));
-  }
-  const double y = 0.25 * c * c;
-  return std::sqrt(kPi / 2.0) * std::exp(-y) *
-         ((1.0 + 2.0 * y) * std::cyl_bessel_i(0.0, y) + 2.0 * y * std::cyl_bessel_i(1.0, y));
-}
 
 // Intervals between a grain's consecutive collisions (molecular chaos; speeds leaving collisions weighted
 // by lambda): P(tau) = <lambda^2 e^(-lambda tau)>/<lambda>, mean 1/<lambda> (Enskog's 1/Gamma), and in units
