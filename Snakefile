@@ -16,6 +16,7 @@ include: "rules/simulate.smk"
 include: "rules/figures.smk"
 include: "rules/data.smk"
 include: "rules/paper.smk"
+include: "rules/accuracy.smk"
 
 
 rule figures:

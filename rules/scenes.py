@@ -32,13 +32,13 @@ def region_name(h):
     return f"h{round(h):03d}"
 
 
-def build(run, scale, seed):
-    """The scene as a dict, ready for to_toml."""
+def build(run, scale, seed, width=None, height=None):
+    """The scene as a dict, ready for to_toml; `width` and `height` replace the scale's."""
     scene = tomllib.loads((ROOT / "sim/scenes/paper" / f"{run}.toml").read_text())
     size = scene["box"]["size"]
     kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "2d")
-    width = param(run, scale, {"3d": "width3d", "2d": "width2d", "sweep": "width_sweep"}[kind])
-    height = param(run, scale, "height")
+    width = width or param(run, scale, {"3d": "width3d", "2d": "width2d", "sweep": "width_sweep"}[kind])
+    height = height or param(run, scale, "height")
     ratio = width / size[0] * height / size[1]
     if is_3d_chute(run):
         ratio *= width / size[2]
@@ -106,11 +106,15 @@ def main(argv):
     if len(argv) != 5:
         sys.exit("usage: scenes.py RUN SCALE SEED OUT.toml")
     run, scale, seed, out = argv[1], argv[2], int(argv[3]), pathlib.Path(argv[4])
-    text = (f"# {run} at the {scale} scale, seed {seed}: written by rules/scenes.py from "
-            f"sim/scenes/paper/{run}.toml\n" + to_toml(build(run, scale, seed)) + "\n")
+    write(out, f"# {run} at the {scale} scale, seed {seed}: written by rules/scenes.py from "
+               f"sim/scenes/paper/{run}.toml", build(run, scale, seed))
+
+
+def write(out, header, scene):
+    """Writes the scene to `out` through a temporary file."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".tmp")
-    tmp.write_text(text)
+    tmp.write_text(header + "\n" + to_toml(scene) + "\n")
     tmp.replace(out)
 
 

@@ -112,7 +112,6 @@ void read_sections(SceneReader& top, Scene& s) {
   if (!box) top.fail("box", "required section [box] is missing");
   s.box = box->numbers("size", static_cast<std::size_t>(s.dimension), positive);
   box->finish();
-  read_grains(top, s);
   if (auto gravity = top.table("gravity")) {
     s.has_gravity = true;
     s.g = gravity->required_number("g", non_negative);
@@ -120,6 +119,7 @@ void read_sections(SceneReader& top, Scene& s) {
   }
   if (auto law = top.table("restitution")) s.restitution = read_law(*law, true);
   read_walls(top, s);
+  read_grains(top, s);  // after the walls: a state's grains may cross periodic faces
   read_run(top, s.run);
   check_periodic_axes(top, s);
   read_observe(top, s);

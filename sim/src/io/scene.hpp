@@ -142,7 +142,8 @@ struct Scene {
   // faces: [axis][0 = low, 1 = high]; axis 0 = x, 1 = y, 2 = z
   std::array<std::array<WallSpec, 2>, 3> walls{};
   std::optional<GrainsSpec> grains;
-  std::vector<ExplicitGrain> grain_list;
+  std::vector<ExplicitGrain> grain_list;  // [[grain]] tables, or the grains of [state] file
+  std::string state_file;               // [state] file: /state of an earlier output (empty: none)
   RunSpec run;
   OutputSpec output;
   ObserveSpec observe;

@@ -1,11 +1,14 @@
-// Grains of a scene: [grains] (a radius distribution to draw) or [[grain]] tables (given one by one).
-// Contract: [grains] packs at most 0.74 (3D) / 0.90 (2D) of the box; explicit grains lie inside it, apart.
+// Grains of a scene: [grains] (a radius distribution to draw), [[grain]] tables (given one by one)
+// or [state] file (the final /state of an earlier output: a warm state to start from).
+// Contract: [grains] packs at most 0.74 (3D) / 0.90 (2D) of the box; explicit grains lie inside it,
+// apart; the grains of a state file may overlap or poke out by round-off, at most state_slack a.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <numeric>
 
+#include "io/h5_reader.hpp"
 #include "io/scene_reader.hpp"
 
 namespace chute {
@@ -45,6 +48,7 @@ double mean_radius_power(const GrainsSpec& g, int dimension) {
 namespace {
 
 constexpr std::int64_t max_count = 50'000'000;
+constexpr double state_slack = 1e-9;  // the default run.overlap_tolerance, in a
 const char* const axis_names[] = {"x", "y", "z"};
 
 
@@ -75,8 +79,10 @@ void read_distribution(SceneReader r, const SceneReader& top, Scene& s) {
   s.grains = g;
 }
 
-// The pair (a, b), a < b in file order, with the smallest b whose disks or spheres overlap.
-std::optional<std::pair<std::size_t, std::size_t>> first_overlap(const std::vector<ExplicitGrain>& gs) {
+// The pair (a, b), a < b in file order, with the smallest b whose disks or spheres overlap by
+// more than `slack`.
+std::optional<std::pair<std::size_t, std::size_t>> first_overlap(const std::vector<ExplicitGrain>& gs,
+                                                                 double slack = 0.0) {
   std::vector<std::size_t> order(gs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(),
@@ -92,7 +98,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_overlap(const std::vect
       double d2 = 0.0;
       for (std::size_t k = 0; k < gi.position.size(); ++k)
         d2 += (gi.position[k] - gj.position[k]) * (gi.position[k] - gj.position[k]);
-      const double contact = gi.radius + gj.radius;
+      const double contact = gi.radius + gj.radius - slack;
       if (d2 >= contact * contact) continue;
       const auto pair = std::minmax(order[p], order[q]);
       if (!best || std::make_pair(pair.second, pair.first) <
@@ -134,14 +140,62 @@ void read_list(SceneReader& top, Scene& s) {
   }
 }
 
+// [state] file = "OUT.h5": the grains of /state/{position,velocity,radius} of a chute output of
+// the same dimension, as explicit grains; the path is relative to the working directory.
+void read_state(SceneReader r, Scene& s) {
+  s.state_file = r.required_string("file");
+  r.finish();
+  const auto D = static_cast<std::size_t>(s.dimension);
+  std::vector<double> position, velocity, radius;
+  std::vector<hsize_t> dims, vdims;
+  try {
+    const H5Reader h5(s.state_file);
+    const std::int64_t dimension = h5.attr_int64("/", "dimension");
+    if (dimension != s.dimension)
+      r.fail("file", s.state_file + " holds a " + std::to_string(dimension) +
+                         "D state, the scene is " + std::to_string(s.dimension) + "D");
+    position = h5.doubles("/state/position", &dims);
+    velocity = h5.doubles("/state/velocity", &vdims);
+    radius = h5.doubles("/state/radius");
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(s.file, 0) == 0) throw;
+    r.fail("file", std::string("cannot read the state: ") + e.what());
+  }
+  const std::size_t n = radius.size();
+  if (n == 0 || dims != std::vector<hsize_t>{n, D} || vdims != dims)
+    r.fail("file", s.state_file + ": /state/position, velocity and radius disagree in shape");
+  for (std::size_t i = 0; i < n; ++i) {
+    ExplicitGrain g;
+    g.position.assign(position.begin() + i * D, position.begin() + (i + 1) * D);
+    g.velocity.assign(velocity.begin() + i * D, velocity.begin() + (i + 1) * D);
+    g.radius = radius[i];
+    for (std::size_t k = 0; k < D; ++k) {
+      const double inset = s.walls[k][0].kind == WallKind::periodic ? 0.0 : g.radius;
+      if (!(g.radius > 0) || !(g.position[k] >= inset - state_slack) ||
+          !(g.position[k] <= s.box[k] - inset + state_slack))
+        r.fail("file", s.state_file + ": grain " + std::to_string(i) + " of radius " +
+                           format_plain(g.radius) + " at " + axis_names[k] + " = " +
+                           format_plain(g.position[k]) + " is outside the box [0, " +
+                           format_plain(s.box[k]) + "]");
+    }
+    s.grain_list.push_back(std::move(g));
+  }
+  if (auto pair = first_overlap(s.grain_list, state_slack))
+    r.fail("file", s.state_file + ": grains " + std::to_string(pair->first) + " and " +
+                       std::to_string(pair->second) + " overlap");
+}
+
 }  // namespace
 
 void scene_io::read_grains(SceneReader& top, Scene& s) {
-  const bool drawn = top.has("grains"), listed = top.has("grain");
-  if (drawn && listed) top.fail("grain", "give [grains] or [[grain]] tables, not both");
-  if (!drawn && !listed) top.fail("grains", "no grains: give a [grains] section or [[grain]] tables");
-  if (drawn)
+  const int given = top.has("grains") + top.has("grain") + top.has("state");
+  if (given > 1) top.fail("grain", "give one of [grains], [[grain]] tables and [state], not several");
+  if (given == 0)
+    top.fail("grains", "no grains: give a [grains] section, [[grain]] tables or a [state] file");
+  if (top.has("grains"))
     read_distribution(*top.table("grains"), top, s);
+  else if (top.has("state"))
+    read_state(*top.table("state"), s);
   else
     read_list(top, s);
 }

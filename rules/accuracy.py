@@ -1,0 +1,118 @@
+"""The accuracy study: what each headline result's error costs in wall-clock time here.
+
+    /usr/bin/python3 rules/accuracy.py warm NAME SEED OUT.toml    scene of a warm state
+    /usr/bin/python3 rules/accuracy.py point NAME SEED OUT.toml   scene of a grid run
+
+Each grid run starts from a warm state (`[state] file`, the final grains of a warm-up run of its
+own seed) and measures for T after it, so a short run costs its T only and the grid's seeds are
+independent columns. The references are the committed long runs (paper/data/), at least ten times
+longer than the grid's longest run:
+  disks   2D disks, 15% polydispersity, 32a x 400a: alpha in the glass, the glass packing fraction
+          and the walls' share of the weight; reference disks_poly15 s1 + s2, 2 x 1500.
+  sweep   3D chutes 8a x 400a x 8a at p = 0.1, 0.8, 0.995: the slope of delta v against v_y over
+          these three; reference sweep16_p*_s1, 150 each.
+Axes: run length T (two decades each), size (cross-section and height), seeds 1-4, and the
+shortcuts (TC at three t_c, an elastic threshold, coarser sampling, constant restitution), each at
+T = 50 against the exact run of the same seed.
+"""
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import scenes  # noqa: E402
+
+SEEDS = [1, 2, 3, 4]
+GRID_SEED = 1000          # grid runs draw from seed GRID_SEED + s, not the warm-up's stream again
+SWEEP_P = [0.1, 0.8, 0.995]
+
+# Warm states: base run, box (width, height), warm-up time (the references' own warm-up).
+WARM = {"disks32x400": dict(run="disks_poly15", width=32.0, height=400.0, warmup=500.0),
+        "disks16x400": dict(run="disks_poly15", width=16.0, height=400.0, warmup=500.0),
+        "disks16x200": dict(run="disks_poly15", width=16.0, height=200.0, warmup=500.0),
+        "disks64x400": dict(run="disks_poly15", width=64.0, height=400.0, warmup=500.0)}
+WARM.update({f"sweep8_p{p:g}": dict(run=f"sweep16_p{p:g}", width=8.0, height=400.0, warmup=100.0)
+             for p in SWEEP_P})
+
+LENGTHS_DISKS = [1.5, 5.0, 15.0, 50.0, 150.0]
+LENGTHS_SWEEP = [0.15, 1.5, 15.0]
+SHORTCUT_T = 50.0
+SHORTCUT_WARMUP = 20.0    # shortcut runs settle into their own steady state before measuring
+SAMPLING = 0.5            # the workflow's sampling interval of profiles and width
+SWEEP_SAMPLING = 0.05     # the sweep's, so the shortest run has three samples
+
+# Shortcuts: name -> (changes to [restitution], sampling interval).
+SHORTCUTS = {"tc1e-4": ({"tc": 1e-4}, SAMPLING), "tc1e-3": ({"tc": 1e-3}, SAMPLING),
+             "tc1e-2": ({"tc": 1e-2}, SAMPLING),
+             "elastic0.01": ({"elastic_below": 0.01}, SAMPLING),
+             "elastic0.1": ({"elastic_below": 0.1}, SAMPLING),
+             "every2": ({}, 2.0), "every10": ({}, 10.0),
+             "constant0.9": ({"law": "constant", "mu": 0.9}, SAMPLING)}
+
+
+def point(warm, T, shortcut=None):
+    return dict(warm=warm, T=T, shortcut=shortcut)
+
+
+# The grid: name -> point. "disks32x400_T50" is the exact run the shortcuts are set against.
+POINTS = {f"disks32x400_T{T:g}": point("disks32x400", T) for T in LENGTHS_DISKS}
+POINTS.update({f"{w}_T{SHORTCUT_T:g}": point(w, SHORTCUT_T) for w in ("disks16x400", "disks16x200",
+                                                                   "disks64x400")})
+POINTS.update({f"disks32x400_T{SHORTCUT_T:g}_{c}": point("disks32x400", SHORTCUT_T, c)
+               for c in SHORTCUTS})
+POINTS.update({f"sweep8_p{p:g}_T{T:g}": point(f"sweep8_p{p:g}", T)
+               for p in SWEEP_P for T in LENGTHS_SWEEP})
+
+REFERENCES = {"disks": [f"paper/data/disks_poly15_s{s}.h5" for s in (1, 2)],
+              "sweep": [f"paper/data/sweep16_p{p:g}_s1.h5" for p in SWEEP_P]}
+
+
+def warm_file(name, seed):
+    return f"results/accuracy/warm/{name}_s{seed}.h5"
+
+
+def run_files():
+    return [f"results/accuracy/runs/{name}_s{s}.h5" for name in POINTS for s in SEEDS]
+
+
+def warm_scene(name, seed):
+    w = WARM[name]
+    scene = scenes.build(w["run"], "long", seed, width=w["width"], height=w["height"])
+    scene["run"].update(warmup=w["warmup"], duration=0.5)
+    scene.pop("observe")
+    scene.pop("checkpoint", None)
+    return scene
+
+
+def point_scene(name, seed):
+    p = POINTS[name]
+    w = WARM[p["warm"]]
+    scene = scenes.build(w["run"], "long", seed, width=w["width"], height=w["height"])
+    del scene["grains"]
+    scene["state"] = {"file": warm_file(p["warm"], seed)}
+    law, every = ({}, SWEEP_SAMPLING if name.startswith("sweep") else SAMPLING)
+    if p["shortcut"]:
+        law, every = SHORTCUTS[p["shortcut"]]
+        if law.get("law") == "constant":
+            scene["restitution"] = {"law": "constant"}
+        scene["restitution"].update({k: v for k, v in law.items() if k != "law"})
+    for obs in ("profiles", "width"):
+        if obs in scene["observe"]:
+            scene["observe"][obs]["every"] = every
+    scene["observe"].pop("snapshots", None)
+    scene["run"].update(warmup=SHORTCUT_WARMUP if p["shortcut"] else 0.0, duration=p["T"],
+                        seed=GRID_SEED + seed)
+    scene.pop("checkpoint", None)
+    return scene
+
+
+def main(argv):
+    if len(argv) != 5 or argv[1] not in ("warm", "point"):
+        sys.exit("usage: accuracy.py warm|point NAME SEED OUT.toml")
+    kind, name, seed, out = argv[1], argv[2], int(argv[3]), pathlib.Path(argv[4])
+    scene = (warm_scene if kind == "warm" else point_scene)(name, seed)
+    scenes.write(out, f"# accuracy study, {kind} {name}, seed {seed}: written by rules/accuracy.py",
+                 scene)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
