@@ -15,13 +15,14 @@ include: "rules/common.smk"
 include: "rules/simulate.smk"
 include: "rules/figures.smk"
 include: "rules/data.smk"
-include: "rules/paper.smk"
 include: "rules/accuracy.smk"
+include: "rules/paper.smk"
 
 
 rule figures:
     input:
         expand("results/{scale}/figures/{fig}.{ext}", scale=SCALE, fig=FIGURES, ext=["pdf", "png"]),
+        rules.figure_accuracy.output,
 
 
 rule test:

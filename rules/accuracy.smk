@@ -1,14 +1,15 @@
 # The accuracy study (rules/accuracy.py): warm states -> grid runs -> study.json -> Fig. S1.
 #   snakemake --cores 2 accuracy      re-runs the grid and rewrites paper/data/accuracy.json
 # The paper and the planner read the committed paper/data/accuracy.json through ancient().
-from accuracy import POINTS, SEEDS, WARM, run_files as accuracy_runs  # noqa: E402
+from accuracy import POINTS, REFERENCES as ACCURACY_REFERENCES, SEEDS, WARM  # noqa: E402
+from accuracy import run_files as accuracy_runs  # noqa: E402
 
 ACC = "results/accuracy"
 
 
 rule accuracy:
     input:
-        "paper/data/accuracy.json",
+        f"{ACC}/study.done",
 
 
 rule accuracy_scene:
@@ -76,3 +77,64 @@ rule accuracy_reduce:
         CONDA
     shell:
         "{params.py} {input.script} {input.run} {output} > {log} 2>&1"
+
+
+# Writes paper/data/accuracy.json (committed; no rule has it as output, so nothing re-runs the
+# grid by itself) and the stamp.
+rule accuracy_collect:
+    input:
+        runs=[f.replace("/runs/", "/reduced/") for f in accuracy_runs()],
+        warm=[f"{ACC}/warm/{w}_s{s}.h5" for w in WARM for s in SEEDS],
+        references=[ancient(f) for fs in ACCURACY_REFERENCES.values() for f in fs],
+        script="figures/collect_accuracy.py",
+        checks=CHECK_SCRIPTS,
+        loading="figures/runs.py",
+        analysis=ANALYSIS,
+    output:
+        touch(f"{ACC}/study.done"),
+    log:
+        f"{ACC}/logs/collect.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} --runs {ACC}/reduced --out paper/data/accuracy.json > {log} 2>&1"
+
+
+rule figure_accuracy:
+    input:
+        study=ancient("paper/data/accuracy.json"),
+        script="figures/figS1_accuracy.py",
+        style="figures/style.py",
+        analysis=ANALYSIS,
+    output:
+        pdf="results/committed/figures/figS1.pdf",
+        png="results/committed/figures/figS1.png",
+    log:
+        "results/committed/logs/figS1.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} --study {input.study} --out results/committed/figures/figS1 "
+        "> {log} 2>&1"
+
+
+rule accuracy_generated:
+    input:
+        study=ancient("paper/data/accuracy.json"),
+        script="figures/accuracy_tables.py",
+        analysis=ANALYSIS,
+    output:
+        numbers="paper/generated/accuracy.tex",
+        table="paper/generated/accuracy_table.tex",
+    log:
+        "results/committed/logs/accuracy_tables.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} --study {input.study} --out paper/generated > {log} 2>&1"

@@ -34,6 +34,8 @@ rule paper:
         bib="paper/refs.bib",
         generated=rules.generated.output,
         figures=expand("results/{scale}/figures/{fig}.pdf", scale=SCALE, fig=FIGURES),
+        accuracy=rules.accuracy_generated.output,
+        accuracy_figure=rules.figure_accuracy.output.pdf,
     output:
         "paper/main.pdf",
     log:

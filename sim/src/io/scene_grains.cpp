@@ -148,19 +148,19 @@ void read_state(SceneReader r, Scene& s) {
   const auto D = static_cast<std::size_t>(s.dimension);
   std::vector<double> position, velocity, radius;
   std::vector<hsize_t> dims, vdims;
+  std::int64_t dimension = 0;
   try {
     const H5Reader h5(s.state_file);
-    const std::int64_t dimension = h5.attr_int64("/", "dimension");
-    if (dimension != s.dimension)
-      r.fail("file", s.state_file + " holds a " + std::to_string(dimension) +
-                         "D state, the scene is " + std::to_string(s.dimension) + "D");
+    dimension = h5.attr_int64("/", "dimension");
     position = h5.doubles("/state/position", &dims);
     velocity = h5.doubles("/state/velocity", &vdims);
     radius = h5.doubles("/state/radius");
   } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(s.file, 0) == 0) throw;
     r.fail("file", std::string("cannot read the state: ") + e.what());
   }
+  if (dimension != s.dimension)
+    r.fail("file", s.state_file + " holds a " + std::to_string(dimension) + "D state, the scene is " +
+                       std::to_string(s.dimension) + "D");
   const std::size_t n = radius.size();
   if (n == 0 || dims != std::vector<hsize_t>{n, D} || vdims != dims)
     r.fail("file", s.state_file + ": /state/position, velocity and radius disagree in shape");

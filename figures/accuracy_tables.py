@@ -1,0 +1,129 @@
+"""The accuracy study's numbers for the paper: macros \\acc{...} (accuracy.tex) and the shortcut
+table (accuracy_table.tex), from the committed record:
+
+    /usr/bin/python3 figures/accuracy_tables.py --study paper/data/accuracy.json --out paper/generated
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "rules"))
+import plan as planner  # noqa: E402
+from analysis import cost  # noqa: E402
+from tables import define, tex_escape  # noqa: E402
+
+FMT = {"alpha": ".3f", "phi": ".5f", "wall": ".4f", "slope": ".3f"}
+# The planner's worked example: the paper's 2D disks scene and these targets.
+EXAMPLE_SCENE = os.path.join(HERE, "..", "sim", "scenes", "paper", "disks_poly15.toml")
+EXAMPLE_TARGETS = {"alpha": 0.05, "phi": 1e-3, "wall": 1e-3}
+
+
+def sci(x, digits=2):
+    """x as TeX: 3.1 x 10^{-4} style below 1e-2, plain above."""
+    if not math.isfinite(x):
+        return r"\infty" if x > 0 else "--"
+    if x != 0 and (abs(x) < 1e-2 or abs(x) >= 1e4):
+        e = int(math.floor(math.log10(abs(x))))
+        return f"{x / 10 ** e:.{digits - 1}f}\\times 10^{{{e}}}"
+    return f"{x:.{digits}g}" if abs(x) < 1 else f"{x:.{max(digits, 1) - 1 + (abs(x) < 10)}f}"
+
+
+def macros(study):
+    records = cost.fitted_runs(study)
+    cm, em = cost.CostModel(study, records), cost.ErrorModel(study, records)
+    ref = study["reference"]
+    m = {}
+    for key in cost.RESULTS:
+        m[f"ref@{key}"] = f"{ref[key]:{FMT[key]}}"
+        f = em.fits[key]
+        m[f"A@{key}"] = f"${sci(f['A'])}$"
+        m[f"B@{key}"] = f"${sci(f['B'])}$"
+        m[f"gamma@{key}"] = f"{f['gamma']:.2f}" if math.isfinite(f["gamma"]) else "--"
+    m["ref@alpha_err"] = f"{ref['alpha_err']:.3f}"
+    m["ref@duration"] = f"{min(ref['duration']):g}"
+    for D in (2, 3):
+        e = cm.per_event[D]
+        m[f"t0@{D}"] = f"{e['t0']:.2f}"
+        m[f"w0@{D}"] = f"{e['w0'] * 1e6:.3f}"
+        m[f"w1@{D}"] = f"{e['w1'] * 1e6:.3f}"
+        m[f"maxratio@{D}"] = f"{e['max_ratio']:.2f}"
+        m[f"fitruns@{D}"] = str(e["runs"])
+    m["perevent@2400"] = f"{(cm.per_event[2]['w0'] + cm.per_event[2]['w1'] * math.log(2400)) * 1e6:.2f}"
+    nu = cm.nu2
+    m["nu32"], m["nu@a"], m["nu@b"] = f"{nu['nu_32']:.0f}", f"{nu['a']:.2f}", f"{nu['b']:.2f}"
+    for p, v in cm.nu3.items():
+        m[f"nu3@{p:g}"] = f"{v:.0f}"
+    regions, ratio = planner.region_costs(study)
+    for k, v in regions.items():
+        m[f"region@{k.replace(' ', '')}"] = f"{v['collisions']:.3g}"
+    m["events_per_collision"] = f"{ratio:.2f}"
+    # held-out checks
+    for point in cost.HELD_OUT:
+        rs = [r for r in study["runs"] if r["name"] == point]
+        r = rs[0]
+        pred = cm.wall(2, r["grains"], r["sim_time"], r["width"], r["height"])
+        meas = float(np.mean([x["wall_seconds"] for x in rs]))
+        m[f"held@{point}@wall"] = f"{pred:.1f}~s against {meas:.1f}~s"
+    T = max(study["design"]["lengths_disks"])
+    for key in ("alpha", "phi", "wall"):
+        meas = cost.errors(study, key, study["runs"])[T][0]
+        m[f"held@T@{key}"] = f"${sci(em.rms(key, T))}$ against ${sci(meas)}$"
+    # cost of the study
+    grid = sum(r["wall_seconds"] for r in study["runs"])
+    warm = sum(w["wall_seconds"] for w in study["warm"])
+    m["grid_minutes"] = f"{grid / 60:.0f}"
+    m["warm_minutes"] = f"{warm / 60:.0f}"
+    m["grid_runs"] = str(len(study["runs"]))
+    m["seeds"] = str(len(study["design"]["seeds"]))
+    # the worked example
+    scene = planner.scene_summary(EXAMPLE_SCENE)
+    p = planner.plan(study, scene, EXAMPLE_TARGETS)
+    for key, t in p["targets"].items():
+        m[f"ex@{key}@target"] = f"${sci(t['target'])}$"
+        m[f"ex@{key}@length"] = f"${sci(t['length'])}$"
+        m[f"ex@{key}@hours"] = f"{t['wall_seconds'] / 3600:.2g}"
+        m[f"ex@{key}@own"] = f"${sci(t['error_at_own_duration'])}$"
+    m["ex@own_hours"] = f"{p['wall_seconds_own'] / 3600:.1f}"
+    return m
+
+
+def shortcut_table(study):
+    sh = cost.shortcuts(study, cost.fitted_runs(study))
+    lines = [r"\begin{tabular}{lcccc}",
+             r"shortcut & speed-up & $\Delta\alpha$ & $\Delta\phi$ & $\Delta$(wall share) \\",
+             r"\hline"]
+    for c, e in sh.items():
+        cells = [f"{e['speedup']:.2f}"]
+        for key in ("alpha", "phi", "wall"):
+            b, err, _ = e[key]
+            cells.append(f"${sci(b)} \\pm {sci(err, 1)}$")
+        lines.append(f"\\code{{{tex_escape(c)}}} & " + " & ".join(cells) + r" \\")
+    lines.append(r"\end{tabular}")
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--study", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    with open(a.study) as f:
+        study = json.load(f)
+    os.makedirs(a.out, exist_ok=True)
+    body = "% generated by figures/accuracy_tables.py: do not edit\n" + "".join(
+        define(f"acc@{k}", v) for k, v in sorted(macros(study).items()))
+    for name, text in (("accuracy.tex", body), ("accuracy_table.tex", shortcut_table(study))):
+        tmp = os.path.join(a.out, name + ".tmp")
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, os.path.join(a.out, name))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,183 @@
+"""Collects the accuracy study (rules/accuracy.py) into one JSON file, the study's committed record:
+
+    /usr/bin/python3 figures/collect_accuracy.py --runs results/accuracy/reduced --out paper/data/accuracy.json
+
+For every grid run: its point, seed, grains, simulated and wall-clock time, events, collisions and
+headline values, measured exactly as figures/measure.py measures the long runs:
+  alpha   KS-chosen power law of N(tau) in the collision-time region nearest the glass middle
+  phi     mean packing fraction over the glass
+  wall    share of the weight carried by the side walls
+  slope   d ln(delta v) / d ln v_y over the sweep's three p (one value per length and seed)
+The references (paper/data/) are measured the same way. Also kept: the glass-region N(tau) of the
+exact and TC runs (summed over seeds) for the TC distortion panel, and the collision rate per
+grain in each collision-time region (the cost model's events per grain per time unit by region).
+"""
+import argparse
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "rules"))
+import accuracy as design  # noqa: E402
+import checks_collisions as cc  # noqa: E402
+import checks_profiles as cp  # noqa: E402
+import runs  # noqa: E402
+from measure import clean  # noqa: E402
+
+DISKS = "disks_poly15"
+
+
+def linked(files, names):
+    """A temporary directory holding `files` under `names` (symlinks), for the loaders of runs.py."""
+    d = tempfile.mkdtemp(prefix="chute_acc_")
+    for f, n in zip(files, names):
+        os.symlink(os.path.abspath(f), os.path.join(d, n))
+    return d
+
+
+def headline(d, run=DISKS, glass=None):
+    """{alpha, alpha_err, phi, wall, region, glass_y} of the disks run(s) `run` in directory d.
+    `glass` = (y0, y1) fixes the glass (the reference's, scaled to the run's height) so that every
+    run measures the same quantity; None finds it in the run's own profile."""
+    prof = cp.profile(d, run)
+    y = cp.glass_y(prof) if glass is None else list(glass)
+    ys, phi = prof["y"][0], prof["phi"][0]
+    inside = (ys >= y[0]) & (ys <= y[1])
+    out = dict(alpha=math.nan, alpha_err=math.nan, phi=float(np.mean(phi[inside])),
+               wall=cp.wall_weight(d, run)[0], region=None, glass_y=y)
+    region = cc.region_near(d, run, 0.5 * (y[0] + y[1]))
+    fit = cc.tau_power_law(d, run, region)
+    out.update(region=region)
+    if fit:
+        out.update(alpha=fit["alpha"], alpha_err=fit["alpha_err"])
+    return out
+
+
+def slope(d):
+    """Slope of log delta v against log v_y over the sweep runs in d."""
+    pts = [cp.glass_velocities(d, run) for _, run in runs.sweep(d)]
+    pts = [q for q in pts if q is not None]
+    return cp.log_slope([q[0] for q in pts], [q[1] for q in pts])[0] if len(pts) >= 3 else math.nan
+
+
+def attrs(path):
+    with h5py.File(path, "r") as f:
+        a = f["run"].attrs
+        return dict(wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
+                    collisions=int(a["collisions"]), sim_time=float(a["sim_time"]),
+                    duration=float(a["duration"]), grains=grains_of(path))
+
+
+def grains_of(path):
+    """Grain count of a run: its scene's [grains] count, or its state file's."""
+    sc, _ = runs.scene(path)
+    if "grains" in sc:
+        return int(sc["grains"]["count"])
+    with h5py.File(sc["state"]["file"], "r") as w:
+        return int(w["state/radius"].shape[0])
+
+
+def region_rates(path):
+    """{region: [y centre, collisions per grain per time unit, phi]}: the region's counted
+    intervals over the grains it holds (phi times its area over the mean grain area) and the
+    measured time."""
+    with h5py.File(path, "r") as f:
+        ct, prof = f["observers/collision_times"], f["observers/profiles"]
+        T = float(f["run"].attrs["duration"])
+        D = int(f.attrs["dimension"])
+        y_slab, phi = prof["y"][()], prof["phi"][()]
+        ra = f["run"].attrs
+        r2_mean = float(ra["radius_mean"]) ** 2 * (1.0 + float(ra["radius_std_over_mean"]) ** 2)
+        out = {}
+        for name, g in ct.items():
+            if not isinstance(g, h5py.Group):
+                continue
+            x, y = g.attrs["x"], g.attrs["y"]
+            area = (x[1] - x[0]) * (y[1] - y[0])
+            phi_here = float(np.interp(np.mean(y), y_slab, phi))
+            grains = phi_here * area / (math.pi * r2_mean) if D == 2 else math.nan
+            n = float(g["tau_log_counts"][()].sum() + g["tau_log_overflow"][()].sum())
+            out[name] = [float(np.mean(y)), n / (grains * T) if grains > 0 else math.nan, phi_here]
+        return out
+
+
+def tau_glass(d, run, region):
+    e = runs.edges(d, run, "tau_log_edges")
+    c = runs.counts(d, run, region, "tau_log_counts")
+    return e, c
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+
+    ref_d = linked(design.REFERENCES["disks"], [f"{DISKS}_s{k + 1}.h5"
+                                                for k in range(len(design.REFERENCES["disks"]))])
+    ref = headline(ref_d)
+    ref_sweep = slope(linked(design.REFERENCES["sweep"],
+                             [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P]))
+    reference = dict(files=design.REFERENCES, alpha=ref["alpha"], alpha_err=ref["alpha_err"],
+                     phi=ref["phi"], wall=ref["wall"], slope=ref_sweep, region=ref["region"],
+                     glass_y=ref["glass_y"],
+                     duration=[attrs(f)["duration"] for f in design.REFERENCES["disks"]])
+
+    records = []
+    for name, pt in design.POINTS.items():
+        for s in design.SEEDS:
+            path = os.path.join(a.runs, f"{name}_s{s}.h5")
+            rec = dict(name=name, seed=s, warm=pt["warm"], T=pt["T"], shortcut=pt["shortcut"],
+                       width=design.WARM[pt["warm"]]["width"],
+                       height=design.WARM[pt["warm"]]["height"], **attrs(path))
+            if name.startswith("disks"):
+                d = linked([path], [f"{DISKS}_s1.h5"])
+                f = rec["height"] / 400.0
+                rec.update(headline(d, glass=(ref["glass_y"][0] * f, ref["glass_y"][1] * f)))
+                rec["region_rates"] = region_rates(path)
+            records.append(rec)
+
+    sweeps = []
+    for T in design.LENGTHS_SWEEP:
+        for s in design.SEEDS:
+            files = [os.path.join(a.runs, f"sweep8_p{p:g}_T{T:g}_s{s}.h5") for p in design.SWEEP_P]
+            d = linked(files, [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
+            sweeps.append(dict(T=T, seed=s, slope=slope(d),
+                               wall_seconds=sum(attrs(f)["wall_seconds"] for f in files)))
+
+    # N(tau) in the reference's glass region: the exact T = 50 runs and each TC run, all seeds.
+    exact = f"disks32x400_T{design.SHORTCUT_T:g}"
+    tau = {}
+    for label, point in [("exact", exact)] + [(c, f"{exact}_{c}") for c in design.SHORTCUTS
+                                              if c.startswith("tc")]:
+        files = [os.path.join(a.runs, f"{point}_s{s}.h5") for s in design.SEEDS]
+        d = linked(files, [f"{DISKS}_s{s}.h5" for s in design.SEEDS])
+        e, c = tau_glass(d, DISKS, ref["region"])
+        tau[label] = c.tolist()
+        tau["edges"] = e.tolist()
+
+    warm = [dict(name=w, seed=s, **attrs(design.warm_file(w, s)))
+            for w in design.WARM for s in design.SEEDS]
+    out = dict(reference=reference, runs=records, sweep=sweeps, tau_glass=tau, warm=warm,
+               design=dict(seeds=design.SEEDS, lengths_disks=design.LENGTHS_DISKS,
+                           lengths_sweep=design.LENGTHS_SWEEP, shortcut_T=design.SHORTCUT_T,
+                           shortcut_warmup=design.SHORTCUT_WARMUP, sweep_p=design.SWEEP_P,
+                           shortcuts={k: dict(restitution=v[0], every=v[1])
+                                      for k, v in design.SHORTCUTS.items()},
+                           sampling=design.SAMPLING, sweep_sampling=design.SWEEP_SAMPLING))
+    tmp = a.out + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(clean(out), f, indent=1, sort_keys=True)
+    os.replace(tmp, a.out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,124 @@
+"""Fig. S1, what accuracy costs: (a-d) rms error of each headline result against the reference
+versus wall-clock time, with the 1/sqrt(T) expectation and the fitted model; (e) wall-clock time
+per simulated time unit against the number of grains; (f) speed-up against bias for each shortcut;
+(g) N(tau) in the glass under the TC model against the exact runs, t_c marked.
+
+    /usr/bin/python3 figures/figS1_accuracy.py --study paper/data/accuracy.json --out PREFIX
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import style  # noqa: E402
+from analysis import cost  # noqa: E402
+from analysis.binning import centres  # noqa: E402
+
+MARK = {"alpha": "o", "phi": "s", "wall": "^"}
+
+
+def error_panel(ax, study, key, em):
+    errs = cost.errors(study, key, study["runs"])
+    T = np.array(sorted(errs))
+    rms = np.array([errs[t][0] for t in T])
+    n = np.array([errs[t][3] for t in T])
+    wall = np.array([errs[t][2] for t in T])
+    held = [t for t in T if f"{cost.MAIN}_T{t:g}" in cost.HELD_OUT]
+    ax.errorbar(wall, rms, yerr=rms / np.sqrt(2 * n), fmt="o", color="k", ms=3,
+                label="grid (rms over seeds)")
+    for t in held:
+        k = list(T).index(t)
+        ax.plot(wall[k], rms[k], "o", mfc="w", mec="C3", ms=6, label="held out of the fit")
+    x = np.geomspace(wall.min() / 1.5, wall.max() * 3, 50)
+    ax.plot(x, rms[0] * np.sqrt(wall[0] / x), **style.GUIDE, label=r"$\propto T^{-1/2}$")
+    tt = x / wall[-1] * T[-1]
+    ax.plot(x, [em.rms(key, t) for t in tt], "C0--", lw=0.8, label="model $A/T + B^2$")
+    ref_err = study["reference"].get(f"{key}_err")
+    if ref_err:
+        ax.axhline(ref_err, color="0.5", lw=0.6, ls=":", label="reference's own error")
+    ax.set(xscale="log", yscale="log", xlabel="wall-clock time per run (s)",
+           ylabel="rms error", title=cost.LABEL[key])
+
+
+def cost_panel(ax, study, cm):
+    for D, sel, m, lab in ((2, lambda r: r["name"].startswith("disks"), "o", "2D disks"),
+                           (3, lambda r: r["name"].startswith("sweep"), "s", "3D, 8a x 8a")):
+        rs = [r for r in study["runs"] if sel(r) and r["shortcut"] is None and r["T"] >= 15]
+        N = np.array([r["grains"] for r in rs])
+        c = np.array([r["wall_seconds"] / r["sim_time"] for r in rs])
+        ax.plot(N, c, m, mfc="none", label=lab)
+    rs = [r for r in study["runs"] if r["name"].startswith("disks") and r["shortcut"] is None]
+    Ns = np.geomspace(min(r["grains"] for r in rs) / 1.3, max(r["grains"] for r in rs) * 1.3, 30)
+    ax.plot(Ns, [cm.wall(2, n, 1.0, 32 * n / 2400, 400) - cm.per_event[2]["t0"] for n in Ns],
+            "C0--", lw=0.8, label="cost model, height 400a")
+    ax.plot(Ns, 1e-4 * Ns, **style.GUIDE, label=r"$\propto N$")
+    ax.set(xscale="log", yscale="log", xlabel="grains $N$",
+           ylabel="wall-clock s per time unit")
+
+
+def shortcut_panel(ax, study, sh):
+    for key in ("alpha", "phi", "wall"):
+        sd = [e[key][2] for e in sh.values()][0]
+        for c, e in sh.items():
+            bias, err, _ = e[key]
+            ax.errorbar(abs(bias) / sd, e["speedup"], xerr=err / sd, fmt=MARK[key], ms=3.5,
+                        mfc="none", color="C%d" % list(sh).index(c))
+    for c in sh:
+        ax.plot([], [], "o", color="C%d" % list(sh).index(c), label=c)
+    for key, m in MARK.items():
+        ax.plot([], [], m, mfc="none", color="k", label=cost.LABEL[key])
+    ax.axvline(1.0, color="0.6", lw=0.6, ls=":")
+    ax.set(xscale="symlog", xlabel="|bias| / seed spread at T = %g" % study["design"]["shortcut_T"],
+           ylabel="speed-up")
+    ax.set_xlim(left=0)
+
+
+def tau_panel(ax, study):
+    t = study["tau_glass"]
+    e = np.array(t["edges"])
+    x = centres(e)
+    for k, (label, c) in enumerate((l, t[l]) for l in ["exact"] + [c for c in t if c.startswith("tc")]):
+        c = np.array(c, dtype=float)
+        dens = np.where(c > 0, c / np.diff(e) / c.sum(), np.nan)
+        ax.plot(x, dens, color="k" if label == "exact" else f"C{k}", lw=0.9, label=label)
+        if label != "exact":
+            tc = study["design"]["shortcuts"][label]["restitution"]["tc"]
+            ax.axvline(tc, color=f"C{k}", lw=0.6, ls=":")
+    ax.set(xscale="log", yscale="log", xlabel=r"$\tau$", ylabel=r"$N(\tau)$, normalised",
+           title="glass, TC model")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--study", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    with open(a.study) as f:
+        study = json.load(f)
+    records = cost.fitted_runs(study)
+    cm, em = cost.CostModel(study, records), cost.ErrorModel(study, records)
+    fig = style.figure("full", 5.4)
+    axes = fig.subplots(2, 4).ravel()
+    for ax, key in zip(axes[:4], cost.RESULTS):
+        error_panel(ax, study, key, em)
+    axes[0].legend(loc="lower left")
+    cost_panel(axes[4], study, cm)
+    axes[4].legend(loc="upper left")
+    shortcut_panel(axes[5], study, cost.shortcuts(study, records))
+    axes[5].legend(loc="upper right", ncol=1)
+    tau_panel(axes[6], study)
+    axes[6].legend(loc="lower left")
+    axes[7].axis("off")
+    for ax, letter in zip(axes[:7], "abcdefg"):
+        style.label(ax, letter)
+    fig.tight_layout()
+    style.save(fig, a.out)
+
+
+if __name__ == "__main__":
+    main()

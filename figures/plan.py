@@ -1,0 +1,182 @@
+"""Plans a run: its wall-clock time on this machine, the run length each error target needs, and
+which shortcuts are safe, from the accuracy study's measured models (figures/analysis/cost.py):
+
+    /usr/bin/python3 figures/plan.py SCENE.toml --target alpha=0.05 [--target phi=2e-4 ...]
+                                     [--study paper/data/accuracy.json] [--json]
+
+Targets are rms errors against a long reference: alpha (collision-time exponent in the glass),
+phi (glass packing fraction), wall (weight share of the side walls), slope (delta v against v_y,
+3D sweep). The models were fitted on 2D disks chutes of 16a-64a by 200a-400a and 3D chutes of
+8a x 400a x 8a at sieve p = 0.1, 0.8, 0.995, two runs at a time on the two cores here; the plan says
+when a scene lies outside that range.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import tomllib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from analysis import cost  # noqa: E402
+
+DEFAULT_STUDY = os.path.join(HERE, "..", "paper", "data", "accuracy.json")
+
+
+def scene_summary(path):
+    """(dimension, grains, width, height, sieve p, duration, warmup) of a scene file."""
+    with open(path, "rb") as f:
+        sc = tomllib.load(f)
+    D = int(sc["dimension"])
+    box = sc["box"]["size"]
+    if "grains" in sc:
+        n = int(sc["grains"]["count"])
+    elif "grain" in sc:
+        n = len(sc["grain"])
+    else:
+        import h5py
+        with h5py.File(sc["state"]["file"], "r") as h:
+            n = int(h["state/radius"].shape[0])
+    bottom = sc.get("walls", {}).get("bottom", {})
+    p = float(bottom.get("p", 0.0)) if bottom.get("type") == "sieve" else 0.0
+    run = sc.get("run", {})
+    return dict(D=D, grains=n, width=float(box[0]), height=float(box[1]), p=p,
+                duration=float(run.get("duration", 0.0)), warmup=float(run.get("warmup", 0.0)))
+
+
+def region_costs(study):
+    """Collisions and events per grain per time unit in the glass, the fluid and free fall of the
+    study's main 2D chute (exact runs at the shortcut length), from the collision-time regions."""
+    rs = [r for r in study["runs"] if r["warm"] == cost.MAIN and r["shortcut"] is None
+          and r["T"] == study["design"]["shortcut_T"]]
+    out = {"glass": [], "fluid": [], "free fall": []}
+    for r in rs:
+        for y, rate, phi in r["region_rates"].values():
+            kind = "glass" if phi > 0.75 else ("fluid" if phi > 0.1 else "free fall")
+            out[kind].append(rate)
+    ratio = sum(r["events"] for r in rs) / sum(r["collisions"] for r in rs)
+    return {k: dict(collisions=sum(v) / len(v), events=ratio * sum(v) / len(v))
+            for k, v in out.items() if v}, ratio
+
+
+def plan(study, scene, targets):
+    records = cost.fitted_runs(study)
+    cm, em = cost.CostModel(study, records), cost.ErrorModel(study, records)
+    sc = scene
+    notes = []
+    if sc["D"] == 2:
+        lo, hi = cm.per_event[2]["n_range"]
+        if not lo <= sc["grains"] <= hi:
+            notes.append(f"{sc['grains']} grains lie outside the measured 2D range {lo:.0f}-{hi:.0f}:"
+                         " the cost per event is extrapolated in ln N")
+        if sc["p"] != 0.1:
+            notes.append("the 2D models were measured at sieve p = 0.1 only")
+    else:
+        if abs(sc["width"] - 8.0) > 1e-9 or abs(sc["height"] - 400.0) > 1e-9:
+            notes.append("the 3D models were measured at 8a x 400a x 8a only: the cost per grain is "
+                         "taken from there, the error model does not scale with size in 3D")
+        if min(abs(sc["p"] - q) for q in cm.nu3) > 1e-9:
+            near = min(cm.nu3, key=lambda q: abs(q - sc["p"]))
+            notes.append(f"sieve p = {sc['p']:g} not measured: events per grain from p = {near:g}")
+    nu = cm.nu(sc["D"], sc["width"], sc["height"], sc["p"])
+    per_unit = cm.wall(sc["D"], sc["grains"], 1.0, sc["width"], sc["height"], sc["p"]) - \
+        cm.per_event[sc["D"]]["t0"]
+    own = sc["warmup"] + sc["duration"]
+    out = dict(scene=sc, events_per_grain_per_time=nu, wall_per_time_unit=per_unit,
+               wall_seconds_own=cm.wall(sc["D"], sc["grains"], own, sc["width"], sc["height"],
+                                        sc["p"]) if own > 0 else None,
+               per_event=cm.per_event[sc["D"]], targets={}, notes=notes)
+    sh = cost.shortcuts(study, records)
+    for key, eps in targets.items():
+        grains = sc["grains"] if sc["D"] == 2 else None
+        if (key == "slope") != (sc["D"] == 3):
+            notes.append(f"{key} was studied in {'3D sweep' if key == 'slope' else '2D'} chutes "
+                         f"only; its model is applied as measured there")
+        T = em.length_for(key, eps, grains)
+        f = em.fits[key]
+        entry = dict(target=eps, length=T, floor=f["B"],
+                     wall_seconds=cm.wall(sc["D"], sc["grains"], T + sc["warmup"], sc["width"],
+                                          sc["height"], sc["p"]) if math.isfinite(T) else math.inf,
+                     error_at_own_duration=em.rms(key, sc["duration"], grains)
+                     if sc["duration"] > 0 else None)
+        if key != "slope":
+            entry["shortcuts"] = {c: dict(speedup=e["speedup"], bias=e[key][0],
+                                          bias_err=e[key][1], safe=cost.safe(e, key, eps))
+                                  for c, e in sh.items()}
+        out["targets"][key] = entry
+    out["regions"], out["events_per_collision"] = region_costs(study)
+    return out
+
+
+def hours(s):
+    return f"{s:.0f} s" if s < 120 else (f"{s / 60:.1f} min" if s < 7200 else f"{s / 3600:.1f} h")
+
+
+def show(p):
+    sc = p["scene"]
+    print(f"scene: {sc['D']}D, {sc['grains']} grains, {sc['width']:g}a x {sc['height']:g}a, "
+          f"sieve p = {sc['p']:g}")
+    e = p["per_event"]
+    print(f"cost model: {p['events_per_grain_per_time']:.1f} events per grain per time unit; "
+          f"{(e['w0'] + e['w1'] * math.log(sc['grains'])) * 1e6:.2f} us per event "
+          f"(fitted on {e['runs']} runs, worst fit off by a factor {e['max_ratio']:.2f}); "
+          f"{p['wall_per_time_unit']:.3g} s per time unit")
+    print("  by region (main 2D chute): " + "; ".join(
+        f"{k} {v['collisions']:.3g} collisions, {v['events']:.3g} events per grain per time unit"
+        for k, v in p["regions"].items()))
+    if p["wall_seconds_own"] is not None:
+        print(f"this scene as written ({sc['warmup']:g} + {sc['duration']:g} time units): "
+              f"{hours(p['wall_seconds_own'])} on one core here")
+    for key, t in p["targets"].items():
+        if math.isfinite(t["length"]):
+            print(f"{key}: rms error {t['target']:g} needs T = {t['length']:.3g} after warm-up, "
+                  f"{hours(t['wall_seconds'])} (floor {t['floor']:.2g})")
+        else:
+            print(f"{key}: rms error {t['target']:g} is below this size's floor {t['floor']:.2g}: "
+                  "no run length reaches it; a larger chute or a longer reference is needed")
+        if t["error_at_own_duration"] is not None:
+            print(f"  at the scene's duration {sc['duration']:g}: expected rms error "
+                  f"{t['error_at_own_duration']:.3g}")
+        for c, s in t.get("shortcuts", {}).items():
+            print(f"  shortcut {c:12s} speed-up {s['speedup']:.2f}x, bias {s['bias']:+.3g} "
+                  f"+- {s['bias_err']:.2g}: {'safe' if s['safe'] else 'NOT safe'} for this target")
+    for n in p["notes"]:
+        print("note: " + n)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("scene")
+    ap.add_argument("--target", action="append", default=[], metavar="RESULT=ERROR")
+    ap.add_argument("--study", default=DEFAULT_STUDY)
+    ap.add_argument("--json", action="store_true", help="print the plan as JSON")
+    a = ap.parse_args(argv)
+    targets = {}
+    for t in a.target:
+        key, _, val = t.partition("=")
+        if key not in cost.RESULTS or not val:
+            ap.error(f"--target {t}: give RESULT=ERROR with RESULT one of {', '.join(cost.RESULTS)}")
+        try:
+            targets[key] = float(val)
+        except ValueError:
+            ap.error(f"--target {t}: {val!r} is not a number")
+        if not targets[key] > 0:
+            ap.error(f"--target {t}: the error must be > 0")
+    try:
+        scene = scene_summary(a.scene)
+    except (OSError, tomllib.TOMLDecodeError, KeyError) as e:
+        print(f"plan.py: {a.scene}: cannot read the scene: {e}", file=sys.stderr)
+        return 2
+    with open(a.study) as f:
+        study = json.load(f)
+    p = plan(study, scene, targets)
+    if a.json:
+        print(json.dumps(p, indent=1, default=float))
+    else:
+        show(p)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

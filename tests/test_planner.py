@@ -1,0 +1,117 @@
+"""The accuracy study's models and planner (figures/analysis/cost.py, figures/plan.py), on the
+committed record paper/data/accuracy.json (timings and errors recorded when the grid ran, never
+the clock of this test):
+  - the error-model fit recovers known coefficients from synthetic errors;
+  - the committed record holds every run of the design in rules/accuracy.py;
+  - fitted without the held-out runs, the models predict those runs' wall-clock time within
+    WALL_FACTOR and their rms error within ERROR_FACTOR of what was measured;
+  - the planner's command line plans, and refuses bad input with exit status 2.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "figures"))
+sys.path.insert(0, os.path.join(ROOT, "rules"))
+import accuracy as design  # noqa: E402
+from analysis import cost  # noqa: E402
+
+STUDY = os.path.join(ROOT, "paper", "data", "accuracy.json")
+PLAN = os.path.join(ROOT, "figures", "plan.py")
+SCENE = os.path.join(ROOT, "sim", "scenes", "paper", "disks_poly15.toml")
+# Stated before the held-out runs were compared: wall-clock within a factor 1.3 (two runs share the
+# two cores, so a run's time varies by ~10%); rms error within a factor 2 (an rms over four seeds
+# is itself uncertain by about 1/sqrt(2 * 4) = 35%).
+WALL_FACTOR = 1.3
+ERROR_FACTOR = 2.0
+
+
+@pytest.fixture(scope="module")
+def study():
+    with open(STUDY) as f:
+        return json.load(f)
+
+
+def test_error_fit_recovers_synthetic_coefficients():
+    rng = np.random.default_rng(3)
+    A, B = 0.4, 0.01
+    T = np.array([1.5, 5, 15, 50, 150])
+    rms = np.sqrt(A / T + B ** 2) * np.exp(rng.normal(0, 0.05, len(T)))
+    errs = {t: (r, 0.0, 0.0, 4) for t, r in zip(T, rms)}
+    a, b = cost.fit_error(errs)
+    assert a == pytest.approx(A, rel=0.15)
+    assert b == pytest.approx(B, rel=0.5)
+    # a floor below the reference's own error is raised to it
+    assert cost.fit_error({t: (math.sqrt(A / t), 0, 0, 4) for t in T}, ref_err=0.02)[1] == 0.02
+
+
+def test_record_holds_the_design(study):
+    have = {(r["name"], r["seed"]) for r in study["runs"]}
+    want = {(n, s) for n in design.POINTS for s in design.SEEDS}
+    assert have == want
+    assert len(study["sweep"]) == len(design.LENGTHS_SWEEP) * len(design.SEEDS)
+    # the reference is at least ten times longer than the longest grid run
+    assert min(study["reference"]["duration"]) >= 10 * max(design.LENGTHS_DISKS)
+    for r in study["runs"]:
+        assert r["duration"] == r["T"] and r["wall_seconds"] > 0 and r["events"] > r["collisions"]
+
+
+@pytest.mark.parametrize("point", cost.HELD_OUT)
+def test_held_out_wall_time_is_predicted(study, point):
+    cm = cost.CostModel(study, cost.fitted_runs(study))
+    rs = [r for r in study["runs"] if r["name"] == point]
+    measured = np.mean([r["wall_seconds"] for r in rs])
+    r = rs[0]
+    predicted = cm.wall(2, r["grains"], r["sim_time"], r["width"], r["height"])
+    assert 1 / WALL_FACTOR <= predicted / measured <= WALL_FACTOR, (predicted, measured)
+
+
+@pytest.mark.parametrize("key", ["alpha", "phi", "wall"])
+def test_held_out_length_error_is_predicted(study, key):
+    em = cost.ErrorModel(study, cost.fitted_runs(study))
+    T = max(design.LENGTHS_DISKS)
+    measured = cost.errors(study, key, study["runs"])[T][0]
+    predicted = em.rms(key, T)
+    assert 1 / ERROR_FACTOR <= predicted / measured <= ERROR_FACTOR, (predicted, measured)
+
+
+def plan(*args):
+    return subprocess.run([sys.executable, PLAN, *args], capture_output=True, text=True)
+
+
+def test_planner_plans_the_paper_scene():
+    r = plan(SCENE, "--target", "alpha=0.05", "--target", "phi=1e-3", "--json")
+    assert r.returncode == 0, r.stderr
+    p = json.loads(r.stdout)
+    assert p["scene"]["grains"] == 2400 and p["scene"]["D"] == 2
+    for key in ("alpha", "phi"):
+        t = p["targets"][key]
+        assert t["length"] > 0 and t["wall_seconds"] > 0
+        assert set(t["shortcuts"]) == set(design.SHORTCUTS)
+    # a tighter target needs a longer run
+    tight = json.loads(plan(SCENE, "--target", "alpha=0.02", "--json").stdout)
+    assert tight["targets"]["alpha"]["length"] > p["targets"]["alpha"]["length"]
+    text = plan(SCENE, "--target", "alpha=0.05")
+    assert text.returncode == 0 and "needs T =" in text.stdout
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--target", "alpha"], "give RESULT=ERROR"),
+    (["--target", "beta=0.1"], "give RESULT=ERROR"),
+    (["--target", "alpha=-1"], "must be > 0"),
+    (["--target", "alpha=x"], "is not a number"),
+])
+def test_planner_refuses_bad_targets(args, message):
+    r = plan(SCENE, *args)
+    assert r.returncode == 2 and message in r.stderr
+
+
+def test_planner_refuses_a_missing_scene(tmp_path):
+    r = plan(str(tmp_path / "none.toml"), "--target", "alpha=0.05")
+    assert r.returncode == 2 and "none.toml" in r.stderr
