@@ -133,7 +133,7 @@ def main():
 
     records = []
     for name, pt in design.POINTS.items():
-        for s in design.SEEDS:
+        for s in design.seeds_of(pt["warm"]):
             path = os.path.join(a.runs, f"{name}_s{s}.h5")
             rec = dict(name=name, seed=s, warm=pt["warm"], T=pt["T"], shortcut=pt["shortcut"],
                        width=design.WARM[pt["warm"]]["width"],
@@ -165,7 +165,7 @@ def main():
         tau["edges"] = e.tolist()
 
     warm = [dict(name=w, seed=s, **attrs(design.warm_file(w, s)))
-            for w in design.WARM for s in design.SEEDS]
+            for w in design.WARM for s in design.seeds_of(w)]
     out = dict(reference=reference, runs=records, sweep=sweeps, tau_glass=tau, warm=warm,
                design=dict(seeds=design.SEEDS, lengths_disks=design.LENGTHS_DISKS,
                            lengths_sweep=design.LENGTHS_SWEEP, shortcut_T=design.SHORTCUT_T,

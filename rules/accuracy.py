@@ -32,6 +32,12 @@ WARM = {"disks32x400": dict(run="disks_poly15", width=32.0, height=400.0, warmup
         "disks64x400": dict(run="disks_poly15", width=64.0, height=400.0, warmup=500.0)}
 WARM.update({f"sweep8_p{p:g}": dict(run=f"sweep16_p{p:g}", width=8.0, height=400.0, warmup=100.0)
              for p in SWEEP_P})
+# Two sizes inside the measured ones, run after the cost model was fixed, to check it (held out of
+# every fit: figures/analysis/cost.py HELD_OUT); two seeds each.
+CHECK_SIZES = {"disks48x400": (48.0, 400.0), "disks24x300": (24.0, 300.0)}
+CHECK_SEEDS = [1, 2]
+WARM.update({n: dict(run="disks_poly15", width=w, height=h, warmup=500.0)
+             for n, (w, h) in CHECK_SIZES.items()})
 
 LENGTHS_DISKS = [1.5, 5.0, 15.0, 50.0, 150.0]
 LENGTHS_SWEEP = [0.15, 1.5, 15.0]
@@ -61,6 +67,12 @@ POINTS.update({f"disks32x400_T{SHORTCUT_T:g}_{c}": point("disks32x400", SHORTCUT
                for c in SHORTCUTS})
 POINTS.update({f"sweep8_p{p:g}_T{T:g}": point(f"sweep8_p{p:g}", T)
                for p in SWEEP_P for T in LENGTHS_SWEEP})
+POINTS.update({f"{n}_T{SHORTCUT_T:g}": point(n, SHORTCUT_T) for n in CHECK_SIZES})
+
+
+def seeds_of(warm):
+    """Seeds of a warm state and of the grid points started from it."""
+    return CHECK_SEEDS if warm in CHECK_SIZES else SEEDS
 
 REFERENCES = {"disks": [f"paper/data/disks_poly15_s{s}.h5" for s in (1, 2)],
               "sweep": [f"paper/data/sweep16_p{p:g}_s1.h5" for p in SWEEP_P]}
@@ -71,7 +83,12 @@ def warm_file(name, seed):
 
 
 def run_files():
-    return [f"results/accuracy/runs/{name}_s{s}.h5" for name in POINTS for s in SEEDS]
+    return [f"results/accuracy/runs/{name}_s{s}.h5" for name, p in POINTS.items()
+            for s in seeds_of(p["warm"])]
+
+
+def warm_files():
+    return [warm_file(w, s) for w in WARM for s in seeds_of(w)]
 
 
 def warm_scene(name, seed):

@@ -1,8 +1,8 @@
 # The accuracy study (rules/accuracy.py): warm states -> grid runs -> study.json -> Fig. S1.
 #   snakemake --cores 2 accuracy      re-runs the grid and rewrites paper/data/accuracy.json
 # The paper and the planner read the committed paper/data/accuracy.json through ancient().
-from accuracy import POINTS, REFERENCES as ACCURACY_REFERENCES, SEEDS, WARM  # noqa: E402
-from accuracy import run_files as accuracy_runs  # noqa: E402
+from accuracy import POINTS, REFERENCES as ACCURACY_REFERENCES  # noqa: E402
+from accuracy import run_files as accuracy_runs, warm_files as accuracy_warm  # noqa: E402
 
 ACC = "results/accuracy"
 
@@ -84,7 +84,7 @@ rule accuracy_reduce:
 rule accuracy_collect:
     input:
         runs=[f.replace("/runs/", "/reduced/") for f in accuracy_runs()],
-        warm=[f"{ACC}/warm/{w}_s{s}.h5" for w in WARM for s in SEEDS],
+        warm=accuracy_warm(),
         references=[ancient(f) for fs in ACCURACY_REFERENCES.values() for f in fs],
         script="figures/collect_accuracy.py",
         checks=CHECK_SCRIPTS,

@@ -53,7 +53,7 @@ def test_error_fit_recovers_synthetic_coefficients():
 
 def test_record_holds_the_design(study):
     have = {(r["name"], r["seed"]) for r in study["runs"]}
-    want = {(n, s) for n in design.POINTS for s in design.SEEDS}
+    want = {(n, s) for n, p in design.POINTS.items() for s in design.seeds_of(p["warm"])}
     assert have == want
     assert len(study["sweep"]) == len(design.LENGTHS_SWEEP) * len(design.SEEDS)
     # the reference is at least ten times longer than the longest grid run

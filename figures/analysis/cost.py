@@ -1,11 +1,17 @@
 """The accuracy study's models (fitted on paper/data/accuracy.json, figures/collect_accuracy.py):
 
 Cost.   wall = t0 + events w(N),  w(N) = w0 + w1 ln N  (seconds per event, one pair per dimension)
-        events = t_sim N nu,  nu = nu_32 (width/32)^a (height/400)^b  events per grain per time
-        unit of the 2D disks chute; the 3D sweep chutes have one nu per p (one size measured).
-Error.  rms(T)^2 = A / T + B^2 for each headline result at the study's size: A the variance of
-        a run of unit length, B the floor (bias against the reference, the reference's own error
-        included); at other 2D sizes A scales as (N / N_32)^-gamma, gamma fitted at T = 50.
+        events = t_sim N nu(width, height): events per grain per time unit of the 2D disks chute,
+        interpolated in log-log between the measured widths at height 400a, times
+        (height/400)^b; the 3D sweep chutes have one nu per p (one size measured). A first form,
+        nu = nu_32 (width/32)^a fitted on 16a and 32a, under-predicted the 64a chute by a factor
+        0.74 (nu grows faster with width: the walls carry less of the weight, the glass is under
+        more pressure); that size is now fitted, and the model is checked on sizes run after it
+        was fixed (HELD_OUT).
+Error.  rms(T)^2 = A / T + B^2 for each headline result at the study's size (32a x 400a): A the
+        variance of a run of unit length, B the floor (bias against the reference, the
+        reference's own error included). Other sizes are not modelled: the results themselves
+        change with the size (size_offsets gives the measured offsets and spreads at T = 50).
 Every fit takes the runs it is given, so held-out runs can be left out (HELD_OUT).
 """
 import math
@@ -17,9 +23,9 @@ RESULTS = ("alpha", "phi", "wall", "slope")
 LABEL = {"alpha": r"$\alpha$ in the glass", "phi": r"$\phi$ in the glass",
          "wall": "weight share of the walls", "slope": r"slope $\delta v$ vs $v_y$"}
 MAIN = "disks32x400"
-# Held out of every fit, to check the predictions: a size outside the fitted ones and the longest
-# run length.
-HELD_OUT = ("disks64x400_T50", "disks32x400_T150")
+# Held out of every fit, to check the predictions: two sizes run after the cost model was fixed,
+# inside the measured widths and heights, and the longest run length.
+HELD_OUT = ("disks48x400_T50", "disks24x300_T50", "disks32x400_T150")
 
 
 def fitted_runs(study, held_out=HELD_OUT):
@@ -71,18 +77,17 @@ def fit_error(errs, ref_err=0.0):
     return max(float(A), 0.0), math.sqrt(max(B2, 0.0))
 
 
-def size_exponent(study, key, records, T):
-    """gamma of var(x) = A (N/N_main)^-gamma from the seed variances of the exact 2D runs at T."""
-    pts = []
+def size_offsets(study, records):
+    """{point: {key: (mean - reference, seed std, grains)}} of the exact 2D runs at the shortcut
+    length, for every size measured."""
+    ref, T = study["reference"], study["design"]["shortcut_T"]
+    out = {}
     for name, rs in by_point(records).items():
         if rs[0]["shortcut"] is None and rs[0]["T"] == T and name.startswith("disks"):
-            x = np.array([r[key] for r in rs], dtype=float)
-            if np.isfinite(x).sum() >= 2:
-                pts.append((rs[0]["grains"], float(np.var(x[np.isfinite(x)], ddof=1))))
-    if len(pts) < 2:
-        return math.nan
-    n, v = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
-    return float(-np.polyfit(n, v, 1)[0])
+            out[name] = {k: (float(np.mean([r[k] for r in rs]) - ref[k]),
+                             float(np.std([r[k] for r in rs], ddof=1)), rs[0]["grains"])
+                         for k in ("alpha", "phi", "wall")}
+    return out
 
 
 class CostModel:
@@ -105,29 +110,45 @@ class CostModel:
                                      n_range=[float(N.min()), float(N.max())],
                                      max_ratio=float(np.max(np.maximum(pred / wall, wall / pred))),
                                      runs=len(rs))
-        # nu of the 2D chutes: log nu = log nu_32 + a log(w/32) + b log(h/400), exact runs
-        rs = [r for r in records if r["name"].startswith("disks") and r["shortcut"] is None]
-        X = np.array([[1.0, math.log(r["width"] / 32), math.log(r["height"] / 400)] for r in rs])
-        y = np.log([r["events"] / (r["grains"] * r["sim_time"]) for r in rs])
-        (c, a, b), *_ = np.linalg.lstsq(X, y, rcond=None)
-        self.nu2 = dict(nu_32=float(math.exp(c)), a=float(a), b=float(b),
-                        widths=sorted({r["width"] for r in rs}),
-                        heights=sorted({r["height"] for r in rs}))
+        # nu of the 2D chutes: measured nu(width) at height 400 (mean over seeds), interpolated
+        # linearly in log-log; the height enters as (height/400)^b, b from the pair of widths
+        # measured at both heights.
+        nu = defaultdict(list)
+        for r in records:
+            if r["name"].startswith("disks") and r["shortcut"] is None:
+                nu[(r["width"], r["height"])].append(r["events"] / (r["grains"] * r["sim_time"]))
+        nu = {k: float(np.mean(v)) for k, v in nu.items()}
+        widths = sorted(w for w, h in nu if h == 400.0)
+        pairs = [w for w in widths if any(h != 400.0 and ww == w for ww, h in nu)]
+        b = np.mean([math.log(nu[(w, h)] / nu[(w, 400.0)]) / math.log(h / 400.0)
+                     for w in pairs for ww, h in nu if ww == w and h != 400.0])
+        self.nu2 = dict(widths=widths, nu=[nu[(w, 400.0)] for w in widths], b=float(b),
+                        heights=sorted({h for _, h in nu}))
         self.nu3 = {}
         for r in records:
             if r["name"].startswith("sweep"):
                 p = float(r["name"].split("_p")[1].split("_")[0])
                 self.nu3.setdefault(p, []).append(r["events"] / (r["grains"] * r["sim_time"]))
         self.nu3 = {p: float(np.mean(v)) for p, v in sorted(self.nu3.items())}
-        self.grains3 = {float(r["name"].split("_p")[1].split("_")[0]): r["grains"]
-                        for r in records if r["name"].startswith("sweep")}
 
     def nu(self, D, width, height, p):
+        """Events per grain per time unit: 2D from the measured widths (log-log interpolation,
+        the end segments extended outside them), 3D the measured p nearest."""
         if D == 2:
             m = self.nu2
-            return m["nu_32"] * (width / 32) ** m["a"] * (height / 400) ** m["b"]
+            lw, lnu = np.log(m["widths"]), np.log(m["nu"])
+            x = math.log(width)
+            k = int(np.clip(np.searchsorted(lw, x) - 1, 0, len(lw) - 2))
+            slope = (lnu[k + 1] - lnu[k]) / (lw[k + 1] - lw[k])
+            return math.exp(lnu[k] + slope * (x - lw[k])) * (height / 400.0) ** m["b"]
         near = min(self.nu3, key=lambda q: abs(q - p))
         return self.nu3[near]
+
+    def extrapolated(self, width, height):
+        """Whether a 2D chute lies outside the measured widths and heights."""
+        m = self.nu2
+        return not (m["widths"][0] <= width <= m["widths"][-1]
+                    and m["heights"][0] <= height <= m["heights"][-1])
 
     def wall(self, D, grains, sim_time, width, height, p=0.1):
         e = self.per_event[D]
@@ -136,34 +157,24 @@ class CostModel:
 
 
 class ErrorModel:
-    """rms error of each headline result against the run length T and the grains N (see top)."""
+    """rms error of each headline result against the run length T at the study's size (see top)."""
 
     def __init__(self, study, records):
         self.fits = {}
-        main_n = next(r["grains"] for r in records if r["warm"] == MAIN)
-        T_size = study["design"]["shortcut_T"]
         for key in RESULTS:
             errs = errors(study, key, records)
             ref_err = study["reference"].get(f"{key}_err") or 0.0
             A, B = fit_error(errs, ref_err)
-            gamma = size_exponent(study, key, records, T_size) if key != "slope" else math.nan
-            self.fits[key] = dict(A=A, B=B, gamma=gamma, N_main=main_n,
-                                  T=sorted(errs), rms=[errs[t][0] for t in sorted(errs)])
+            self.fits[key] = dict(A=A, B=B, T=sorted(errs), rms=[errs[t][0] for t in sorted(errs)])
 
-    def rms(self, key, T, grains=None):
+    def rms(self, key, T):
         f = self.fits[key]
-        A = f["A"]
-        if grains is not None and math.isfinite(f["gamma"]):
-            A *= (grains / f["N_main"]) ** -f["gamma"]
-        return math.sqrt(A / T + f["B"] ** 2)
+        return math.sqrt(f["A"] / T + f["B"] ** 2)
 
-    def length_for(self, key, target, grains=None):
+    def length_for(self, key, target):
         """Run length for an rms error `target`; inf when the floor B is not below it."""
         f = self.fits[key]
-        A = f["A"]
-        if grains is not None and math.isfinite(f["gamma"]):
-            A *= (grains / f["N_main"]) ** -f["gamma"]
-        return A / (target ** 2 - f["B"] ** 2) if target > f["B"] else math.inf
+        return f["A"] / (target ** 2 - f["B"] ** 2) if target > f["B"] else math.inf
 
 
 def shortcuts(study, records):
