@@ -28,10 +28,11 @@ def sci(x, digits=2):
     """x as TeX: 3.1 x 10^{-4} style below 1e-2, plain above."""
     if not math.isfinite(x):
         return r"\infty" if x > 0 else "--"
+    x = float(f"{x:.{digits - 1}e}")  # rounded first, so 9.7e-5 to one digit is 1 x 10^-4
     if x != 0 and (abs(x) < 1e-2 or abs(x) >= 1e4):
         e = int(math.floor(math.log10(abs(x))))
         return f"{x / 10 ** e:.{digits - 1}f}\\times 10^{{{e}}}"
-    return f"{x:.{digits}g}" if abs(x) < 1 else f"{x:.{max(digits, 1) - 1 + (abs(x) < 10)}f}"
+    return f"{x:.0f}" if abs(x) >= 10 ** digits else f"{x:.{digits}g}"
 
 
 def macros(study):
@@ -44,8 +45,19 @@ def macros(study):
         f = em.fits[key]
         m[f"A@{key}"] = f"${sci(f['A'])}$"
         m[f"B@{key}"] = f"${sci(f['B'])}$"
-        m[f"gamma@{key}"] = f"{f['gamma']:.2f}" if math.isfinite(f["gamma"]) else "--"
     m["ref@alpha_err"] = f"{ref['alpha_err']:.3f}"
+    # rms error, mean and seed spread of every result at every run length (all runs)
+    for key in cost.RESULTS:
+        for T, (rms, sd, _, _) in cost.errors(study, key, study["runs"]).items():
+            rows = ([r[key] for r in study["sweep"] if r["T"] == T] if key == "slope" else
+                    [r[key] for r in study["runs"] if r["name"] == f"{cost.MAIN}_T{T:g}"])
+            m[f"rms@{key}@{T:g}"] = f"${sci(rms)}$"
+            m[f"sd@{key}@{T:g}"] = f"${sci(sd)}$"
+            m[f"mean@{key}@{T:g}"] = f"{np.mean(rows):{FMT[key]}}"
+    for c, e in cost.shortcuts(study, records).items():
+        m[f"sh@{c}@speedup"] = f"{e['speedup']:.2f}"
+        for key in ("alpha", "phi", "wall"):
+            m[f"sh@{c}@{key}"] = f"${sci(e[key][0])} \\pm {sci(e[key][1], 1)}$"
     m["ref@duration"] = f"{min(ref['duration']):g}"
     for D in (2, 3):
         e = cm.per_event[D]
@@ -56,7 +68,9 @@ def macros(study):
         m[f"fitruns@{D}"] = str(e["runs"])
     m["perevent@2400"] = f"{(cm.per_event[2]['w0'] + cm.per_event[2]['w1'] * math.log(2400)) * 1e6:.2f}"
     nu = cm.nu2
-    m["nu32"], m["nu@a"], m["nu@b"] = f"{nu['nu_32']:.0f}", f"{nu['a']:.2f}", f"{nu['b']:.2f}"
+    for w, v in zip(nu["widths"], nu["nu"]):
+        m[f"nu@{w:g}"] = f"{v:.0f}"
+    m["nu@b"] = f"{nu['b']:.2f}"
     for p, v in cm.nu3.items():
         m[f"nu3@{p:g}"] = f"{v:.0f}"
     regions, ratio = planner.region_costs(study)
@@ -70,10 +84,12 @@ def macros(study):
         pred = cm.wall(2, r["grains"], r["sim_time"], r["width"], r["height"])
         meas = float(np.mean([x["wall_seconds"] for x in rs]))
         m[f"held@{point}@wall"] = f"{pred:.1f}~s against {meas:.1f}~s"
+        m[f"held@{point}@ratio"] = f"{pred / meas:.2f}"
     T = max(study["design"]["lengths_disks"])
     for key in ("alpha", "phi", "wall"):
         meas = cost.errors(study, key, study["runs"])[T][0]
         m[f"held@T@{key}"] = f"${sci(em.rms(key, T))}$ against ${sci(meas)}$"
+        m[f"held@T@{key}@ratio"] = f"{em.rms(key, T) / meas:.2f}"
     # cost of the study
     grid = sum(r["wall_seconds"] for r in study["runs"])
     warm = sum(w["wall_seconds"] for w in study["warm"])

@@ -193,12 +193,17 @@ def pressure_jamming(prof):
                                         phi_c_effective=float(np.mean(phi_c_slab)))
 
 
-def glass_velocities(d, run):
-    """(|v_y|, dv_full, dv_y) averaged over the glass of a run (Fig. 3)."""
+def glass_velocities(d, run, glass=None):
+    """(|v_y|, dv_full, dv_y) averaged over the glass of a run (Fig. 3); `glass` = (y0, y1) gives
+    the glass instead of finding it in the run's profile."""
     prof = profile(d, run)
     if prof is None:
         return None
-    i0, i1 = glass_range(prof)
+    if glass is None:
+        i0, i1 = glass_range(prof)
+    else:
+        inside = np.flatnonzero((prof["y"][0] >= glass[0]) & (prof["y"][0] <= glass[1]))
+        i0, i1 = (inside[0], inside[-1]) if len(inside) else (0, -1)
     if i1 < i0:
         return None
     s = slice(i0, i1 + 1)

@@ -8,7 +8,9 @@ headline values, measured exactly as figures/measure.py measures the long runs:
   phi     mean packing fraction over the glass
   wall    share of the weight carried by the side walls
   slope   d ln(delta v) / d ln v_y over the sweep's three p (one value per length and seed)
-The references (paper/data/) are measured the same way. Also kept: the glass-region N(tau) of the
+The references (paper/data/) are measured the same way, and each grid run over the reference's
+glass (found in the reference's profile, scaled to the run's height), so that every run measures
+the same quantity: a short run's own profile is too noisy to find the glass in. Also kept: the glass-region N(tau) of the
 exact and TC runs (summed over seeds) for the TC distortion panel, and the collision rate per
 grain in each collision-time region (the cost model's events per grain per time unit by region).
 """
@@ -61,11 +63,17 @@ def headline(d, run=DISKS, glass=None):
     return out
 
 
-def slope(d):
-    """Slope of log delta v against log v_y over the sweep runs in d."""
-    pts = [cp.glass_velocities(d, run) for _, run in runs.sweep(d)]
+def slope(d, glass=None):
+    """Slope of log delta v against log v_y over the sweep runs in d; `glass` = {p: (y0, y1)}
+    fixes each run's glass (the reference's)."""
+    pts = [cp.glass_velocities(d, run, glass[p] if glass else None) for p, run in runs.sweep(d)]
     pts = [q for q in pts if q is not None]
     return cp.log_slope([q[0] for q in pts], [q[1] for q in pts])[0] if len(pts) >= 3 else math.nan
+
+
+def sweep_glass(d):
+    """{p: glass (y0, y1)} of the sweep runs in d."""
+    return {p: cp.glass_y(cp.profile(d, run)) for p, run in runs.sweep(d)}
 
 
 def attrs(path):
@@ -124,8 +132,9 @@ def main():
     ref_d = linked(design.REFERENCES["disks"], [f"{DISKS}_s{k + 1}.h5"
                                                 for k in range(len(design.REFERENCES["disks"]))])
     ref = headline(ref_d)
-    ref_sweep = slope(linked(design.REFERENCES["sweep"],
-                             [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P]))
+    ref_sweep_d = linked(design.REFERENCES["sweep"], [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
+    glass = sweep_glass(ref_sweep_d)
+    ref_sweep = slope(ref_sweep_d, glass)
     reference = dict(files=design.REFERENCES, alpha=ref["alpha"], alpha_err=ref["alpha_err"],
                      phi=ref["phi"], wall=ref["wall"], slope=ref_sweep, region=ref["region"],
                      glass_y=ref["glass_y"],
@@ -150,7 +159,7 @@ def main():
         for s in design.SEEDS:
             files = [os.path.join(a.runs, f"sweep8_p{p:g}_T{T:g}_s{s}.h5") for p in design.SWEEP_P]
             d = linked(files, [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
-            sweeps.append(dict(T=T, seed=s, slope=slope(d),
+            sweeps.append(dict(T=T, seed=s, slope=slope(d, glass),
                                wall_seconds=sum(attrs(f)["wall_seconds"] for f in files)))
 
     # N(tau) in the reference's glass region: the exact T = 50 runs and each TC run, all seeds.

@@ -20,6 +20,7 @@ from analysis import cost  # noqa: E402
 from analysis.binning import centres  # noqa: E402
 
 MARK = {"alpha": "o", "phi": "s", "wall": "^"}
+SHORT = {"alpha": r"$\alpha$", "phi": r"$\phi$", "wall": "wall share"}
 
 
 def error_panel(ax, study, key, em):
@@ -56,7 +57,9 @@ def cost_panel(ax, study, cm):
     Ns = np.geomspace(min(r["grains"] for r in rs) / 1.3, max(r["grains"] for r in rs) * 1.3, 30)
     ax.plot(Ns, [cm.wall(2, n, 1.0, 32 * n / 2400, 400) - cm.per_event[2]["t0"] for n in Ns],
             "C0--", lw=0.8, label="cost model, height 400a")
-    ax.plot(Ns, 1e-4 * Ns, **style.GUIDE, label=r"$\propto N$")
+    at = next(r for r in rs if r["warm"] == cost.MAIN)
+    ax.plot(Ns, at["wall_seconds"] / at["sim_time"] * Ns / at["grains"], **style.GUIDE,
+            label=r"$\propto N$")
     ax.set(xscale="log", yscale="log", xlabel="grains $N$",
            ylabel="wall-clock s per time unit")
 
@@ -71,7 +74,7 @@ def shortcut_panel(ax, study, sh):
     for c in sh:
         ax.plot([], [], "o", color="C%d" % list(sh).index(c), label=c)
     for key, m in MARK.items():
-        ax.plot([], [], m, mfc="none", color="k", label=cost.LABEL[key])
+        ax.plot([], [], m, mfc="none", color="k", label=SHORT[key])
     ax.axvline(1.0, color="0.6", lw=0.6, ls=":")
     ax.set(xscale="symlog", xlabel="|bias| / seed spread at T = %g" % study["design"]["shortcut_T"],
            ylabel="speed-up")
@@ -106,14 +109,18 @@ def main():
     axes = fig.subplots(2, 4).ravel()
     for ax, key in zip(axes[:4], cost.RESULTS):
         error_panel(ax, study, key, em)
-    axes[0].legend(loc="lower left")
     cost_panel(axes[4], study, cm)
-    axes[4].legend(loc="upper left")
+    axes[4].legend(loc="lower right")
     shortcut_panel(axes[5], study, cost.shortcuts(study, records))
-    axes[5].legend(loc="upper right", ncol=1)
     tau_panel(axes[6], study)
     axes[6].legend(loc="lower left")
+    # the last cell holds the legends of (a)-(d) and (f)
     axes[7].axis("off")
+    h, lab = axes[0].get_legend_handles_labels()
+    top = axes[7].legend(h, lab, loc="upper left", title="(a)-(d)")
+    axes[7].add_artist(top)
+    h, lab = axes[5].get_legend_handles_labels()
+    axes[7].legend(h, lab, loc="lower left", title="(f)", ncol=2)
     for ax, letter in zip(axes[:7], "abcdefg"):
         style.label(ax, letter)
     fig.tight_layout()

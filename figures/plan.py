@@ -4,7 +4,11 @@ which shortcuts are safe, from the accuracy study's measured models (figures/ana
     /usr/bin/python3 figures/plan.py SCENE.toml --target alpha=0.05 [--target phi=2e-4 ...]
                                      [--study paper/data/accuracy.json] [--json]
 
-Targets are rms errors against a long reference: alpha (collision-time exponent in the glass),
+A shortcut is "safe" for a target when its bias, at two standard errors, spends at most half of
+it, "biased" when even at two standard errors it spends more, and "not resolved" when the study's
+four seeds cannot tell. The models are fitted on every run of the study (the held-out check of
+tests/test_planner.py fits them without its held-out runs). Targets are rms errors against a long
+reference: alpha (collision-time exponent in the glass),
 phi (glass packing fraction), wall (weight share of the side walls), slope (delta v against v_y,
 3D sweep). The models were fitted on 2D disks chutes of 16a-64a by 200a-400a and 3D chutes of
 8a x 400a x 8a at sieve p = 0.1, 0.8, 0.995, two runs at a time on the two cores here; the plan says
@@ -52,8 +56,12 @@ def region_costs(study):
           and r["T"] == study["design"]["shortcut_T"]]
     out = {"glass": [], "fluid": [], "free fall": []}
     for r in rs:
-        for y, rate, phi in r["region_rates"].values():
-            kind = "glass" if phi > 0.75 else ("fluid" if phi > 0.1 else "free fall")
+        kind = "glass"  # from the bottom up: glass (phi > 0.75), the fluid layer, then free fall
+        for y, rate, phi in sorted(r["region_rates"].values()):
+            if kind == "glass" and phi <= 0.75:
+                kind = "fluid"
+            if kind == "fluid" and phi < 0.2:
+                kind = "free fall"
             out[kind].append(rate)
     ratio = sum(r["events"] for r in rs) / sum(r["collisions"] for r in rs)
     return {k: dict(collisions=sum(v) / len(v), events=ratio * sum(v) / len(v))
@@ -61,7 +69,7 @@ def region_costs(study):
 
 
 def plan(study, scene, targets):
-    records = cost.fitted_runs(study)
+    records = study["runs"]  # the held-out runs served their check (tests/test_planner.py)
     cm, em = cost.CostModel(study, records), cost.ErrorModel(study, records)
     sc = scene
     notes = []
@@ -70,12 +78,23 @@ def plan(study, scene, targets):
         if not lo <= sc["grains"] <= hi:
             notes.append(f"{sc['grains']} grains lie outside the measured 2D range {lo:.0f}-{hi:.0f}:"
                          " the cost per event is extrapolated in ln N")
+        if cm.extrapolated(sc["width"], sc["height"]):
+            notes.append("the chute lies outside the measured widths and heights: events per grain "
+                         "are extrapolated (a power law in width fitted on 16a and 32a was off by "
+                         "a factor 0.74 at 64a)")
         if sc["p"] != 0.1:
             notes.append("the 2D models were measured at sieve p = 0.1 only")
+        offsets = cost.size_offsets(study, records)
+        near = min(offsets, key=lambda n: abs(math.log(offsets[n]["phi"][2] / sc["grains"])))
+        if not near.startswith(cost.MAIN):
+            notes.append(f"the error model is that of {cost.MAIN}; at the nearest measured size "
+                         f"({near.split('_')[0]}) the results at T = 50 differ from the reference "
+                         "by " + ", ".join(f"{k} {v[0]:+.3g} (seed spread {v[1]:.2g})"
+                                           for k, v in offsets[near].items()))
     else:
         if abs(sc["width"] - 8.0) > 1e-9 or abs(sc["height"] - 400.0) > 1e-9:
             notes.append("the 3D models were measured at 8a x 400a x 8a only: the cost per grain is "
-                         "taken from there, the error model does not scale with size in 3D")
+                         "taken from there, and the error model is that size's")
         if min(abs(sc["p"] - q) for q in cm.nu3) > 1e-9:
             near = min(cm.nu3, key=lambda q: abs(q - sc["p"]))
             notes.append(f"sieve p = {sc['p']:g} not measured: events per grain from p = {near:g}")
@@ -89,20 +108,19 @@ def plan(study, scene, targets):
                per_event=cm.per_event[sc["D"]], targets={}, notes=notes)
     sh = cost.shortcuts(study, records)
     for key, eps in targets.items():
-        grains = sc["grains"] if sc["D"] == 2 else None
         if (key == "slope") != (sc["D"] == 3):
             notes.append(f"{key} was studied in {'3D sweep' if key == 'slope' else '2D'} chutes "
                          f"only; its model is applied as measured there")
-        T = em.length_for(key, eps, grains)
+        T = em.length_for(key, eps)
         f = em.fits[key]
         entry = dict(target=eps, length=T, floor=f["B"],
                      wall_seconds=cm.wall(sc["D"], sc["grains"], T + sc["warmup"], sc["width"],
                                           sc["height"], sc["p"]) if math.isfinite(T) else math.inf,
-                     error_at_own_duration=em.rms(key, sc["duration"], grains)
+                     error_at_own_duration=em.rms(key, sc["duration"])
                      if sc["duration"] > 0 else None)
         if key != "slope":
             entry["shortcuts"] = {c: dict(speedup=e["speedup"], bias=e[key][0],
-                                          bias_err=e[key][1], safe=cost.safe(e, key, eps))
+                                          bias_err=e[key][1], verdict=cost.verdict(e, key, eps))
                                   for c, e in sh.items()}
         out["targets"][key] = entry
     out["regions"], out["events_per_collision"] = region_costs(study)
@@ -140,7 +158,7 @@ def show(p):
                   f"{t['error_at_own_duration']:.3g}")
         for c, s in t.get("shortcuts", {}).items():
             print(f"  shortcut {c:12s} speed-up {s['speedup']:.2f}x, bias {s['bias']:+.3g} "
-                  f"+- {s['bias_err']:.2g}: {'safe' if s['safe'] else 'NOT safe'} for this target")
+                  f"+- {s['bias_err']:.2g}: {s['verdict']}")
     for n in p["notes"]:
         print("note: " + n)
 

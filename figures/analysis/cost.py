@@ -21,7 +21,7 @@ import numpy as np
 
 RESULTS = ("alpha", "phi", "wall", "slope")
 LABEL = {"alpha": r"$\alpha$ in the glass", "phi": r"$\phi$ in the glass",
-         "wall": "weight share of the walls", "slope": r"slope $\delta v$ vs $v_y$"}
+         "wall": "wall share of the weight", "slope": r"slope $\delta v$ vs $v_y$"}
 MAIN = "disks32x400"
 # Held out of every fit, to check the predictions: two sizes run after the cost model was fixed,
 # inside the measured widths and heights, and the longest run length.
@@ -199,8 +199,11 @@ def shortcuts(study, records):
     return out
 
 
-def safe(entry, key, target):
-    """A shortcut is safe for a result at an error target when its bias, measured against the exact
-    runs, spends at most half the target even at two standard errors: |bias| + 2 err <= target/2."""
+def verdict(entry, key, target):
+    """"safe" when the bias spends at most half the target even at two standard errors
+    (|bias| + 2 err <= target/2), "biased" when it spends more even at two standard errors
+    (|bias| - 2 err > target/2), "not resolved" otherwise."""
     bias, err, _ = entry[key]
-    return abs(bias) + 2.0 * err <= 0.5 * target
+    if abs(bias) + 2.0 * err <= 0.5 * target:
+        return "safe"
+    return "biased" if abs(bias) - 2.0 * err > 0.5 * target else "not resolved"

@@ -130,8 +130,16 @@ TEST_P(StateFile, ElasticBoxKeepsTheStatesEnergy) {
 TEST_P(StateFile, CheckRoundTripKeepsTheFile) {
   write("box.toml", elastic_box("warm.h5"));
   ASSERT_EQ(chute("check box.toml", "resolved.toml"), 0) << err();
-  ASSERT_EQ(chute("check resolved.toml"), 0) << err();
-  EXPECT_EQ(parse_scene(path("resolved.toml")).state_file, "warm.h5");
+  ASSERT_EQ(chute("check resolved.toml", "again.toml"), 0) << err();
+  const auto slurp = [&](const std::string& name) {
+    std::ifstream f(work_ / name);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  EXPECT_EQ(slurp("again.toml"), slurp("resolved.toml"));
+  EXPECT_NE(slurp("resolved.toml").find("[state]\nfile = 'warm.h5'\n"), std::string::npos)
+      << slurp("resolved.toml");
 }
 
 TEST_P(StateFile, BadStateFilesExitTwoAndWriteNothing) {
@@ -149,7 +157,7 @@ TEST_P(StateFile, BadStateFilesExitTwoAndWriteNothing) {
       {elastic_box("missing.h5"), "missing.h5: no such file"},
       {elastic_box("text.h5"), "text.h5: not an HDF5 file"},
       {elastic_box("other.h5"), "D state, the scene is"},
-      {elastic_box("warm.h5", grains), "give one of [grains], [[grain]] tables and [state]"},
+      {elastic_box("warm.h5", grains), "key 'state': give one of [grains], [[grain]] tables"},
   };
   for (const Case& c : cases) {
     write("bad.toml", c.scene);

@@ -189,7 +189,9 @@ void read_state(SceneReader r, Scene& s) {
 
 void scene_io::read_grains(SceneReader& top, Scene& s) {
   const int given = top.has("grains") + top.has("grain") + top.has("state");
-  if (given > 1) top.fail("grain", "give one of [grains], [[grain]] tables and [state], not several");
+  if (given > 1)  // refused at the later of the two forms in this order
+    top.fail(top.has("state") ? "state" : "grain",
+             "give one of [grains], [[grain]] tables and [state], not several");
   if (given == 0)
     top.fail("grains", "no grains: give a [grains] section, [[grain]] tables or a [state] file");
   if (top.has("grains"))
