@@ -148,8 +148,9 @@ def show(p):
               f"{hours(p['wall_seconds_own'])} on one core here")
     for key, t in p["targets"].items():
         if math.isfinite(t["length"]):
-            print(f"{key}: rms error {t['target']:g} needs T = {t['length']:.3g} after warm-up, "
-                  f"{hours(t['wall_seconds'])} (floor {t['floor']:.2g})")
+            print(f"{key}: rms error {t['target']:g} needs T = {t['length']:.3g} after warm-up "
+                  f"(floor {t['floor']:.2g}); with the scene's warm-up of {sc['warmup']:g}, "
+                  f"{hours(t['wall_seconds'])} on one core here")
         else:
             print(f"{key}: rms error {t['target']:g} is below this size's floor {t['floor']:.2g}: "
                   "no run length reaches it; a larger chute or a longer reference is needed")

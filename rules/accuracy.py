@@ -82,8 +82,9 @@ def warm_file(name, seed):
     return f"results/accuracy/warm/{name}_s{seed}.h5"
 
 
-def run_files():
-    return [f"results/accuracy/runs/{name}_s{s}.h5" for name, p in POINTS.items()
+def run_files(where="runs"):
+    """The grid's run files (`where` = "reduced": their reduced files)."""
+    return [f"results/accuracy/{where}/{name}_s{s}.h5" for name, p in POINTS.items()
             for s in seeds_of(p["warm"])]
 
 

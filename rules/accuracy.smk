@@ -1,6 +1,7 @@
-# The accuracy study (rules/accuracy.py): warm states -> grid runs -> study.json -> Fig. S1.
+# The accuracy study (rules/accuracy.py): warm states -> grid runs -> paper/data/accuracy.json -> Fig. S1.
 #   snakemake --cores 2 accuracy      re-runs the grid and rewrites paper/data/accuracy.json
 # The paper and the planner read the committed paper/data/accuracy.json through ancient().
+import os
 from accuracy import POINTS, REFERENCES as ACCURACY_REFERENCES  # noqa: E402
 from accuracy import run_files as accuracy_runs, warm_files as accuracy_warm  # noqa: E402
 
@@ -83,7 +84,7 @@ rule accuracy_reduce:
 # grid by itself) and the stamp.
 rule accuracy_collect:
     input:
-        runs=[f.replace("/runs/", "/reduced/") for f in accuracy_runs()],
+        runs=accuracy_runs("reduced"),
         warm=accuracy_warm(),
         references=[ancient(f) for fs in ACCURACY_REFERENCES.values() for f in fs],
         script="figures/collect_accuracy.py",
@@ -96,10 +97,12 @@ rule accuracy_collect:
         f"{ACC}/logs/collect.log",
     params:
         py=PY,
+        reduced=lambda w, input: os.path.dirname(input.runs[0]),
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs {ACC}/reduced --out paper/data/accuracy.json > {log} 2>&1"
+        "{params.py} {input.script} --runs {params.reduced} --out paper/data/accuracy.json "
+        "> {log} 2>&1"
 
 
 rule figure_accuracy:
