@@ -12,9 +12,11 @@ The references (paper/data/) are measured the same way, and each grid run over t
 glass (found in the reference's profile, scaled to the run's height), so that every run measures
 the same quantity: a short run's own profile is too noisy to find the glass in. Also kept: the glass-region N(tau) of the
 exact and TC runs (summed over seeds) for the TC distortion panel, and the collision rate per
-grain in each collision-time region (the cost model's events per grain per time unit by region).
+grain in each collision-time region (the cost model's events per grain per time unit by region),
+and the events per grain per time unit of every committed long run (paper/data/).
 """
 import argparse
+import glob
 import json
 import math
 import os
@@ -26,6 +28,7 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "rules"))
 import accuracy as design  # noqa: E402
@@ -173,9 +176,22 @@ def main():
         tau[label] = c.tolist()
         tau["edges"] = e.tolist()
 
+    # events per grain per time unit of every committed long run: counts, not clock times, so
+    # they hold although those runs shared the cores
+    long_nu = []
+    for path in sorted(glob.glob(os.path.join(ROOT, "paper", "data", "*_s*.h5"))):
+        sc, D = runs.scene(path)
+        with h5py.File(path, "r") as f:
+            ra = f["run"].attrs
+            n = int(sc["grains"]["count"])
+            long_nu.append(dict(name=os.path.basename(path)[:-3], D=D, box=sc["box"]["size"],
+                                p=sc["walls"]["bottom"].get("p", 0.0), grains=n,
+                                polydispersity=sc["grains"]["polydispersity"],
+                                nu=float(ra["measured_events"]) / (n * float(ra["duration"]))))
     warm = [dict(name=w, seed=s, **attrs(design.warm_file(w, s)))
             for w in design.WARM for s in design.seeds_of(w)]
     out = dict(reference=reference, runs=records, sweep=sweeps, tau_glass=tau, warm=warm,
+               long_nu=long_nu,
                design=dict(seeds=design.SEEDS, lengths_disks=design.LENGTHS_DISKS,
                            lengths_sweep=design.LENGTHS_SWEEP, shortcut_T=design.SHORTCUT_T,
                            shortcut_warmup=design.SHORTCUT_WARMUP, sweep_p=design.SWEEP_P,

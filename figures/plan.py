@@ -45,7 +45,9 @@ def scene_summary(path):
     bottom = sc.get("walls", {}).get("bottom", {})
     p = float(bottom.get("p", 0.0)) if bottom.get("type") == "sieve" else 0.0
     run = sc.get("run", {})
-    return dict(D=D, grains=n, width=float(box[0]), height=float(box[1]), p=p,
+    return dict(D=D, grains=n, width=float(box[0]), height=float(box[1]),
+                depth=float(box[2]) if D == 3 else 0.0, p=p,
+                polydispersity=float(sc.get("grains", {}).get("polydispersity", 0.15)),
                 duration=float(run.get("duration", 0.0)), warmup=float(run.get("warmup", 0.0)))
 
 
@@ -72,18 +74,12 @@ def plan(study, scene, targets):
     records = study["runs"]  # the held-out runs served their check (tests/test_planner.py)
     cm, em = cost.CostModel(study, records), cost.ErrorModel(study, records)
     sc = scene
-    notes = []
+    nu, notes = cm.nu_scene(study, sc)
     if sc["D"] == 2:
         lo, hi = cm.per_event[2]["n_range"]
         if not lo <= sc["grains"] <= hi:
             notes.append(f"{sc['grains']} grains lie outside the measured 2D range {lo:.0f}-{hi:.0f}:"
                          " the cost per event is extrapolated in ln N")
-        if cm.extrapolated(sc["width"], sc["height"]):
-            notes.append("the chute lies outside the measured widths and heights: events per grain "
-                         "are extrapolated (a power law in width fitted on 16a and 32a was off by "
-                         "a factor 0.74 at 64a)")
-        if sc["p"] != 0.1:
-            notes.append("the 2D models were measured at sieve p = 0.1 only")
         offsets = cost.size_offsets(study, records)
         near = min(offsets, key=lambda n: abs(math.log(offsets[n]["phi"][2] / sc["grains"])))
         if not near.startswith(cost.MAIN):
@@ -92,19 +88,14 @@ def plan(study, scene, targets):
                          "by " + ", ".join(f"{k} {v[0]:+.3g} (seed spread {v[1]:.2g})"
                                            for k, v in offsets[near].items()))
     else:
-        if abs(sc["width"] - 8.0) > 1e-9 or abs(sc["height"] - 400.0) > 1e-9:
-            notes.append("the 3D models were measured at 8a x 400a x 8a only: the cost per grain is "
-                         "taken from there, and the error model is that size's")
-        if min(abs(sc["p"] - q) for q in cm.nu3) > 1e-9:
-            near = min(cm.nu3, key=lambda q: abs(q - sc["p"]))
-            notes.append(f"sieve p = {sc['p']:g} not measured: events per grain from p = {near:g}")
-    nu = cm.nu(sc["D"], sc["width"], sc["height"], sc["p"])
-    per_unit = cm.wall(sc["D"], sc["grains"], 1.0, sc["width"], sc["height"], sc["p"]) - \
-        cm.per_event[sc["D"]]["t0"]
+        notes.append("the 3D cost per event was measured at 2,700 grains only (the soak of the "
+                     "43,200-sphere chute ran at 1.9-2.5 us per event alone, "
+                     "sim/bench/soak-2026-12-12.txt); the error models are those of the 2D "
+                     "disks chute and of the 8a sweep")
+    per_unit = cm.wall_nu(sc["D"], sc["grains"], 1.0, nu) - cm.per_event[sc["D"]]["t0"]
     own = sc["warmup"] + sc["duration"]
     out = dict(scene=sc, events_per_grain_per_time=nu, wall_per_time_unit=per_unit,
-               wall_seconds_own=cm.wall(sc["D"], sc["grains"], own, sc["width"], sc["height"],
-                                        sc["p"]) if own > 0 else None,
+               wall_seconds_own=cm.wall_nu(sc["D"], sc["grains"], own, nu) if own > 0 else None,
                per_event=cm.per_event[sc["D"]], targets={}, notes=notes)
     sh = cost.shortcuts(study, records)
     for key, eps in targets.items():
@@ -114,8 +105,8 @@ def plan(study, scene, targets):
         T = em.length_for(key, eps)
         f = em.fits[key]
         entry = dict(target=eps, length=T, floor=f["B"],
-                     wall_seconds=cm.wall(sc["D"], sc["grains"], T + sc["warmup"], sc["width"],
-                                          sc["height"], sc["p"]) if math.isfinite(T) else math.inf,
+                     wall_seconds=cm.wall_nu(sc["D"], sc["grains"], T + sc["warmup"], nu)
+                     if math.isfinite(T) else math.inf,
                      error_at_own_duration=em.rms(key, sc["duration"])
                      if sc["duration"] > 0 else None)
         if key != "slope":
@@ -184,7 +175,7 @@ def main(argv=None):
             ap.error(f"--target {t}: the error must be > 0")
     try:
         scene = scene_summary(a.scene)
-    except (OSError, tomllib.TOMLDecodeError, KeyError) as e:
+    except (OSError, tomllib.TOMLDecodeError, KeyError, ValueError) as e:
         print(f"plan.py: {a.scene}: cannot read the scene: {e}", file=sys.stderr)
         return 2
     with open(a.study) as f:

@@ -129,3 +129,17 @@ def test_planner_refuses_bad_targets(args, message):
 def test_planner_refuses_a_missing_scene(tmp_path):
     r = plan(str(tmp_path / "none.toml"), "--target", "alpha=0.05")
     assert r.returncode == 2 and "none.toml" in r.stderr
+
+
+def test_events_per_grain_of_other_chutes_come_from_the_committed_runs(study):
+    cm = cost.CostModel(study, study["runs"])
+    sc = dict(D=3, grains=10800, width=16.0, height=400.0, depth=16.0, p=0.1,
+              polydispersity=0.15, duration=0.0, warmup=0.0)
+    long = [r["nu"] for r in study["long_nu"] if r["name"].startswith("spheres3d_poly15")]
+    nu, notes = cm.nu_scene(study, sc)
+    assert nu == pytest.approx(np.mean(long)) and not notes
+    # between the measured widths 8a and 16a, and above them with a note
+    assert cm.nu_scene(study, dict(sc, width=8.0))[0] < cm.nu_scene(study, dict(sc, width=12.0))[0] < nu
+    assert any("extrapolated" in n for n in cm.nu_scene(study, dict(sc, width=32.0))[1])
+    with pytest.raises(ValueError):
+        cm.nu_scene(study, dict(sc, polydispersity=0.3))

@@ -151,9 +151,62 @@ class CostModel:
                     and m["heights"][0] <= height <= m["heights"][-1])
 
     def wall(self, D, grains, sim_time, width, height, p=0.1):
+        """Wall-clock seconds of a 2D disks chute (D = 2) or a 3D sweep chute (D = 3)."""
+        return self.wall_nu(D, grains, sim_time, self.nu(D, width, height, p))
+
+    def wall_nu(self, D, grains, sim_time, nu):
         e = self.per_event[D]
-        events = sim_time * grains * self.nu(D, width, height, p)
-        return e["t0"] + events * (e["w0"] + e["w1"] * math.log(grains))
+        return e["t0"] + sim_time * grains * nu * (e["w0"] + e["w1"] * math.log(grains))
+
+    def nu_scene(self, study, sc):
+        """(events per grain per time unit, notes) of any chute scene `sc` (plan.scene_summary):
+        the 2D disks model for 15% disks at p = 0.1; otherwise the committed long runs of the same
+        geometry, polydispersity and p (counts, valid though those runs shared the cores),
+        interpolated in log width between their widths, the nearest p when none matches."""
+        if sc["D"] == 2 and sc["polydispersity"] == 0.15 and sc["p"] == 0.1:
+            notes = []
+            if self.extrapolated(sc["width"], sc["height"]):
+                notes.append("the chute lies outside the measured widths and heights: events per "
+                             "grain are extrapolated (a power law in width fitted on 16a and 32a "
+                             "was off by a factor 0.74 at 64a)")
+            return self.nu(2, sc["width"], sc["height"], sc["p"]), notes
+        thin = sc["D"] == 3 and sc["depth"] < 4.0  # spheres between close walls
+        same = [r for r in study["long_nu"] if r["D"] == sc["D"]
+                and (r["D"] == 3 and r["box"][2] < 4.0) == thin
+                and abs(r["polydispersity"] - sc["polydispersity"]) < 1e-9]
+        if not same:
+            raise ValueError("no committed run of this geometry and polydispersity to take the "
+                             "events per grain from")
+        notes = []
+        p = min({r["p"] for r in same}, key=lambda q: abs(q - sc["p"]))
+        if abs(p - sc["p"]) > 1e-9:
+            notes.append(f"sieve p = {sc['p']:g} not measured for this geometry: events per grain "
+                         f"from p = {p:g}")
+        by_width = defaultdict(list)
+        for r in same:
+            if r["p"] == p:
+                by_width[r["box"][0]].append(r["nu"])
+        widths = sorted(by_width)
+        nus = [float(np.mean(by_width[w])) for w in widths]
+        if len(widths) == 1:
+            if abs(widths[0] - sc["width"]) > 1e-9:
+                grow = ", ".join(f"{v:.0f} at {w:g}a" for w, v in zip(self.nu2["widths"],
+                                                                        self.nu2["nu"]))
+                notes.append(f"events per grain measured at width {widths[0]:g}a only; they grow "
+                             f"with the width (2D disks: {grow})")
+            nu = nus[0]
+        else:
+            lw, lnu = np.log(widths), np.log(nus)
+            x = math.log(sc["width"])
+            k = int(np.clip(np.searchsorted(lw, x) - 1, 0, len(lw) - 2))
+            nu = math.exp(lnu[k] + (lnu[k + 1] - lnu[k]) / (lw[k + 1] - lw[k]) * (x - lw[k]))
+            if not widths[0] <= sc["width"] <= widths[-1]:
+                notes.append(f"width {sc['width']:g}a outside the measured {widths[0]:g}a-"
+                             f"{widths[-1]:g}a: events per grain extrapolated in log width")
+        if sc["height"] != 400.0:
+            nu *= (sc["height"] / 400.0) ** self.nu2["b"]
+            notes.append("the height enters as in the 2D disks chute, (height/400a)^b")
+        return nu, notes
 
 
 class ErrorModel:
