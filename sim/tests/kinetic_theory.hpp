@@ -1,7 +1,9 @@
 // Kinetic theory of the elastic hard-grain gas shared by the gas tests: Carnahan-Starling and
-// Henderson pressures, the contact value, Enskog rates and the Maxwell speed averages.
+// Henderson pressures, the contact value, Enskog rates, the Maxwell speed averages and the
+// free-time distributions.
 #pragma once
 #include <cmath>
+#include <vector>
 
 namespace chute::test {
 
@@ -69,5 +71,55 @@ inline double mean_relative_speed(int dim, double c) {
   return std::sqrt(kPi / 2.0) * std::exp(-y) *
          ((1.0 + 2.0 * y) * std::cyl_bessel_i(0.0, y) + 2.0 * y * std::cyl_bessel_i(1.0, y));
 }
+
+// int_0^inf f(c) h(c) dc by Simpson's rule on [0, 12].
+template <class F>
+inline double maxwell_average(int dim, F h) {
+  const int n = 4000;
+  const double cmax = 12.0, dc = cmax / n;
+  double s = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double c = k * dc, w = k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    s += w * maxwell(dim, c) * h(c);
+  }
+  return s * dc / 3.0;
+}
+
+// Free times. Between collisions a grain's speed v is constant and it collides at rate lambda(v)
+// (molecular chaos), so an interval that starts at speed v lasts tau with density
+// lambda e^(-lambda tau). Intervals are started by collisions; in equilibrium the speeds leaving
+// collisions are distributed as those entering them, f(v) lambda(v)/<lambda>. Hence:
+//   intervals between consecutive collisions: P(tau) = <lambda^2 e^(-lambda tau)>/<lambda>,
+//     mean 1/<lambda> (the Enskog free time), P(tau > x/<lambda>) = <lambda e^(-x lambda/<lambda>)>/<lambda>;
+//   time from a fixed instant to a grain's next collision (speed then Maxwellian):
+//     P(w) = <lambda e^(-lambda w)> (the plain Maxwell-weighted mixture), mean <1/lambda>,
+//     P(w > x/<lambda>) = <e^(-x lambda/<lambda>)>.
+// Both are universal in units of 1/<lambda>: lambda is proportional to <|v - v'|>.
+struct FreeTimeTheory {
+  int dim;
+  double mean_rel = 0.0;           // <lambda> / (n g S), in units of sqrt(kT/m)
+  std::vector<double> weight, l;   // Simpson weight x f(c_k), lambda(c_k)/<lambda>: tabulated once
+  explicit FreeTimeTheory(int d) : dim(d) {
+    const int n = 4000;
+    const double cmax = 12.0, dc = cmax / n;
+    for (int k = 0; k <= n; ++k) {
+      const double c = k * dc, w = k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0);
+      weight.push_back(w * dc / 3.0 * maxwell(d, c));
+      l.push_back(mean_relative_speed(d, c));
+      mean_rel += weight.back() * l.back();
+    }
+    for (double& x : l) x /= mean_rel;
+  }
+  double interval_tail(double x) const {
+    double s = 0.0;
+    for (std::size_t k = 0; k < l.size(); ++k) s += weight[k] * l[k] * std::exp(-x * l[k]);
+    return s;
+  }
+  double wait_tail(double x) const {
+    double s = 0.0;
+    for (std::size_t k = 0; k < l.size(); ++k) s += weight[k] * std::exp(-x * l[k]);
+    return s;
+  }
+};
 
 }  // namespace chute::test

@@ -23,45 +23,6 @@ using namespace chute::test;
 namespace {
 
 
-// int_0^inf f(c) h(c) dc by Simpson's rule on [0, 12].
-template <class F>
-double maxwell_average(int dim, F h) {
-  const int n = 4000;
-  const double cmax = 12.0, dc = cmax / n;
-  double s = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    const double c = k * dc, w = k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0);
-    s += w * maxwell(dim, c) * h(c);
-  }
-  return s * dc / 3.0;
-}
-
-// Free times. Between collisions a grain's speed v is constant and it collides at rate lambda(v)
-// (molecular chaos), so an interval that starts at speed v lasts tau with density
-// lambda e^(-lambda tau). Intervals are started by collisions; in equilibrium the speeds leaving
-// collisions are distributed as those entering them, f(v) lambda(v)/<lambda>. Hence:
-//   intervals between consecutive collisions: P(tau) = <lambda^2 e^(-lambda tau)>/<lambda>,
-//     mean 1/<lambda> (the Enskog free time), P(tau > x/<lambda>) = <lambda e^(-x lambda/<lambda>)>/<lambda>;
-//   time from a fixed instant to a grain's next collision (speed then Maxwellian):
-//     P(w) = <lambda e^(-lambda w)> (the plain Maxwell-weighted mixture), mean <1/lambda>,
-//     P(w > x/<lambda>) = <e^(-x lambda/<lambda>)>.
-// Both are universal in units of 1/<lambda>: lambda is proportional to <|v - v'|>.
-struct FreeTimeTheory {
-  int dim;
-  double mean_rel;  // <lambda> / (n g S), in units of sqrt(kT/m)
-  explicit FreeTimeTheory(int d)
-      : dim(d), mean_rel(maxwell_average(d, [d](double c) { return mean_relative_speed(d, c); })) {}
-  double interval_tail(double x) const {
-    return maxwell_average(dim, [&](double c) {
-             const double l = mean_relative_speed(dim, c) / mean_rel;
-             return l * std::exp(-x * l);
-           });
-  }
-  double wait_tail(double x) const {
-    return maxwell_average(dim, [&](double c) { return std::exp(-x * mean_relative_speed(dim, c) / mean_rel); });
-  }
-};
-
 // ---------------------------------------------------------------------------------------------
 // Set-up and measurement helpers.
 

@@ -27,30 +27,8 @@ namespace {
 
 const std::string kGroup = "/observers/collision_times";
 
-// Intervals between a grain's consecutive collisions (molecular chaos; speeds leaving collisions weighted
-// by lambda): P(tau) = <lambda^2 e^(-lambda tau)>/<lambda>, mean 1/<lambda> (Enskog's 1/Gamma), and in units
-// of the mean, with l = lambda/<lambda>,   P(tau > x <tau>) = <l e^(-x l)>   (a single exponential: e^-x).
-// Maxwell averages <h> = int_0^inf f(c) h(c) dc by Simpson's rule on [0, 12], nodes tabulated once.
-struct FreeTimeTheory {
-  std::vector<double> weight, l;  // Simpson weight x f(c_k); lambda(c_k)/<lambda>
-  double mean_rel = 0.0;          // <lambda>/(n g S) in units of sqrt(kT/m)
-  explicit FreeTimeTheory(int dim) {
-    const int n = 4000;
-    const double cmax = 12.0, dc = cmax / n;
-    for (int k = 0; k <= n; ++k) {
-      const double c = k * dc, w = k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0);
-      weight.push_back(w * dc / 3.0 * maxwell(dim, c));
-      l.push_back(mean_relative_speed(dim, c));
-      mean_rel += weight.back() * l.back();
-    }
-    for (double& x : l) x /= mean_rel;
-  }
-  double interval_tail(double x) const {
-    double s = 0.0;
-    for (std::size_t k = 0; k < l.size(); ++k) s += weight[k] * l[k] * std::exp(-x * l[k]);
-    return s;
-  }
-};
+// Free times: FreeTimeTheory (kinetic_theory.hpp); in units of the mean, with l = lambda/<lambda>,
+// P(tau > x <tau>) = <l e^(-x l)>, not a single exponential e^-x.
 
 // ---------------------------------------------------------------------------------------------
 // Set-up (as in test_gas.cpp): N monodisperse grains in a periodic box at packing fraction phi.
