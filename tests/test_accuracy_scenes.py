@@ -63,3 +63,21 @@ def test_point_scene_is_valid_and_changes_only_its_point(tmp_path, stand_ins, na
     done = check(path)
     assert done.returncode == 0, done.stderr
     assert tomllib.loads(path.read_text())["state"]["file"] == stand_ins[pt["warm"]]
+
+
+def test_accuracy_target_plans_the_whole_grid(tmp_path):
+    """`snakemake -n accuracy` in a checkout without results (links to the workflow's files)
+    plans every grid run, its warm state and the collection."""
+    for name in ("Snakefile", "CMakeLists.txt", "rules", "figures", "sim", "paper"):
+        (tmp_path / name).symlink_to(os.path.join(ROOT, name))
+    done = subprocess.run(["/usr/bin/snakemake", "-n", "--cores", "1", "accuracy"],
+                          cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr + done.stdout
+    counts = {}
+    for line in done.stdout.splitlines():
+        parts = line.split()
+        if len(parts) >= 2 and parts[0].startswith("accuracy") and parts[1].isdigit():
+            counts[parts[0]] = int(parts[1])
+    assert counts["accuracy_run"] == len(design.run_files())
+    assert counts["accuracy_warm"] == len(design.warm_files())
+    assert counts["accuracy_collect"] == 1
