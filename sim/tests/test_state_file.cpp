@@ -99,9 +99,13 @@ void expect_start_is_the_state(const std::string& scene, const std::string& warm
     }
     EXPECT_EQ(st.radius[i], radius[i]);
     EXPECT_DOUBLE_EQ(st.mass[i], mass[i]);
-    if (D == 3) crosses_periodic_face |= st.r[i][2] < st.radius[i] || st.r[i][2] > 8.0 - st.radius[i];
+    if (D == 3) {
+      crosses_periodic_face |= st.r[i][2] < st.radius[i] || st.r[i][2] > 8.0 - st.radius[i];
+    }
   }
-  if (D == 3) EXPECT_TRUE(crosses_periodic_face) << "the test should cover a grain across z = 0";
+  if (D == 3) {
+    EXPECT_TRUE(crosses_periodic_face) << "the test should cover a grain across z = 0";
+  }
 }
 
 double kinetic_energy(const std::string& file) {
@@ -115,8 +119,11 @@ double kinetic_energy(const std::string& file) {
 
 TEST_P(StateFile, StartIsTheSavedStateBitForBit) {
   write("box.toml", elastic_box(path("warm.h5")));
-  if (GetParam() == 2) expect_start_is_the_state<2>(path("box.toml"), path("warm.h5"));
-  else expect_start_is_the_state<3>(path("box.toml"), path("warm.h5"));
+  if (GetParam() == 2) {
+    expect_start_is_the_state<2>(path("box.toml"), path("warm.h5"));
+  } else {
+    expect_start_is_the_state<3>(path("box.toml"), path("warm.h5"));
+  }
 }
 
 TEST_P(StateFile, ElasticBoxKeepsTheStatesEnergy) {
