@@ -21,7 +21,7 @@ from tables import define, tex_escape  # noqa: E402
 FMT = {"alpha": ".3f", "phi": ".5f", "wall": ".4f", "slope": ".3f"}
 # The planner's worked example: the paper's 2D disks scene and these targets.
 EXAMPLE_SCENE = os.path.join(HERE, "..", "sim", "scenes", "paper", "disks_poly15.toml")
-EXAMPLE_TARGETS = {"alpha": 0.05, "phi": 1e-3, "wall": 1e-3}
+EXAMPLE_TARGETS = {"alpha": 0.05, "phi": 1e-3}
 
 
 def sci(x, digits=2):
@@ -38,6 +38,7 @@ def sci(x, digits=2):
 def macros(study):
     records = cost.fitted_runs(study)
     cm, em = cost.CostModel(study, records), cost.ErrorModel(study, records)
+    em_all = cost.ErrorModel(study, study["runs"])
     ref = study["reference"]
     m = {}
     for key in cost.RESULTS:
@@ -45,6 +46,8 @@ def macros(study):
         f = em.fits[key]
         m[f"A@{key}"] = f"${sci(f['A'])}$"
         m[f"B@{key}"] = f"${sci(f['B'])}$"
+        m[f"worst@{key}"] = f"{f['worst']:.1f}"
+        m[f"worstall@{key}"] = f"{em_all.fits[key]['worst']:.1f}"  # the planner's fit
     m["ref@alpha_err"] = f"{ref['alpha_err']:.3f}"
     # rms error, mean and seed spread of every result at every run length (all runs)
     for key in cost.RESULTS:

@@ -26,6 +26,7 @@ sys.path.insert(0, HERE)
 from analysis import cost  # noqa: E402
 
 DEFAULT_STUDY = os.path.join(HERE, "..", "paper", "data", "accuracy.json")
+UNMODELLED = 3.0  # an error model off by more than this factor at a grid length gives no length
 
 
 def scene_summary(path):
@@ -104,11 +105,20 @@ def plan(study, scene, targets):
                          f"only; its model is applied as measured there")
         T = em.length_for(key, eps)
         f = em.fits[key]
-        entry = dict(target=eps, length=T, floor=f["B"],
+        # the shortest grid length from which on every measured rms error meets the target
+        measured = [t for k, t in enumerate(f["T"]) if all(r <= eps for r in f["rms"][k:])]
+        if f["worst"] > UNMODELLED:
+            notes.append(f"{key}: the error model A/T + B^2 misses the measured rms errors by up "
+                         f"to a factor {f['worst']:.0f} at the grid's lengths, so no length is "
+                         "modelled; measured: " + ", ".join(
+                             f"{r:.2g} at T = {t:g}" for t, r in zip(f["T"], f["rms"])))
+            T = math.inf
+        entry = dict(target=eps, length=T, floor=f["B"], fit_worst=f["worst"],
+                     measured_length=measured[0] if measured else None,
                      wall_seconds=cm.wall_nu(sc["D"], sc["grains"], T + sc["warmup"], nu)
                      if math.isfinite(T) else math.inf,
                      error_at_own_duration=em.rms(key, sc["duration"])
-                     if sc["duration"] > 0 else None)
+                     if sc["duration"] > 0 and f["worst"] <= UNMODELLED else None)
         if key != "slope":
             entry["shortcuts"] = {c: dict(speedup=e["speedup"], bias=e[key][0],
                                           bias_err=e[key][1], verdict=cost.verdict(e, key, eps))
@@ -140,11 +150,17 @@ def show(p):
     for key, t in p["targets"].items():
         if math.isfinite(t["length"]):
             print(f"{key}: rms error {t['target']:g} needs T = {t['length']:.3g} after warm-up "
-                  f"(floor {t['floor']:.2g}); with the scene's warm-up of {sc['warmup']:g}, "
+                  f"(floor {t['floor']:.2g}; the model is within a factor {t['fit_worst']:.2g} of "
+                  f"the measured errors); with the scene's warm-up of {sc['warmup']:g}, "
                   f"{hours(t['wall_seconds'])} on one core here")
+        elif t["fit_worst"] > UNMODELLED:
+            print(f"{key}: rms error {t['target']:g}: not modelled (see the note)")
         else:
             print(f"{key}: rms error {t['target']:g} is below this size's floor {t['floor']:.2g}: "
                   "no run length reaches it; a larger chute or a longer reference is needed")
+        if t["measured_length"] is not None:
+            print(f"  the study's runs of {cost.MAIN} reached it from T = {t['measured_length']:g} "
+                  "on (rms over four seeds)")
         if t["error_at_own_duration"] is not None:
             print(f"  at the scene's duration {sc['duration']:g}: expected rms error "
                   f"{t['error_at_own_duration']:.3g}")

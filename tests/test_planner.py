@@ -143,3 +143,11 @@ def test_events_per_grain_of_other_chutes_come_from_the_committed_runs(study):
     assert any("extrapolated" in n for n in cm.nu_scene(study, dict(sc, width=32.0))[1])
     with pytest.raises(ValueError):
         cm.nu_scene(study, dict(sc, polydispersity=0.3))
+
+
+def test_planner_gives_no_length_where_the_error_model_fails(study):
+    # the wall share's errors do not follow A/T + B^2 (tests above): measured values instead
+    p = json.loads(plan(SCENE, "--target", "wall=1e-3", "--json").stdout)
+    t = p["targets"]["wall"]
+    assert t["fit_worst"] > 3 and t["length"] == math.inf and t["error_at_own_duration"] is None
+    assert any(n.startswith("wall: the error model") for n in p["notes"])

@@ -18,6 +18,7 @@ import math
 from collections import defaultdict
 
 import numpy as np
+from scipy import optimize
 
 RESULTS = ("alpha", "phi", "wall", "slope")
 LABEL = {"alpha": r"$\alpha$ in the glass", "phi": r"$\phi$ in the glass",
@@ -65,16 +66,14 @@ def errors(study, key, records):
 
 def fit_error(errs, ref_err=0.0):
     """(A, B) of rms^2 = A/T + B^2 by least squares on rms^2 weighted by 1/rms^4 (relative
-    errors), B^2 at least ref_err^2 (the reference's own error)."""
+    errors), with A >= 0 and B >= ref_err (the reference's own error): non-negative least squares
+    in A and B^2 - ref_err^2."""
     T = np.array(sorted(errs))
     y = np.array([errs[t][0] ** 2 for t in T])
     w = 1.0 / y
     X = np.vstack([1.0 / T, np.ones_like(T)]).T
-    (A, B2), *_ = np.linalg.lstsq(X * w[:, None], y * w, rcond=None)
-    if B2 < ref_err ** 2:  # refit A with the floor fixed
-        B2 = ref_err ** 2
-        A = float(np.sum(w * w * (y - B2) / T) / np.sum(w * w / T ** 2))
-    return max(float(A), 0.0), math.sqrt(max(B2, 0.0))
+    (A, B2), _ = optimize.nnls(X * w[:, None], (y - ref_err ** 2) * w)
+    return float(A), math.sqrt(B2 + ref_err ** 2)
 
 
 def size_offsets(study, records):
@@ -218,7 +217,9 @@ class ErrorModel:
             errs = errors(study, key, records)
             ref_err = study["reference"].get(f"{key}_err") or 0.0
             A, B = fit_error(errs, ref_err)
-            self.fits[key] = dict(A=A, B=B, T=sorted(errs), rms=[errs[t][0] for t in sorted(errs)])
+            ratio = [math.sqrt(A / t + B ** 2) / errs[t][0] for t in sorted(errs)]
+            self.fits[key] = dict(A=A, B=B, T=sorted(errs), rms=[errs[t][0] for t in sorted(errs)],
+                                  worst=float(max(max(ratio), 1.0 / min(ratio))))
 
     def rms(self, key, T):
         f = self.fits[key]
