@@ -20,7 +20,6 @@ import glob
 import json
 import math
 import os
-import re
 import sys
 import tempfile
 

@@ -7,7 +7,6 @@ per simulated time unit against the number of grains; (f) speed-up against bias 
 """
 import argparse
 import json
-import math
 import os
 import sys
 

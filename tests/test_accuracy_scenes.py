@@ -2,7 +2,6 @@
 and each grid scene started from a stand-in warm state of its warm-up's box (a run of that scene
 with no warm-up), which also shows the grid changes only what its point names."""
 import os
-import pathlib
 import subprocess
 import sys
 import tomllib
