@@ -74,8 +74,6 @@ def macros(study):
     for w, v in zip(nu["widths"], nu["nu"]):
         m[f"nu@{w:g}"] = f"{v:.0f}"
     m["nu@b"] = f"{nu['b']:.2f}"
-    for p, v in cm.nu3.items():
-        m[f"nu3@{p:g}"] = f"{v:.0f}"
     regions, ratio = planner.region_costs(study)
     for k, v in regions.items():
         m[f"region@{k.replace(' ', '')}"] = f"{v['collisions']:.3g}"
@@ -84,7 +82,7 @@ def macros(study):
     for point in cost.HELD_OUT:
         rs = [r for r in study["runs"] if r["name"] == point]
         r = rs[0]
-        pred = cm.wall(2, r["grains"], r["sim_time"], r["width"], r["height"])
+        pred = cm.wall(r["grains"], r["sim_time"], r["width"], r["height"])
         meas = float(np.mean([x["wall_seconds"] for x in rs]))
         m[f"held@{point}@wall"] = f"{pred:.1f}~s against {meas:.1f}~s"
         m[f"held@{point}@ratio"] = f"{pred / meas:.2f}"

@@ -39,9 +39,10 @@ from measure import clean  # noqa: E402
 DISKS = "disks_poly15"
 
 
-def linked(files, names):
-    """A temporary directory holding `files` under `names` (symlinks), for the loaders of runs.py."""
-    d = tempfile.mkdtemp(prefix="chute_acc_")
+def linked(scratch, files, names):
+    """A new directory under `scratch` holding `files` under `names` (symlinks), for the loaders
+    of runs.py."""
+    d = tempfile.mkdtemp(dir=scratch)
     for f, n in zip(files, names):
         os.symlink(os.path.abspath(f), os.path.join(d, n))
     return d
@@ -125,16 +126,13 @@ def tau_glass(d, run, region):
     return e, c
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-
-    ref_d = linked(design.REFERENCES["disks"], [f"{DISKS}_s{k + 1}.h5"
+def collect(runs_dir, scratch):
+    """The study's record from the reduced grid runs in runs_dir; links go under `scratch`."""
+    ref_d = linked(scratch, design.REFERENCES["disks"], [f"{DISKS}_s{k + 1}.h5"
                                                 for k in range(len(design.REFERENCES["disks"]))])
     ref = headline(ref_d)
-    ref_sweep_d = linked(design.REFERENCES["sweep"], [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
+    ref_sweep_d = linked(scratch, design.REFERENCES["sweep"],
+                         [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
     glass = sweep_glass(ref_sweep_d)
     ref_sweep = slope(ref_sweep_d, glass)
     reference = dict(files=design.REFERENCES, alpha=ref["alpha"], alpha_err=ref["alpha_err"],
@@ -145,12 +143,12 @@ def main():
     records = []
     for name, pt in design.POINTS.items():
         for s in design.seeds_of(pt["warm"]):
-            path = os.path.join(a.runs, f"{name}_s{s}.h5")
+            path = os.path.join(runs_dir, f"{name}_s{s}.h5")
             rec = dict(name=name, seed=s, warm=pt["warm"], T=pt["T"], shortcut=pt["shortcut"],
                        width=design.WARM[pt["warm"]]["width"],
                        height=design.WARM[pt["warm"]]["height"], **attrs(path))
             if name.startswith("disks"):
-                d = linked([path], [f"{DISKS}_s1.h5"])
+                d = linked(scratch, [path], [f"{DISKS}_s1.h5"])
                 f = rec["height"] / 400.0
                 rec.update(headline(d, glass=(ref["glass_y"][0] * f, ref["glass_y"][1] * f)))
                 rec["region_rates"] = region_rates(path)
@@ -159,8 +157,8 @@ def main():
     sweeps = []
     for T in design.LENGTHS_SWEEP:
         for s in design.SEEDS:
-            files = [os.path.join(a.runs, f"sweep8_p{p:g}_T{T:g}_s{s}.h5") for p in design.SWEEP_P]
-            d = linked(files, [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
+            files = [os.path.join(runs_dir, f"sweep8_p{p:g}_T{T:g}_s{s}.h5") for p in design.SWEEP_P]
+            d = linked(scratch, files, [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
             sweeps.append(dict(T=T, seed=s, slope=slope(d, glass),
                                wall_seconds=sum(attrs(f)["wall_seconds"] for f in files)))
 
@@ -169,8 +167,8 @@ def main():
     tau = {}
     for label, point in [("exact", exact)] + [(c, f"{exact}_{c}") for c in design.SHORTCUTS
                                               if c.startswith("tc")]:
-        files = [os.path.join(a.runs, f"{point}_s{s}.h5") for s in design.SEEDS]
-        d = linked(files, [f"{DISKS}_s{s}.h5" for s in design.SEEDS])
+        files = [os.path.join(runs_dir, f"{point}_s{s}.h5") for s in design.SEEDS]
+        d = linked(scratch, files, [f"{DISKS}_s{s}.h5" for s in design.SEEDS])
         e, c = tau_glass(d, DISKS, ref["region"])
         tau[label] = c.tolist()
         tau["edges"] = e.tolist()
@@ -197,6 +195,16 @@ def main():
                            shortcuts={k: dict(restitution=v[0], every=v[1])
                                       for k, v in design.SHORTCUTS.items()},
                            sampling=design.SAMPLING, sweep_sampling=design.SWEEP_SAMPLING))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory(prefix="chute_acc_") as scratch:
+        out = collect(a.runs, scratch)
     tmp = a.out + ".tmp"
     with open(tmp, "w") as f:
         json.dump(clean(out), f, indent=1, sort_keys=True)

@@ -56,7 +56,7 @@ def predicted_paper(fig, cm):
             n, box = sc["grains"]["count"], sc["box"]["size"]
             T = sc["run"]["warmup"] + sc["run"]["duration"]
             if sc["dimension"] == 2:
-                total += cm.wall(2, n, T, box[0], box[1])
+                total += cm.wall(n, T, box[0], box[1])
             else:
                 nu = SOAK["events"] / (SOAK["grains"] * SOAK["sim_time"])
                 total += nu * n * T / SOAK["rate"]

@@ -54,7 +54,7 @@ def cost_panel(ax, study, cm):
         ax.plot(N, c, m, mfc="none", label=lab)
     rs = [r for r in study["runs"] if r["name"].startswith("disks") and r["shortcut"] is None]
     Ns = np.geomspace(min(r["grains"] for r in rs) / 1.3, max(r["grains"] for r in rs) * 1.3, 30)
-    ax.plot(Ns, [cm.wall(2, n, 1.0, 32 * n / 2400, 400) - cm.per_event[2]["t0"] for n in Ns],
+    ax.plot(Ns, [cm.wall(n, 1.0, 32 * n / 2400, 400) - cm.per_event[2]["t0"] for n in Ns],
             "C0--", lw=0.8, label="cost model, height 400a")
     at = next(r for r in rs if r["warm"] == cost.MAIN)
     ax.plot(Ns, at["wall_seconds"] / at["sim_time"] * Ns / at["grains"], **style.GUIDE,

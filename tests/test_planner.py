@@ -69,7 +69,7 @@ def test_held_out_wall_time_is_predicted(study, point):
     rs = [r for r in study["runs"] if r["name"] == point]
     measured = np.mean([r["wall_seconds"] for r in rs])
     r = rs[0]
-    predicted = cm.wall(2, r["grains"], r["sim_time"], r["width"], r["height"])
+    predicted = cm.wall(r["grains"], r["sim_time"], r["width"], r["height"])
     assert 1 / WALL_FACTOR <= predicted / measured <= WALL_FACTOR, (predicted, measured)
 
 

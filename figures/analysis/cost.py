@@ -3,7 +3,7 @@
 Cost.   wall = t0 + events w(N),  w(N) = w0 + w1 ln N  (seconds per event, one pair per dimension)
         events = t_sim N nu(width, height): events per grain per time unit of the 2D disks chute,
         interpolated in log-log between the measured widths at height 400a, times
-        (height/400)^b; the 3D sweep chutes have one nu per p (one size measured). A first form,
+        (height/400)^b; other chutes take nu from the committed long runs (nu_scene). A first form,
         nu = nu_32 (width/32)^a fitted on 16a and 32a, under-predicted the 64a chute by a factor
         0.74 (nu grows faster with width: the walls carry less of the weight, the glass is under
         more pressure); that size is now fitted, and the model is checked on sizes run after it
@@ -89,6 +89,13 @@ def size_offsets(study, records):
     return out
 
 
+def log_interp(xs, ys, x):
+    """y(x) linear in log-log between the points (xs sorted), the end segments extended."""
+    lx, ly = np.log(xs), np.log(ys)
+    k = int(np.clip(np.searchsorted(lx, math.log(x)) - 1, 0, len(lx) - 2))
+    return math.exp(ly[k] + (ly[k + 1] - ly[k]) / (lx[k + 1] - lx[k]) * (math.log(x) - lx[k]))
+
+
 class CostModel:
     """Wall-clock seconds of a run from its grains, dimension and simulated time (see top)."""
 
@@ -123,25 +130,12 @@ class CostModel:
                      for w in pairs for ww, h in nu if ww == w and h != 400.0])
         self.nu2 = dict(widths=widths, nu=[nu[(w, 400.0)] for w in widths], b=float(b),
                         heights=sorted({h for _, h in nu}))
-        self.nu3 = {}
-        for r in records:
-            if r["name"].startswith("sweep"):
-                p = float(r["name"].split("_p")[1].split("_")[0])
-                self.nu3.setdefault(p, []).append(r["events"] / (r["grains"] * r["sim_time"]))
-        self.nu3 = {p: float(np.mean(v)) for p, v in sorted(self.nu3.items())}
 
-    def nu(self, D, width, height, p):
-        """Events per grain per time unit: 2D from the measured widths (log-log interpolation,
-        the end segments extended outside them), 3D the measured p nearest."""
-        if D == 2:
-            m = self.nu2
-            lw, lnu = np.log(m["widths"]), np.log(m["nu"])
-            x = math.log(width)
-            k = int(np.clip(np.searchsorted(lw, x) - 1, 0, len(lw) - 2))
-            slope = (lnu[k + 1] - lnu[k]) / (lw[k + 1] - lw[k])
-            return math.exp(lnu[k] + slope * (x - lw[k])) * (height / 400.0) ** m["b"]
-        near = min(self.nu3, key=lambda q: abs(q - p))
-        return self.nu3[near]
+    def nu(self, width, height):
+        """Events per grain per time unit of the 2D disks chute: measured widths interpolated in
+        log-log (the end segments extended outside them), times (height/400)^b."""
+        m = self.nu2
+        return log_interp(m["widths"], m["nu"], width) * (height / 400.0) ** m["b"]
 
     def extrapolated(self, width, height):
         """Whether a 2D chute lies outside the measured widths and heights."""
@@ -149,9 +143,9 @@ class CostModel:
         return not (m["widths"][0] <= width <= m["widths"][-1]
                     and m["heights"][0] <= height <= m["heights"][-1])
 
-    def wall(self, D, grains, sim_time, width, height, p=0.1):
-        """Wall-clock seconds of a 2D disks chute (D = 2) or a 3D sweep chute (D = 3)."""
-        return self.wall_nu(D, grains, sim_time, self.nu(D, width, height, p))
+    def wall(self, grains, sim_time, width, height):
+        """Wall-clock seconds of a 2D disks chute."""
+        return self.wall_nu(2, grains, sim_time, self.nu(width, height))
 
     def wall_nu(self, D, grains, sim_time, nu):
         e = self.per_event[D]
@@ -168,7 +162,7 @@ class CostModel:
                 notes.append("the chute lies outside the measured widths and heights: events per "
                              "grain are extrapolated (a power law in width fitted on 16a and 32a "
                              "was off by a factor 0.74 at 64a)")
-            return self.nu(2, sc["width"], sc["height"], sc["p"]), notes
+            return self.nu(sc["width"], sc["height"]), notes
         thin = sc["D"] == 3 and sc["depth"] < 4.0  # spheres between close walls
         same = [r for r in study["long_nu"] if r["D"] == sc["D"]
                 and (r["D"] == 3 and r["box"][2] < 4.0) == thin
@@ -195,10 +189,7 @@ class CostModel:
                              f"with the width (2D disks: {grow})")
             nu = nus[0]
         else:
-            lw, lnu = np.log(widths), np.log(nus)
-            x = math.log(sc["width"])
-            k = int(np.clip(np.searchsorted(lw, x) - 1, 0, len(lw) - 2))
-            nu = math.exp(lnu[k] + (lnu[k + 1] - lnu[k]) / (lw[k + 1] - lw[k]) * (x - lw[k]))
+            nu = log_interp(widths, nus, sc["width"])
             if not widths[0] <= sc["width"] <= widths[-1]:
                 notes.append(f"width {sc['width']:g}a outside the measured {widths[0]:g}a-"
                              f"{widths[-1]:g}a: events per grain extrapolated in log width")
