@@ -98,14 +98,14 @@ std::string to_toml(const Scene& s) {
              {"placement", quoted(g->placement)},
              {"temperature", format_number(g->temperature)},
              {"growth_rate", format_number(g->growth_rate)}});
-  if (!s.state_file.empty()) {
+  if (!s.state_file.empty()) {  // the path, not the grains it holds
     std::ostringstream file;
     file << toml::value<std::string>(s.state_file);  // quoted and escaped
     section(out, "state", {{"file", file.str()}});
-  }
-  for (const auto& g : s.state_file.empty() ? s.grain_list : std::vector<ExplicitGrain>{}) {
-    out << "\n[[grain]]\nposition = " << list(g.position) << "\nvelocity = " << list(g.velocity)
-        << "\nradius = " << format_number(g.radius) << "\n";
+  } else {
+    for (const auto& g : s.grain_list)
+      out << "\n[[grain]]\nposition = " << list(g.position) << "\nvelocity = " << list(g.velocity)
+          << "\nradius = " << format_number(g.radius) << "\n";
   }
   if (s.has_gravity) section(out, "gravity", {{"g", format_number(s.g)}});
   section(out, "restitution", law_entries(s.restitution));

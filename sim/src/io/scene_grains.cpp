@@ -48,7 +48,8 @@ double mean_radius_power(const GrainsSpec& g, int dimension) {
 namespace {
 
 constexpr std::int64_t max_count = 50'000'000;
-constexpr double state_slack = 1e-9;  // the default run.overlap_tolerance, in a
+// [state] is read before [run], so the slack is the default run.overlap_tolerance (in a)
+const double state_slack = RunSpec{}.overlap_tolerance;
 const char* const axis_names[] = {"x", "y", "z"};
 
 
