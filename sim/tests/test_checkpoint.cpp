@@ -12,18 +12,17 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "h5_contents.hpp"
 #include "io/h5_reader.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
@@ -38,24 +37,15 @@ struct Outcome {
   std::string err;
 };
 
-class Checkpoint : public ::testing::TestWithParam<int> {
+class Checkpoint : public ::testing::TestWithParam<int>, protected test::Scratch {
  protected:
+  Checkpoint() : Scratch("chute_ckpt") {}
   void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "chute_ckpt_XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
-    root_ = tmpl;
-    work_ = root_ / "work";
-    fs::create_directory(work_);
     const fs::path from = std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/tests/checkpoint_" +
                           std::to_string(GetParam()) + "d.toml";
     scene_ = from.filename().string();
     fs::copy_file(from, work_ / scene_);
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-
   // Starts `chute run SCENE ARGS --quiet` in the work directory; `env` (NAME=VALUE) is added.
   pid_t start(const std::vector<std::string>& args, const std::string& env = "") const {
     std::vector<std::string> argv = {CHUTE_BINARY, "run", scene_};
@@ -83,24 +73,13 @@ class Checkpoint : public ::testing::TestWithParam<int> {
     }
     Outcome r;
     r.status = WIFEXITED(w) ? WEXITSTATUS(w) : WIFSIGNALED(w) ? -WTERMSIG(w) : -1;
-    std::ifstream f(root_ / "stderr");
-    std::ostringstream s;
-    s << f.rdbuf();
-    r.err = s.str();
+    r.err = test::slurp(root_ / "stderr");
     return r;
   }
 
   Outcome run(const std::vector<std::string>& args, const std::string& env = "") const {
     return finish(start(args, env));
   }
-
-  std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(work_)) names.insert(e.path().filename().string());
-    return names;
-  }
-
-  std::string path(const std::string& name) const { return (work_ / name).string(); }
 
   // The uninterrupted run, as ref.h5; returns its wall-clock time in seconds.
   double reference() const {
@@ -133,7 +112,6 @@ class Checkpoint : public ::testing::TestWithParam<int> {
     ASSERT_EQ(fs::exists(path("out.h5.ckpt")), k > 1);
   }
 
-  fs::path root_, work_;
   std::string scene_;
 };
 

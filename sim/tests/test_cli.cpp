@@ -5,37 +5,30 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "io/h5_reader.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace chute {
 namespace {
 
+using test::quote;
+using test::slurp;
+
 struct Result {
   int status = -1;  // exit status; -1 when the process did not exit normally
   std::string out, err;
 };
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 std::string source_scene(const std::string& name) {
   return std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/" + name;
@@ -48,19 +41,9 @@ std::string chute_scene(int d) {
   return d == 2 ? "tests/chute_small_2d.toml" : "tests/chute_small_3d.toml";
 }
 
-class Cli : public ::testing::Test {
+class Cli : public ::testing::Test, protected test::Scratch {
  protected:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "chute_cli_XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
-    root_ = tmpl;
-    work_ = root_ / "work";
-    fs::create_directory(work_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
+  Cli() : Scratch("chute_cli") {}
 
   // Runs `chute ARGS` in the work directory; stdout and stderr are kept outside it.
   Result chute(const std::string& args) const {
@@ -82,19 +65,6 @@ class Cli : public ::testing::Test {
     return from.filename().string();
   }
 
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(work_ / name, std::ios::binary) << text;
-  }
-
-  std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(work_)) names.insert(e.path().filename().string());
-    return names;
-  }
-
-  std::string path(const std::string& name) const { return (work_ / name).string(); }
-
-  fs::path root_, work_;
 };
 
 TEST_F(Cli, GoodRunExitsZeroAndWritesTheContract) {

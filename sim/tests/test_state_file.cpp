@@ -5,35 +5,28 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "io/build.hpp"
 #include "io/h5_reader.hpp"
 #include "io/scene.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace chute {
 namespace {
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+using test::quote;
 
-class StateFile : public ::testing::TestWithParam<int> {
+class StateFile : public ::testing::TestWithParam<int>, protected test::Scratch {
  protected:
+  StateFile() : Scratch("chute_state") {}
   void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "chute_state_XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
-    root_ = tmpl;
-    work_ = root_ / "work";
-    fs::create_directory(work_);
     const int d = GetParam();
     const fs::path from = std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/tests/chute_small_" +
                           std::to_string(d) + "d.toml";
@@ -41,11 +34,6 @@ class StateFile : public ::testing::TestWithParam<int> {
     ASSERT_EQ(chute("run chute.toml -o warm.h5 --quiet --set run.warmup=2 --set run.duration=3"), 0)
         << err();
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-
   // Runs `chute ARGS` in the work directory, stdout to `out` there; the exit status.
   int chute(const std::string& args, const std::string& out = "/dev/null") const {
     const std::string cmd = "cd " + quote(work_.string()) + " && " + quote(CHUTE_BINARY) + " " +
@@ -53,21 +41,7 @@ class StateFile : public ::testing::TestWithParam<int> {
     const int w = std::system(cmd.c_str());
     return w != -1 && WIFEXITED(w) ? WEXITSTATUS(w) : -1;
   }
-  std::string err() const {
-    std::ifstream f(root_ / "stderr");
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(work_ / name) << text;
-  }
-  std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(work_)) names.insert(e.path().filename().string());
-    return names;
-  }
-  std::string path(const std::string& name) const { return (work_ / name).string(); }
+  std::string err() const { return test::slurp(root_ / "stderr"); }
 
   // An elastic box of the test chute's size, walls of the chute's kind of axis, no gravity.
   std::string elastic_box(const std::string& file, const std::string& extra = "") const {
@@ -78,7 +52,6 @@ class StateFile : public ::testing::TestWithParam<int> {
            "[run]\nwarmup = 0.0\nduration = 2.0\n";
   }
 
-  fs::path root_, work_;
 };
 
 INSTANTIATE_TEST_SUITE_P(Dim, StateFile, ::testing::Values(2, 3),
@@ -138,12 +111,7 @@ TEST_P(StateFile, CheckRoundTripKeepsTheFile) {
   write("box.toml", elastic_box("warm.h5"));
   ASSERT_EQ(chute("check box.toml", "resolved.toml"), 0) << err();
   ASSERT_EQ(chute("check resolved.toml", "again.toml"), 0) << err();
-  const auto slurp = [&](const std::string& name) {
-    std::ifstream f(work_ / name);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
+  const auto slurp = [&](const std::string& name) { return test::slurp(work_ / name); };
   EXPECT_EQ(slurp("again.toml"), slurp("resolved.toml"));
   EXPECT_NE(slurp("resolved.toml").find("[state]\nfile = 'warm.h5'\n"), std::string::npos)
       << slurp("resolved.toml");
