@@ -1,7 +1,7 @@
 // Scene parsing: valid scenes give the right values, --set overrides apply, resolved TOML round-trips,
 // and every malformed scene in sim/scenes/tests/bad/ is refused with its file, line and reason.
+// The [observe.*] sections: test_scene_observe.cpp.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,11 +11,13 @@
 #include <sstream>
 
 #include "io/scene.hpp"
+#include "scene_fixture.hpp"
 
 namespace fs = std::filesystem;
-using chute::InputError;
 using chute::parse_scene;
 using chute::Scene;
+using chute::test::observe_scene;
+using chute::test::SceneTest;
 
 namespace {
 
@@ -82,77 +84,6 @@ radius = 1
 type = "periodic"
 )";
 
-const char* const observe_scene = R"(dimension = 3
-
-[box]
-size = [32.0, 400.0, 32.0]
-
-[grains]
-count = 100
-
-[run]
-warmup = 10.0
-duration = 100.0
-
-[observe.profiles]
-dy = 1.5
-every = 0.5
-
-[observe.width]
-heights = [50, 200.5]
-half_height = 3
-dx = 0.5
-every = 1
-
-[observe.collision_times]
-tau_min = 1e-6
-tau_max = 1e3
-per_decade = 30
-linear_max = 10
-linear_bins = 100
-impulse_min = 1e-6
-impulse_max = 10
-blocks = 5
-cutoffs = [0.1, 0.5]
-
-[[observe.collision_times.region]]
-name = "glass"
-x = [14.5, 17.5]
-y = [2, 40]
-
-[[observe.collision_times.region]]
-name = "Fluid_1"
-x = [0, 32]
-y = [100, 150]
-
-[observe.snapshots]
-times = [10.5, 50, 110]
-)";
-
-class SceneTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chute_scene_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path.string();
-  }
-  std::string error_of(const std::string& path, const std::vector<std::string>& sets = {}) {
-    try {
-      parse_scene(path, sets);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "(no error)";
-  }
-  fs::path dir_;
-};
 
 void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.dimension, b.dimension);
@@ -308,77 +239,6 @@ TEST_F(SceneTest, ResolvedTomlRoundTrips) {
   for (const char* key : {"placement = \"grow\"", "exponent = 0.7", "rebase_every = 100.0",
                           "overlap_tolerance = 1e-09", "[walls.top]", "[walls.z]"})
     EXPECT_NE(s.resolved_toml.find(key), std::string::npos) << key;
-}
-
-TEST_F(SceneTest, ObserveSectionsGiveTheirValues) {
-  const Scene s = parse_scene(write("observe.toml", observe_scene));
-  const chute::ObserveSpec& o = s.observe;
-  ASSERT_TRUE(o.profiles && o.width && o.collision_times && o.snapshots);
-  EXPECT_TRUE(*o.profiles == (chute::ProfilesSpec{.dy = 1.5, .every = 0.5}));
-  EXPECT_TRUE(*o.width == (chute::WidthSpec{{50.0, 200.5}, 3.0, 0.5, 1.0}));
-  const chute::CollisionTimesSpec& c = *o.collision_times;
-  EXPECT_EQ(c.tau_min, 1e-6);
-  EXPECT_EQ(c.tau_max, 1e3);
-  EXPECT_EQ(c.per_decade, 30);
-  EXPECT_EQ(c.linear_max, 10.0);
-  EXPECT_EQ(c.linear_bins, 100);
-  EXPECT_EQ(c.impulse_min, 1e-6);
-  EXPECT_EQ(c.impulse_max, 10.0);
-  EXPECT_EQ(c.blocks, 5);
-  EXPECT_EQ(c.cutoffs, (std::vector<double>{0.1, 0.5}));
-  ASSERT_EQ(c.regions.size(), 2u);
-  EXPECT_TRUE(c.regions[0] == (chute::RegionSpec{"glass", {14.5, 17.5}, {2.0, 40.0}}));
-  EXPECT_TRUE(c.regions[1] == (chute::RegionSpec{"Fluid_1", {0.0, 32.0}, {100.0, 150.0}}));
-  EXPECT_EQ(o.snapshots->times, (std::vector<double>{10.5, 50.0, 110.0}));
-}
-
-TEST_F(SceneTest, ObserveDefaultsAndAbsence) {
-  const std::string base = "dimension = 2\n[box]\nsize = [10, 10]\n[grains]\ncount = 3\n";
-  const Scene none = parse_scene(write("none.toml", base));
-  EXPECT_TRUE(none.observe == chute::ObserveSpec{});
-  EXPECT_EQ(none.resolved_toml.find("observe"), std::string::npos);
-  const Scene s = parse_scene(
-      write("defaults.toml", base + "[observe.profiles]\n[observe.width]\nheights = [5]\n"
-                                    "[[observe.collision_times.region]]\n"
-                                    "name = \"all\"\nx = [0, 10]\ny = [0, 10]\n"));
-  EXPECT_TRUE(*s.observe.profiles == chute::ProfilesSpec{});
-  EXPECT_TRUE(*s.observe.width == (chute::WidthSpec{.heights = {5.0}}));
-  chute::CollisionTimesSpec expected;
-  expected.regions = {{"all", {0.0, 10.0}, {0.0, 10.0}}};
-  EXPECT_TRUE(*s.observe.collision_times == expected);
-  EXPECT_FALSE(s.observe.snapshots);
-}
-
-TEST_F(SceneTest, ObserveErrorsNameKeyAndReason) {
-  const std::string path = write("observe.toml", observe_scene);
-  const auto has = [&](const std::vector<std::string>& sets, const std::string& what) {
-    const std::string message = error_of(path, sets);
-    EXPECT_NE(message.find(what), std::string::npos) << message;
-  };
-  has({"observe.stress.every=1"}, "key 'observe.stress': unknown observer");
-  has({"run.warmup=60"}, "key 'observe.snapshots.times': entry 0 must be > warmup = 60");
-  has({"run.duration=50"}, "entry 2 must be <= warmup + duration = 60, got 110");
-  has({"observe.collision_times.tau_max=1e-7"},
-      "'observe.collision_times.tau_max': must be > "
-      "tau_min = 1e-06, got 1e-07");
-  has({"observe.width.heights=[401]"}, "entry 0 must be in [0, 400], got 401");
-  has({"observe.collision_times.region=[]"},
-      "must be one or more "
-      "[[observe.collision_times.region]] tables");
-  has({"observe.snapshots.times=[]"}, "must have at least 1 entry, got 0");
-  has({"observe.profiles.every=0"}, "key 'observe.profiles.every': must be > 0");
-  has({"observe.collision_times.linear_bins=0"}, "must be in [1, 1000000], got 0");
-  has({"observe=3"}, "key 'observe': must be a table, got 3");
-  const std::string plain = write("plain.toml",
-                                  "dimension = 2\n[box]\nsize = [10, 10]\n"
-                                  "[grains]\ncount = 3\n"
-                                  "[observe.collision_times]\ntau_min = 1e5\n"
-                                  "[[observe.collision_times.region]]\n"
-                                  "name = \"a\"\nx = [0, 1]\ny = [0, 1]\n");
-  EXPECT_NE(error_of(plain).find("key 'observe.collision_times.tau_min': must be < tau_max = "
-                                 "10000 (its default), got 1e+05"),
-            std::string::npos)
-      << error_of(plain);
 }
 
 TEST_F(SceneTest, MissingFileIsInputError) {
