@@ -5,9 +5,11 @@ Each function takes a reduced-run directory and a run name and returns plain flo
 the data do not allow the measurement); errors are seed-to-seed standard errors (NaN with one
 seed). The regions are chosen from the data by the rules in each docstring.
 """
+import h5py
 import numpy as np
 
 import runs
+from analysis import balance
 
 GLASS_DROP = 0.015   # glass: slabs within this of the plateau packing fraction
 TRIM = 0.1           # fraction of the glass left out at each end for its averages
@@ -117,6 +119,58 @@ def wall_weight(d, run):
     """Share of the weight carried by the side walls (all seeds) and its seed error."""
     per_seed = [runs.weight_on_walls(d, run, seed=k) for k in range(runs.info(d, run)["seeds"])]
     return float(runs.weight_on_walls(d, run)), float(runs.mean_err(np.array(per_seed))[1])
+
+
+WALL_HEIGHTS = (50.0, 100.0, 150.0, 200.0)   # the paper's glass heights of Fig. 2
+
+
+def seed_balance(path, D, heights, glass):
+    """Per paper height h (scaled to Ly) with |y - h| <= 10a inside the glass: the local balance
+    (analysis.balance.local_balance) of one seed's file; rho g = phi g / V_1, V_1 the volume of a
+    grain of radius a (masses (r/a)^D)."""
+    sc, _ = runs.scene(path)
+    lx, ly = sc["box"]["size"][:2]
+    g = sc.get("gravity", {}).get("g", 1.0)
+    v1 = 4.0 / 3.0 * np.pi if len(sc["box"]["size"]) == 3 else np.pi
+    with h5py.File(path, "r") as f:
+        w, p = f["observers/width"], f["observers/profiles"]
+        x, hs, pxy = w["x"][()], w["heights"][()], w["pxy"][()]
+        y, pyy, phi = p["y"][()], p["pressure"][:, 1, 1], p["phi"][()]
+    out = {}
+    for h in heights:
+        hh = h * ly / 400.0
+        k = int(np.argmin(np.abs(hs - hh)))
+        if not (glass[0] <= hs[k] - 10.0 and hs[k] + 10.0 <= glass[1]):
+            continue
+        rho_g = np.mean(phi[np.abs(y - hs[k]) <= 10.0]) * g / v1
+        out[h] = balance.local_balance(x, pxy[k], lx, y, pyy, rho_g, hs[k])
+    return out
+
+
+def wall_weight_local(d, run, heights=WALL_HEIGHTS):
+    """The paper's reading of the walls' share: f_wall = d_x P_xy / (d_x P_xy + d_y P_yy) at each
+    glass height, averaged over the heights in each seed; mean over seeds and its standard error
+    (NaN with one seed; two seeds = one degree of freedom). The reduced profiles have no time
+    blocks: the fits' residual error (err_fit) stands in for the noise within a run.
+    Returns (value, err, detail) with the per-height means and the closure of the balance."""
+    prof = profile(d, run)
+    if prof is None or runs.observer(d, run, "width") is None:
+        return np.nan, np.nan, {}
+    y = glass_y(prof)
+    per = [seed_balance(p, prof["D"], heights, y) for p in runs.seed_files(d, run)]
+    used = [h for h in heights if all(h in s for s in per)]
+    if not used:
+        return np.nan, np.nan, {}
+    f = np.array([[s[h]["f_wall"] for h in used] for s in per])
+    fe = np.array([[s[h]["f_wall_err"] for h in used] for s in per])
+    cl = np.array([[s[h]["closure"] for h in used] for s in per])
+    mean, err = runs.mean_err(f.mean(axis=1))
+    detail = dict(heights=used, seeds=len(per), f_wall_h=f.mean(axis=0).tolist(),
+                  closure_h=cl.mean(axis=0).tolist(), closure=float(cl.mean()),
+                  err_fit=float(np.sqrt(np.sum(fe ** 2)) / fe.size),
+                  dpyy_dy_h=np.mean([[s[h]["dpyy_dy"] for h in used] for s in per], 0).tolist(),
+                  dpxy_dx_h=np.mean([[s[h]["dpxy_dx"] for h in used] for s in per], 0).tolist())
+    return float(mean), float(err), detail
 
 
 def width_profile(d, run, h):

@@ -60,6 +60,8 @@ def fig1(d, n):
         n.check("freefall_accel", a, a_err, width=p15["box"][0], slabs=slabs)
         w, w_err = cp.wall_weight(d, "spheres3d_poly15")
         n.check("wall_weight", w, w_err, width=p15["box"][0])
+        f, f_err, detail = cp.wall_weight_local(d, "spheres3d_poly15")
+        n.check("wall_weight_local", f, f_err, width=p15["box"][0], **detail)
     if p01 is not None:
         n.out["glass_y"]["spheres3d_poly01"] = cp.glass_y(p01)
         n.check("phi_bulk_poly01", cp.phi_bulk_min(p01), glass_y=cp.glass_y(p01))

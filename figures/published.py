@@ -42,10 +42,15 @@ DEVIATIONS = {
     "freefall_accel": "measured -0.953 +- 0.003 g at 16a width: the lossy side walls brake the "
                       "falling grains (about -0.88 g at 8a, -1.05 g with reflecting walls in a small "
                       "chute; the braking rate scales as 1/width)",
+    "wall_weight_local": "measured f_wall = 1.024 +- 0.005 (two seeds, one degree of freedom; "
+                         "h = 50, 100, 150, 200: 1.01, 1.00, 1.01, 1.08): the shear gradient "
+                         "d_x P_xy carries all of the weight and more, because P_yy grows upwards "
+                         "through the glass (d_y P_yy = 0.00 to +0.011 per a against rho g = 0.145); "
+                         "the measured balance closes to 1.03",
     "wall_weight": "measured 0.918 +- 0.0003 at 16a width (0.93-0.95 in the 8a 3D chutes, 0.81-0.82 "
-                   "in the 2D chutes, 0.33 for the crystallized disks); the cause of the gap to "
-                   "0.98 is not established: the sieve's bottom takes the momentum of the reflected "
-                   "grains, and the share depends on the geometry",
+                   "in the 2D chutes, 0.33 for the crystallized disks); not the paper's reading (the "
+                   "local one is wall_weight_local): the bottom face, a sieve, takes the momentum of "
+                   "the grains it reflects, which no gradient inside the glass sees",
     "pressure_jamming": "with phi_c = 0.64 the measured pressure is 1.37 times Eq. (Donev) on the "
                         "dense fluid side; the phi_c that would make it exact is 0.615, close to "
                         "the glass packing fraction 0.605 rather than random close packing",
@@ -87,7 +92,12 @@ CHECKS = {
     "plug_profiles": dict(figure="fig2", what="v_y(x) at h = 50 ... 200 coincide, 3D",
                           published="coincide", tolerance=None,
                           rule="chi^2 / dof < 3 between each profile and their mean"),
-    "wall_weight": dict(figure="fig1", what="weight fraction carried by the side walls, 3D",
+    "wall_weight_local": dict(figure="fig1", what="weight share of the side walls, 3D, 15% poly: "
+                              "d_x P_xy / (d_x P_xy + d_y P_yy) in the glass (the paper's reading)",
+                              published="~0.98", tolerance=(0.95, 0.995),
+                              rule="mean over h = 50, 100, 150, 200"),
+    "wall_weight": dict(figure="fig1", what="weight share of the side walls, 3D, 15% poly: global "
+                        "ratio of the face momenta, side / (side + bottom)",
                         published="~0.98", tolerance=(0.95, 0.995)),
     "pressure_jamming": dict(figure="fig1", what="P / (D n kT / (1 - phi/phi_c)) near jamming, 3D",
                              published="-> 1", tolerance=(0.8, 1.2)),
