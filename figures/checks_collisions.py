@@ -8,7 +8,7 @@ import h5py
 import numpy as np
 
 import runs
-from analysis import binning, errors, fits, slopes
+from analysis import binning, errors, fits, running, slopes
 
 CT = runs.CT
 
@@ -181,3 +181,55 @@ def cutoff_reading_b(d, run, region, jc):
             stack.append(f[f"{CT}/{region}/cutoff_tau_counts"][c].astype(float))
     fit = power_law(edges, np.concatenate(stack))
     return None if fit is None else dict(fit, jc=float(cut[c]), region=region, reading="B")
+
+
+def tau_blocks(d, run, region):
+    """(edges, counts per seed and time block) of N(tau) in a region; (None, None) if absent."""
+    return runs.edges(d, run, "tau_log_edges"), block_stack(d, run, region, "tau_log_counts")
+
+
+def mean_tau(edges, blocks):
+    """<tau> of the histogram (bin centres)."""
+    c = blocks.sum(axis=0)
+    return float(np.sum(c * binning.centres(edges)) / c.sum())
+
+
+def tau_running(d, run, region):
+    """alpha(tau), the running slope over a quarter decade, with its block-bootstrap band."""
+    e, b = tau_blocks(d, run, region)
+    if b is None:
+        return None
+    r = running.running_alpha(e, b)
+    ok = np.isfinite(r.alpha)
+    return dict(tau=r.x[ok].tolist(), alpha=r.alpha[ok].tolist(), err=r.err[ok].tolist(),
+                mean_tau=mean_tau(e, b))
+
+
+def tau_window(d, run, region, window):
+    """The paper's reading (published.TAU_WINDOW): alpha over a fixed tau window, the
+    decade test there, and, for comparison, alpha over [3, 30] <tau>; None without counts."""
+    e, b = tau_blocks(d, run, region)
+    if b is None or b.sum() < 200:
+        return None
+    try:
+        w = running.window_alpha(e, b, *window)
+        t = running.decade_test(e, b, w.lo)
+        m = mean_tau(e, b)
+        rel = running.window_alpha(e, b, 3 * m, 30 * m)
+    except ValueError:
+        return None
+    return dict(alpha=w.alpha, alpha_err=w.err, lo=w.lo, hi=w.hi, n=w.n, mean_tau=m,
+                slope_change=t.d, slope_change_err=t.err, alpha_relative_window=rel.alpha,
+                alpha_relative_window_err=rel.err)
+
+
+def tau_decade(d, run, region):
+    """Power law over at least one decade: the best decade above <tau> (running.best_decade)."""
+    e, b = tau_blocks(d, run, region)
+    if b is None or b.sum() < 200:
+        return None
+    t = running.best_decade(e, b, mean_tau(e, b))
+    if t is None:
+        return dict(found=False)
+    return dict(found=True, holds=t.holds, lo=t.lo, hi=10 * t.lo, d=t.d, d_err=t.err,
+                alpha_lower=t.alpha_lower, alpha_upper=t.alpha_upper)

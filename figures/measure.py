@@ -19,7 +19,7 @@ import checks_collisions as cc  # noqa: E402
 import checks_profiles as cp  # noqa: E402
 import runs  # noqa: E402
 import h5py  # noqa: E402
-from published import CHECKS, in_tolerance  # noqa: E402
+from published import CHECKS, TAU_WINDOW, in_tolerance  # noqa: E402
 from scales import FIGURE_RUNS  # noqa: E402
 
 GEOMETRIES = ("disks", "spheres2d", "spheres3d")
@@ -132,10 +132,45 @@ def glass_fit(d, n, run, key):
             tau_slope_285=fit["tau_slope_285"], phi=cp.phi_glass(prof)[0])
 
 
+def window_fit(d, n, run, key):
+    """alpha over published.TAU_WINDOW in the glass region, and alpha(tau) for the figure."""
+    region = n.out["glass_region"].get(run)
+    w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
+    if w is None:
+        n.check(key, math.nan, region=region)
+        return None
+    n.out["fits"][f"running_alpha_{run}"] = cc.tau_running(d, run, region)
+    n.check(key, w["alpha"], w["alpha_err"], region=region, **w)
+    return w
+
+
+def decade_fit(d, n, run, key):
+    region = n.out["glass_region"].get(run)
+    t = cc.tau_decade(d, run, region) if region else None
+    if t is None:
+        n.check(key, math.nan, region=region)
+    elif not t["found"]:
+        n.check(key, math.nan, rule_ok=False, region=region, found=False)
+    else:
+        n.check(key, t["d"], t["d_err"], rule_ok=t["holds"], region=region, **t)
+
+
 def fig4(d, n):
+    windows = {}
     for g in GEOMETRIES:
         glass_fit(d, n, f"{g}_poly15", f"alpha_glass_{g}")
         glass_fit(d, n, f"{g}_mono", f"alpha_crystal_{g}")
+        windows[g] = window_fit(d, n, f"{g}_poly15", f"alpha_window_{g}")
+        window_fit(d, n, f"{g}_mono", f"alpha_window_crystal_{g}")
+        decade_fit(d, n, f"{g}_poly15", f"power_law_decade_{g}")
+    if all(windows.values()):
+        far = max(GEOMETRIES, key=lambda g: abs(windows[g]["alpha"] - 2.81))
+        n.check("alpha_window_glass", windows[far]["alpha"], windows[far]["alpha_err"],
+                rule_ok=all(in_tolerance("alpha_window_glass", w["alpha"])
+                            for w in windows.values()),
+                farthest=far, **{g: w["alpha"] for g, w in windows.items()})
+    else:
+        n.check("alpha_window_glass", math.nan)
     prof = cp.profile(d, "spheres3d_poly15")
     if prof is None:
         return

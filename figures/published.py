@@ -11,11 +11,39 @@ changed to make a check pass.
 ALPHA_GLASS = dict(published="2.81 +- 0.06 (guide line 2.85)", tolerance=(2.75, 2.87))
 ALPHA_CRYSTAL = dict(published="4", tolerance=(3.8, 4.2))
 
+# The paper's reading of alpha (it gives no fit range; N(tau) is curved, so the value depends on
+# where it is read): the binned maximum-likelihood exponent of N(tau) ∝ tau^-alpha truncated to
+# the fixed decade 1e-2 <= tau <= 1e-1 sqrt(a/g), the same for the three geometries and the
+# crystal. Reasons: (1) the paper shows the geometries on common axes in these units with one
+# guide line (Fig. 4b, 4c), so its reading compares them over one absolute range of tau, not
+# ranges scaled to each system; (2) the decade lies above the mean collision time (1e-3 to 5e-3
+# in every committed glass and crystal), in the tail; (3) it is the highest full decade whose
+# counts still give a local slope to about +-0.1 in every committed run (above 0.1 the block
+# error of the local slope grows past 0.15). A window scaled to each run's mean collision time,
+# [3, 30] <tau>, is recorded beside it (alpha_relative_window); it moves alpha by up to 0.3.
+TAU_WINDOW = (1e-2, 1e-1)
+
 # Why a check does not reproduce on paper/data/ (measured values from figures/measure.py).
 GLASS_TAIL = ("N(tau) in the glass has no extended power-law range: its local slope steepens "
               "continuously, from about -1 near tau = 3e-3 to -3.5 near tau = 0.1 (3D); the "
               "KS-chosen tail spans 1.1-1.6 decades above tau = 0.025-0.056 and gives ")
+CURVED = ("N(tau) is curved: alpha(tau) rises through the window, by {d} across it, so the "
+          "window's exponent is an average of a changing slope")
 DEVIATIONS = {
+    "alpha_window_glass": "disks fall outside: alpha = 2.64 +- 0.01 (disks), 2.80 +- 0.01 (spheres "
+                          "in 2D), 2.77 +- 0.01 (spheres in 3D) over tau in [0.01, 0.1]; " +
+                          CURVED.format(d="0.4-0.9"),
+    "alpha_window_disks": "measured alpha = 2.64 +- 0.01 over tau in [0.01, 0.1] (two seeds x 10 "
+                          "blocks); " + CURVED.format(d="0.47 +- 0.03"),
+    "alpha_window_crystal_disks": "measured alpha = 3.07 +- 0.04 over tau in [0.01, 0.1] (one "
+                                  "seed x 10 blocks); " + CURVED.format(d="0.76 +- 0.10"),
+    "alpha_window_crystal_spheres2d": "not measured: monodisperse spheres in 2D are left out of "
+                                      "the long scale",
+    "alpha_window_crystal_spheres3d": "measured alpha = 2.25 +- 0.05 over tau in [0.01, 0.1] (one "
+                                      "seed x 10 blocks), but the 8a x 8a monodisperse column did "
+                                      "not crystallize (phi = 0.605, a glass)",
+    "power_law_decade_spheres3d": "no decade above <tau> holds one slope: the best, tau in "
+                                  "[0.018, 0.18], changes alpha by 0.66 +- 0.07 (3.01 to 3.66)",
     "alpha_glass_disks": GLASS_TAIL + "alpha = 3.06 +- 0.03 (disks, two seeds); the local slope "
                          "passes -2.85 near tau = 0.04",
     "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.08 +- 0.02 (spheres in 2D, two seeds); the "
@@ -56,18 +84,37 @@ DEVIATIONS = {
                         "the glass packing fraction 0.605 rather than random close packing",
 }
 
+GEOMETRY_NAMES = dict(disks="disks", spheres2d="spheres in 2D", spheres3d="spheres in 3D")
+WINDOW_TEXT = "fixed window tau in [0.01, 0.1]"
+
 CHECKS = {
-    "alpha_glass_disks": dict(figure="fig4", what="alpha, glass, disks, 15% poly", **ALPHA_GLASS),
-    "alpha_glass_spheres2d": dict(figure="fig4", what="alpha, glass, spheres in 2D, 15% poly",
-                                  **ALPHA_GLASS),
-    "alpha_glass_spheres3d": dict(figure="fig4", what="alpha, glass, spheres in 3D, 15% poly",
-                                  **ALPHA_GLASS),
-    "alpha_crystal_disks": dict(figure="fig4", what="alpha, crystal, disks, monodisperse",
-                                **ALPHA_CRYSTAL),
-    "alpha_crystal_spheres2d": dict(figure="fig4", what="alpha, crystal, spheres in 2D, mono",
-                                    **ALPHA_CRYSTAL),
-    "alpha_crystal_spheres3d": dict(figure="fig4", what="alpha, crystal, spheres in 3D, mono",
-                                    **ALPHA_CRYSTAL),
+    "alpha_window_glass": dict(figure="fig4", what="alpha, glass, 15% poly, every geometry, "
+                               + WINDOW_TEXT + " (the paper's reading)", **ALPHA_GLASS,
+                               rule="all three geometries inside; value: the farthest"),
+    **{f"alpha_window_{g}": dict(figure="fig4", what=f"alpha, glass, {name}, 15% poly, "
+                                 + WINDOW_TEXT, **ALPHA_GLASS)
+       for g, name in GEOMETRY_NAMES.items()},
+    **{f"alpha_window_crystal_{g}": dict(figure="fig4", what=f"alpha, crystal, {name}, mono, "
+                                         + WINDOW_TEXT, **ALPHA_CRYSTAL)
+       for g, name in GEOMETRY_NAMES.items()},
+    **{f"power_law_decade_{g}": dict(figure="fig4", what=f"N(tau), glass, {name}: one slope "
+                                     "over a decade (change of alpha across it)",
+                                     published="a power law", tolerance=None,
+                                     rule="some decade above <tau> with |change| < 2 err, err "
+                                          "<= 0.1")
+       for g, name in GEOMETRY_NAMES.items()},
+    "alpha_glass_disks": dict(figure="fig4", what="alpha, glass, disks, 15% poly, KS-chosen tail",
+                              **ALPHA_GLASS),
+    "alpha_glass_spheres2d": dict(figure="fig4", what="alpha, glass, spheres in 2D, 15% poly, "
+                                  "KS-chosen tail", **ALPHA_GLASS),
+    "alpha_glass_spheres3d": dict(figure="fig4", what="alpha, glass, spheres in 3D, 15% poly, "
+                                  "KS-chosen tail", **ALPHA_GLASS),
+    "alpha_crystal_disks": dict(figure="fig4", what="alpha, crystal, disks, monodisperse, "
+                                "KS-chosen tail", **ALPHA_CRYSTAL),
+    "alpha_crystal_spheres2d": dict(figure="fig4", what="alpha, crystal, spheres in 2D, mono, "
+                                    "KS-chosen tail", **ALPHA_CRYSTAL),
+    "alpha_crystal_spheres3d": dict(figure="fig4", what="alpha, crystal, spheres in 3D, mono, "
+                                    "KS-chosen tail", **ALPHA_CRYSTAL),
     "fluid_exponential": dict(figure="fig4", what="N(tau) in the fluid region, 3D",
                               published="exponential", tolerance=None,
                               rule="exponential preferred over a power law (Vuong, p < 0.1)"),
