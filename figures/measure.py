@@ -223,15 +223,21 @@ def fig5(d, n):
 
 
 def run_costs(d, names):
-    """{file stem: wall seconds, events, simulated time, grains} of the runs of a figure."""
+    """{file stem: wall seconds, events, simulated time, collisions, box, grains, warm-up and
+    measured duration, time blocks} of the runs of a figure."""
     out = {}
     for run in names:
         for path in runs.seed_files(d, run):
+            sc, _ = runs.scene(path)
             with h5py.File(path, "r") as f:
                 a = f["run"].attrs
+                blocks = f[runs.CT].attrs.get("blocks", 0) if runs.CT in f else 0
                 out[os.path.basename(path)[:-3]] = dict(
                     wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
-                    sim_time=float(a["sim_time"]), collisions=int(a["collisions"]))
+                    sim_time=float(a["sim_time"]), collisions=int(a["collisions"]),
+                    box=list(sc["box"]["size"]), grains=int(sc["grains"]["count"]),
+                    warmup=float(a["warmup"]), duration=float(a["duration"]),
+                    blocks=int(blocks))
     return out
 
 

@@ -3,8 +3,8 @@
 Each check: the figure it belongs to, what is measured, the published value as printed, the
 tolerance as an interval [lo, hi] on the measured value (None for checks that are a yes/no
 statement), and, for a number that does not reproduce after investigation, the reason
-(`deviation`): the check then stays visible as a known deviation (a strict xfail in
-tests/test_reproduction.py, "known deviation" in the paper's table). Tolerances are never
+(`deviation`) and the state of its cause (`cause`): the check then stays visible (a strict xfail
+in tests/test_reproduction.py, "not reproduced" in the paper's table). Tolerances are never
 changed to make a check pass.
 """
 
@@ -70,15 +70,16 @@ DEVIATIONS = {
     "freefall_accel": "measured -0.953 +- 0.003 g at 16a width: the lossy side walls brake the "
                       "falling grains (about -0.88 g at 8a, -1.05 g with reflecting walls in a small "
                       "chute; the braking rate scales as 1/width)",
-    "wall_weight_local": "measured f_wall = 1.024 +- 0.005 (two seeds, one degree of freedom; "
-                         "h = 50, 100, 150, 200: 1.01, 1.00, 1.01, 1.08): the shear gradient "
-                         "d_x P_xy carries all of the weight and more, because P_yy grows upwards "
-                         "through the glass (d_y P_yy = 0.00 to +0.011 per a against rho g = 0.145); "
-                         "the measured balance closes to 1.03",
-    "wall_weight": "measured 0.918 +- 0.0003 at 16a width (0.93-0.95 in the 8a 3D chutes, 0.81-0.82 "
-                   "in the 2D chutes, 0.33 for the crystallized disks); not the paper's reading (the "
-                   "local one is wall_weight_local): the bottom face, a sieve, takes the momentum of "
-                   "the grains it reflects, which no gradient inside the glass sees",
+    "wall_weight_local": "measured f_wall = 1.024 +- 0.005 (two seeds, one degree of "
+                         "freedom; h = 50, 100, 150, 200: 1.01, 1.00, 1.01, 1.08): the shear "
+                         "gradient d_x P_xy carries all of the weight and more, because P_yy "
+                         "grows upwards through the glass (d_y P_yy = 0.00 to +0.011 per a "
+                         "against rho g = 0.145); the measured balance closes to 1.03",
+    "wall_weight": "measured 0.918 +- 0.0003 at 16a width (0.93-0.95 in the 8a 3D chutes, "
+                   "0.81-0.82 in the 2D chutes, 0.33 for the crystallized disks); not the "
+                   "paper's reading (the local one is wall_weight_local); suspected, untested: "
+                   "the bottom face, a sieve, takes the momentum of the grains it reflects, "
+                   "which no gradient in the glass sees",
     "pressure_jamming": "with phi_c = 0.64 the measured pressure is 1.37 times Eq. (Donev) on the "
                         "dense fluid side; the phi_c that would make it exact is 0.615, close to "
                         "the glass packing fraction 0.605 rather than random close packing",
@@ -151,8 +152,58 @@ CHECKS = {
 }
 
 
+# The state of the cause of each deviation: "shown by an experiment" (a run or measurement made
+# to test it), "suspected" (an explanation the data point to, untested), "unknown"; None when the
+# check was not measured (nothing to explain).
+SHOWN, SUSPECTED, UNKNOWN = "shown by an experiment", "suspected", "unknown"
+CURVATURE = SUSPECTED  # N(tau) is measured curved; whether the paper's was straighter is untested
+CAUSE = {
+    "alpha_window_glass": CURVATURE, "alpha_window_disks": CURVATURE,
+    "alpha_window_crystal_disks": UNKNOWN, "alpha_window_crystal_spheres2d": None,
+    "alpha_window_crystal_spheres3d": SHOWN,   # phi = 0.605 measured: the column is a glass
+    "power_law_decade_spheres3d": CURVATURE,
+    "alpha_glass_disks": CURVATURE, "alpha_glass_spheres2d": CURVATURE,
+    "alpha_glass_spheres3d": CURVATURE,
+    "alpha_crystal_disks": UNKNOWN, "alpha_crystal_spheres2d": None,
+    "alpha_crystal_spheres3d": SHOWN,
+    "alpha_cutoff_spheres2d": UNKNOWN, "impulse_shape_spheres2d": UNKNOWN,
+    "slope_dv_vy": SUSPECTED,        # an 8a chute, four times narrower than the published 32a
+    "phi_bulk_poly01": SUSPECTED,    # too narrow or too short to crystallize
+    "freefall_accel": SHOWN,         # reflecting walls and other widths were run
+    "wall_weight_local": UNKNOWN,
+    "wall_weight": SUSPECTED,        # the sieve's share of reflected grains
+    "pressure_jamming": SUSPECTED,   # phi_c: the glass packing rather than random close packing
+}
+
+# What each row measures: its unit, the run it is measured on (for the run size, length and
+# seeds in the table), and where its error comes from: "seeds" (seed to seed, seeds - 1 degrees
+# of freedom), "blocks" (bootstrap over the time blocks of every seed), "fit" (the fit alone).
+UNIT = dict(freefall_accel="g", fluid_layer="a", plug_profiles="chi^2 / dof",
+            fluid_exponential="Vuong's R", impulse_shape_spheres2d="beta")
+SEED_ERRORS = ("phi_glass_poly15", "freefall_accel", "wall_weight", "wall_weight_local")
+FIT_ERRORS = ("alpha_cutoff_spheres2d", "impulse_shape_spheres2d", "slope_dv_vy",
+              "fluid_exponential", "fluid_layer", "plug_profiles", "pressure_jamming",
+              "phi_bulk_poly01")
+
+
+def run_of(key):
+    """The run a check is measured on (the sweep: 'sweep16')."""
+    for g in ("disks", "spheres2d", "spheres3d"):
+        if key.endswith("_" + g):
+            return f"{g}_mono" if "crystal" in key else f"{g}_poly15"
+    if key == "alpha_window_glass":
+        return "disks_poly15 spheres2d_poly15 spheres3d_poly15"
+    if key == "slope_dv_vy":
+        return "sweep16"
+    return "spheres3d_poly01" if key.endswith("poly01") else "spheres3d_poly15"
+
+
+for _key, _c in CHECKS.items():
+    _c.update(unit=UNIT.get(_key, "1"), run=run_of(_key),
+              err_from="seeds" if _key in SEED_ERRORS else "fit" if _key in FIT_ERRORS
+              else "blocks")
 for _key, _why in DEVIATIONS.items():
-    CHECKS[_key]["deviation"] = _why
+    CHECKS[_key].update(deviation=_why, cause=CAUSE[_key])
 
 
 def in_tolerance(key, value):

@@ -44,3 +44,15 @@ def test_published_number_reproduces(measured, key):
     assert c["pass"], (f"{key}: measured {c['value']} +- {c['err']} against the published "
                        f"{CHECKS[key]['published']} (tolerance {lo_hi} "
                        f"{CHECKS[key].get('rule', '')}); {detail}")
+
+
+def test_every_row_is_described():
+    """Each row: a unit, the run behind it, the source of its error; each deviation: a cause
+    state, and a reason that carries the measured value (a digit) or says it was not measured."""
+    states = {"shown by an experiment", "suspected", "unknown"}
+    for key, c in CHECKS.items():
+        assert c["unit"] and c["run"] and c["err_from"] in ("seeds", "blocks", "fit"), key
+        if "deviation" in c:
+            assert c["cause"] in states or (c["cause"] is None
+                                            and c["deviation"].startswith("not measured")), key
+            assert any(ch.isdigit() for ch in c["deviation"]), key
