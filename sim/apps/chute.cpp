@@ -1,5 +1,5 @@
-// The `chute` command line: run | check | --help | --version. Exit status: 0 done, 2 bad input,
-// 3 broken invariant, 1 anything else (e.g. the output cannot be written).
+// The `chute` command line: run | check (each with --help) | --help | --version. Exit status: 0
+// done, 2 bad input, 3 broken invariant, 1 anything else (e.g. the output cannot be written).
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -7,23 +7,26 @@
 #include <vector>
 
 #include "core/world.hpp"
+#include "help.hpp"
 #include "io/h5_writer.hpp"
 #include "io/run.hpp"
 #include "io/scene.hpp"
 
 namespace {
 
-const char* kUsage =
-    "usage: chute run SCENE.toml [-o OUT.h5] [--set key.path=value]... [--seed N] [--quiet] [--resume]\n"
-    "       chute check SCENE.toml [--set key.path=value]...\n"
-    "       chute --help | --version\n"
-    "Exit status: 0 done, 2 bad input, 3 broken invariant, 1 other failure.\n";
+using chute::cli::kUsage;
 
 struct Args {
   std::string command, scene, output;
   std::vector<std::string> sets;
-  bool quiet = false, resume = false;
+  bool quiet = false, resume = false, help = false;  // help: print help(command), nothing else
 };
+
+// The usage line of the command and where its options are described, for refusals.
+std::string usage_of(const std::string& command) {
+  return std::string(command == "run" ? chute::cli::kRunUsage : chute::cli::kCheckUsage) +
+         "'chute " + command + " --help' describes the options.";
+}
 
 Args parse_args(int argc, char** argv) {
   Args a;
@@ -37,20 +40,31 @@ Args parse_args(int argc, char** argv) {
       if (k + 1 >= argc) throw chute::InputError(s + ": missing " + what);
       return std::string(argv[++k]);
     };
-    if (s == "-o" && a.command == "run") a.output = value("output file");
-    else if (s == "--set") a.sets.push_back(value("key.path=value"));
+    if (s == "--help" || s == "-h") {
+      a.help = true;
+      return a;
+    }
+    if (s == "-o" && a.command == "run")
+      a.output = value("output file");
+    else if (s == "--set")
+      a.sets.push_back(value("key.path=value"));
     else if (s == "--seed" && a.command == "run") {
       const std::string v = value("seed");
       if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos)
         throw chute::InputError("--seed: expected a non-negative integer, got '" + v + "'");
       a.sets.push_back("run.seed=" + v);
-    } else if (s == "--quiet" && a.command == "run") a.quiet = true;
-    else if (s == "--resume" && a.command == "run") a.resume = true;
-    else if (!s.empty() && s[0] == '-') throw chute::InputError("unknown option '" + s + "'\n" + kUsage);
-    else if (a.scene.empty()) a.scene = s;
-    else throw chute::InputError("unexpected argument '" + s + "'\n" + kUsage);
+    } else if (s == "--quiet" && a.command == "run")
+      a.quiet = true;
+    else if (s == "--resume" && a.command == "run")
+      a.resume = true;
+    else if (!s.empty() && s[0] == '-')
+      throw chute::InputError("unknown option '" + s + "'\n" + usage_of(a.command));
+    else if (a.scene.empty())
+      a.scene = s;
+    else
+      throw chute::InputError("unexpected argument '" + s + "'\n" + usage_of(a.command));
   }
-  if (a.scene.empty()) throw chute::InputError(std::string("missing scene file\n") + kUsage);
+  if (a.scene.empty()) throw chute::InputError("missing scene file\n" + usage_of(a.command));
   return a;
 }
 
@@ -67,10 +81,15 @@ int main(int argc, char** argv) {
   }
   try {
     const Args a = parse_args(argc, argv);
+    if (a.help) {
+      std::fputs(chute::cli::help(a.command).c_str(), stdout);
+      return 0;
+    }
     const chute::Scene scene = chute::parse_scene(a.scene, a.sets);
     if (a.command == "check") {
       std::fputs(scene.resolved_toml.c_str(), stdout);
-      if (!scene.resolved_toml.empty() && scene.resolved_toml.back() != '\n') std::fputc('\n', stdout);
+      if (!scene.resolved_toml.empty() && scene.resolved_toml.back() != '\n')
+        std::fputc('\n', stdout);
       return 0;
     }
     chute::RunOptions o;

@@ -64,7 +64,6 @@ class Cli : public ::testing::Test, protected test::Scratch {
     fs::copy_file(from, work_ / from.filename(), fs::copy_options::overwrite_existing);
     return from.filename().string();
   }
-
 };
 
 TEST_F(Cli, GoodRunExitsZeroAndWritesTheContract) {
@@ -211,10 +210,52 @@ TEST_F(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("usage: chute run SCENE.toml"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("chute check SCENE.toml"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("chute run --help"), std::string::npos) << help.out;
   const Result version = chute("--version");
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out.rfind(std::string("chute ") + CHUTE_VERSION, 0), 0u) << version.out;
   EXPECT_TRUE(files().empty());
+}
+
+// Each command's help: exit 0, its usage and every option on stdout, the scene reference named (a
+// file that exists), nothing run or written, also after a scene and other options.
+TEST_F(Cli, CommandHelpExitsZeroAndDescribesEachOption) {
+  const std::string scene = copy_scene(chute_scene(2));
+  const std::string reference = "sim/scenes/REFERENCE.md";
+  EXPECT_TRUE(fs::exists(fs::path(CHUTE_SOURCE_DIR) / reference));
+  const std::vector<std::string> run_options{
+      "-o OUT.h5", "--set key.path=value", "--seed N", "--quiet", "--resume", "-h, --help"};
+  for (const std::string& args : std::vector<std::string>{
+           "run --help", "run -h", "run " + scene + " -o out.h5 --seed 3 --help", "check --help",
+           "check -h", "check " + scene + " --set run.seed=2 --help"}) {
+    const bool run = args.rfind("run", 0) == 0;
+    const Result r = chute(args);
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_TRUE(r.err.empty()) << args << ": " << r.err;
+    EXPECT_EQ(r.out.rfind(run ? "usage: chute run SCENE.toml" : "usage: chute check SCENE.toml", 0),
+              0u)
+        << args << ": " << r.out;
+    EXPECT_NE(r.out.find(reference), std::string::npos) << args << ": " << r.out;
+    for (const std::string& option : run_options) {
+      const bool described = r.out.find("  " + option) != std::string::npos;  // an option line
+      const bool applies = run || option == "--set key.path=value" || option == "-h, --help";
+      EXPECT_EQ(described, applies) << args << ": " << option << "\n" << r.out;
+    }
+    EXPECT_EQ(r.out.find("[run] duration") != std::string::npos, run) << args;
+    EXPECT_EQ(files(), std::set<std::string>{scene}) << args;
+  }
+}
+
+// A refused command line points to the command's help.
+TEST_F(Cli, BadOptionPointsToTheCommandHelp) {
+  const std::string scene = copy_scene(chute_scene(2));
+  for (const char* command : {"run", "check"}) {
+    const Result r = chute(std::string(command) + " " + scene + " --frobnicate");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("unknown option '--frobnicate'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string("'chute ") + command + " --help'"), std::string::npos)
+        << r.err;
+  }
 }
 
 // The resolved scene parses again and is its own resolved scene (explicit grains, [grains], both D,
