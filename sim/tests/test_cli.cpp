@@ -105,7 +105,7 @@ TEST_F(Cli, DefaultOutputIsTheSceneName) {
 // the reason on stderr, nothing written.
 TEST_F(Cli, BadScenesExitTwo) {
   for (const char* name : {"syntax_error", "unknown_section", "sieve_p_range", "too_dense_3d",
-                           "grain_overlap", "walls_z_in_2d"}) {
+                           "grain_overlap", "walls_z_in_2d", "wall_key_misspelt"}) {
     const std::string file = source_scene(std::string("tests/bad/") + name + ".toml");
     const std::string body = slurp(file);
     std::smatch expect;
@@ -120,6 +120,34 @@ TEST_F(Cli, BadScenesExitTwo) {
       EXPECT_TRUE(files().empty()) << file;
     }
   }
+}
+
+// An unknown key names the closest key of its table when close; a key far from all names none.
+TEST_F(Cli, UnknownKeySuggestsTheClosestKey) {
+  const std::string head =
+      "dimension = 2\n\n[box]\nsize = [20.0, 40.0]\n\n[grains]\ncount = 10\nradius = 1.0\n\n";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"[gravty]\ng = 1.0\n", "scene.toml:10: key 'gravty': unknown key; did you mean 'gravity'?"},
+      {"[walls.bottom]\ntype = \"sieve\"\np = 0.5\ndorp = 2.0\n",
+       "scene.toml:13: key 'walls.bottom.dorp': unknown key; did you mean 'drop'?"},
+      {"[run]\nwarmpu = 1.0\n",
+       "scene.toml:11: key 'run.warmpu': unknown key; did you mean 'warmup'?"},
+      {"[run]\nfrobnicate = 1.0\n", "scene.toml:11: key 'run.frobnicate': unknown key"}};
+  for (const auto& [tail, message] : cases) {
+    write("scene.toml", head + tail);
+    for (const char* command : {"run", "check"}) {
+      const Result r = chute(std::string(command) + " scene.toml" +
+                             (command == std::string("run") ? " -o out.h5 --quiet" : ""));
+      EXPECT_EQ(r.status, 2) << tail;
+      EXPECT_EQ(r.err, "chute: " + message + "\n") << tail;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+      EXPECT_EQ(files(), std::set<std::string>{"scene.toml"});
+    }
+  }
+  write("scene.toml", head);
+  const Result set = chute("check scene.toml --set run.duratoin=3");
+  EXPECT_EQ(set.status, 2);
+  EXPECT_EQ(set.err, "chute: --set: key 'run.duratoin': unknown key; did you mean 'duration'?\n");
 }
 
 TEST_F(Cli, MissingSceneFileExitsTwo) {

@@ -9,6 +9,25 @@
 
 namespace chute::scene_io {
 
+namespace {
+
+// Optimal string alignment distance: insertions, deletions, substitutions, adjacent swaps.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
 bool Range::contains(double x) const {
   const bool above = lo_open ? x > lo : x >= lo;
   const bool below = hi_open ? x < hi : x <= hi;
@@ -73,13 +92,17 @@ void fail_at(const toml::node* node, const std::string& file, const std::string&
 SceneReader::SceneReader(const toml::table& table, std::string path, const std::string& file)
     : table_(&table), path_(std::move(path)), file_(&file) {}
 
-bool SceneReader::has(std::string_view key) const { return table_->contains(key); }
+bool SceneReader::has(std::string_view key) const {
+  asked_.emplace(key);
+  return table_->contains(key);
+}
 
 std::string SceneReader::path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
 const toml::node* SceneReader::node(std::string_view key) {
+  asked_.emplace(key);
   const toml::node* n = table_->get(key);
   if (n) read_.emplace(key);
   return n;
@@ -209,7 +232,8 @@ std::optional<SceneReader> SceneReader::table(std::string_view key) {
   return SceneReader(*n->as_table(), path(key), *file_);
 }
 
-void SceneReader::finish(std::initializer_list<std::string_view> known, std::string_view why) const {
+void SceneReader::finish(std::initializer_list<std::string_view> known,
+                         std::string_view why) const {
   const toml::node* first = nullptr;
   std::string first_key;
   for (auto&& [k, v] : *table_) {
@@ -222,7 +246,25 @@ void SceneReader::finish(std::initializer_list<std::string_view> known, std::str
   }
   if (!first) return;
   const bool is_known = std::find(known.begin(), known.end(), first_key) != known.end();
-  fail(first_key, is_known ? "unused key " + std::string(why) : "unknown key");
+  if (is_known) fail(first_key, "unused key " + std::string(why));
+  std::set<std::string, std::less<>> allowed(known.begin(), known.end());
+  allowed.insert(asked_.begin(), asked_.end());
+  fail(first_key, "unknown key" + suggestion(first_key, allowed));
+}
+
+std::string SceneReader::suggestion(std::string_view key,
+                                    const std::set<std::string, std::less<>>& allowed) const {
+  const std::size_t most = std::min<std::size_t>(2, std::max<std::size_t>(1, key.size() / 3));
+  std::string best;
+  std::size_t best_distance = most + 1;
+  for (const std::string& name : allowed) {
+    const std::size_t d = edit_distance(key, name);
+    if (d < best_distance) {
+      best = name;
+      best_distance = d;
+    }
+  }
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
 }  // namespace chute::scene_io

@@ -1,6 +1,9 @@
 // SceneReader: reads one TOML table of a scene key by key and remembers which keys it read.
-// Contract: every refusal throws InputError "FILE:LINE: key 'a.b': message"; finish() refuses unread keys.
+// Contract: every refusal throws InputError "FILE:LINE: key 'a.b': message"; finish() refuses
+// unread keys.
 #pragma once
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
@@ -9,8 +12,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "io/scene.hpp"
 
@@ -31,11 +32,11 @@ inline constexpr Range positive{0.0, inf, true, false};
 inline constexpr Range non_negative{0.0, inf, false, false};
 inline constexpr Range unit{0.0, 1.0, false, false};
 
-std::string format_number(double x);      // shortest round-trip text, always a TOML float
-std::string format_plain(double x);       // shortest round-trip text, for messages
-std::string format_brief(double x);       // three significant digits, for derived numbers
+std::string format_number(double x);       // shortest round-trip text, always a TOML float
+std::string format_plain(double x);        // shortest round-trip text, for messages
+std::string format_brief(double x);        // three significant digits, for derived numbers
 std::string show(const toml::node& node);  // a value as the user wrote it, for messages
-std::string quoted(std::string_view s);   // "s", for names of the vocabulary
+std::string quoted(std::string_view s);    // "s", for names of the vocabulary
 
 // "FILE:LINE: " for a node read from the scene file, "--set: " for one given by --set.
 std::string where(const toml::node* node, const std::string& file);
@@ -68,17 +69,23 @@ class SceneReader {
   std::optional<SceneReader> table(std::string_view key);
 
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
-  // Refuses keys not read: "unused key (why)" for those in `known`, "unknown key" otherwise.
+  // Refuses keys not read: "unused key (why)" for those in `known`, "unknown key" otherwise, with
+  // "; did you mean 'k'?" for the closest key k asked for or known, when close.
   void finish(std::initializer_list<std::string_view> known = {}, std::string_view why = {}) const;
 
  private:
   const toml::node& require(std::string_view key);
   double check(const toml::node& node, const std::string& key, Range range,
                const std::string& what) const;
+  // "; did you mean 'k'?" for the key of `allowed` within edit distance
+  // min(2, max(1, size / 3)) of `key`, the first of the closest; "" when none.
+  std::string suggestion(std::string_view key,
+                         const std::set<std::string, std::less<>>& allowed) const;
   const toml::table* table_;
   std::string path_;
   const std::string* file_;
   std::set<std::string, std::less<>> read_;
+  mutable std::set<std::string, std::less<>> asked_;  // every key looked up: the table's keys
 };
 
 [[noreturn]] void fail_at(const toml::node* node, const std::string& file, const std::string& key,
