@@ -1,5 +1,6 @@
 // The `chute` command line: run | check (each with --help) | --help | --version. Exit status: 0
-// done, 2 bad input, 3 broken invariant, 1 anything else (e.g. the output cannot be written).
+// done, 2 bad input (an output that cannot be created included, checked before the run), 3 broken
+// invariant, 1 anything else (e.g. the output cannot be written: disk full).
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "core/world.hpp"
 #include "help.hpp"
 #include "io/h5_writer.hpp"
+#include "io/output_path.hpp"
 #include "io/run.hpp"
 #include "io/scene.hpp"
 
@@ -94,6 +96,8 @@ int main(int argc, char** argv) {
     }
     chute::RunOptions o;
     o.output = a.output.empty() ? scene.name + ".h5" : a.output;
+    if (const std::string why = chute::output_problem(o.output); !why.empty())
+      throw chute::InputError("cannot create output '" + o.output + "': " + why);
     o.quiet = a.quiet;
     o.resume = a.resume;
     chute::run_scene(scene, o);

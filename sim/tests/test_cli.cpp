@@ -213,12 +213,36 @@ TEST_F(Cli, BrokenInvariantExitsThree) {
   }
 }
 
-TEST_F(Cli, MissingOutputDirectoryExitsOne) {
+// An output that cannot be created is refused before the run (no progress or summary lines, not
+// --quiet) in one line naming it and the reason; nothing is written.
+TEST_F(Cli, OutputThatCannotBeCreatedExitsTwoBeforeTheRun) {
   const std::string scene = copy_scene(chute_scene(2));
-  const Result r = chute("run " + scene + " -o no_such_dir/out.h5 " + kShort);
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("no_such_dir/out.h5"), std::string::npos) << r.err;
-  EXPECT_EQ(files(), std::set<std::string>{scene});
+  fs::create_directory(work_ / "sub");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"no_such_dir/out.h5", "directory 'no_such_dir' does not exist"},
+      {"/nonexistent/dir/out.h5", "directory '/nonexistent/dir' does not exist"},
+      {scene + "/out.h5", "'" + scene + "' is not a directory"},
+      {"sub", "'sub' is a directory"}};
+  for (const auto& [output, why] : cases) {
+    const Result r =
+        chute("run " + scene + " -o " + quote(output) + " --set run.warmup=2 --set run.duration=3");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "chute: cannot create output '" + output + "': " + why + "\n");
+    EXPECT_EQ(files(), (std::set<std::string>{scene, "sub"}));
+    EXPECT_TRUE(fs::is_empty(work_ / "sub"));
+  }
+}
+
+TEST_F(Cli, OutputInAReadOnlyDirectoryExitsTwo) {
+  if (geteuid() == 0) GTEST_SKIP() << "root may write in a read-only directory";
+  const std::string scene = copy_scene(chute_scene(2));
+  fs::create_directory(work_ / "ro");
+  fs::permissions(work_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const Result r = chute("run " + scene + " -o ro/out.h5 " + kShort);
+  fs::permissions(work_ / "ro", fs::perms::owner_all);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "chute: cannot create output 'ro/out.h5': permission denied\n");
+  EXPECT_TRUE(fs::is_empty(work_ / "ro"));
 }
 
 // A killed run leaves no file under the final name (only OUT.tmp may remain).

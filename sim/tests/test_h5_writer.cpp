@@ -24,8 +24,8 @@ class H5WriterTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("chute_h5_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ =
+        fs::temp_directory_path() / ("chute_h5_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -151,7 +151,9 @@ TEST_F(H5WriterTest, UncommittedWriterLeavesNothing) {
 TEST_F(H5WriterTest, MissingDirectoryThrowsOutputError) {
   const std::string out = path("no/such/dir/out.h5");
   EXPECT_THROW(H5Writer{out}, OutputError);
-  EXPECT_NE(error_of([&] { H5Writer w(out); }).find(out), std::string::npos);
+  const std::string message = error_of([&] { H5Writer w(out); });
+  EXPECT_EQ(message, "cannot create output '" + out + "': directory '" + path("no/such/dir") +
+                         "' does not exist");
 }
 
 TEST_F(H5WriterTest, ErrorsNameOperationAndPath) {

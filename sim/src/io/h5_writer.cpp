@@ -13,6 +13,8 @@
 #include <numeric>
 #include <system_error>
 
+#include "io/output_path.hpp"
+
 namespace chute {
 namespace detail {
 
@@ -83,10 +85,11 @@ H5Writer::H5Writer(std::string final_path)
       H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0)
     fail("cannot set up property lists for", tmp_path_);
   file_ = H5Id(H5Fcreate(tmp_path_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
-  if (!file_.valid()) {
-    std::string why = detail::h5_error_detail();
-    throw OutputError("cannot create output file '" + tmp_path_ + "' (for '" + final_path_ +
-                      "')" + (why.empty() ? "" : ": " + why));
+  if (!file_.valid()) {  // the reason in words where it can be told, not HDF5's open flags
+    const std::string detail = detail::h5_error_detail();
+    std::string why = output_problem(tmp_path_);
+    if (why.empty()) why = detail.empty() ? "HDF5 failure" : detail;
+    throw OutputError("cannot create output '" + final_path_ + "': " + why);
   }
 }
 
@@ -172,8 +175,8 @@ void H5Writer::dataset(const std::string& path, const std::vector<std::int32_t>&
   write_dataset(path, data, dims, units);
 }
 
-void H5Writer::write_attr(const std::string& object_path, const std::string& name,
-                          hid_t file_type, hid_t mem_type, hid_t space, const void* buf) {
+void H5Writer::write_attr(const std::string& object_path, const std::string& name, hid_t file_type,
+                          hid_t mem_type, hid_t space, const void* buf) {
   std::string where = object_path + "@" + name;
   require_open("attribute", where);
   H5Id obj(H5Oopen(file_.get(), object_path.c_str(), H5P_DEFAULT), H5Oclose);
@@ -181,8 +184,7 @@ void H5Writer::write_attr(const std::string& object_path, const std::string& nam
   htri_t exists = H5Aexists(obj.get(), name.c_str());
   if (exists < 0 || (exists > 0 && H5Adelete(obj.get(), name.c_str()) < 0))
     fail("cannot replace attribute", where);
-  H5Id a(H5Acreate2(obj.get(), name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT),
-         H5Aclose);
+  H5Id a(H5Acreate2(obj.get(), name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   if (!a.valid()) fail("cannot create attribute", where);
   if (H5Awrite(a.get(), mem_type, buf) < 0) fail("cannot write attribute", where);
 }
@@ -192,14 +194,12 @@ void H5Writer::attr(const std::string& object_path, const std::string& name, dou
   write_attr(object_path, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space.get(), &value);
 }
 
-void H5Writer::attr(const std::string& object_path, const std::string& name,
-                    std::int64_t value) {
+void H5Writer::attr(const std::string& object_path, const std::string& name, std::int64_t value) {
   H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
   write_attr(object_path, name, H5T_STD_I64LE, H5T_NATIVE_INT64, space.get(), &value);
 }
 
-void H5Writer::attr(const std::string& object_path, const std::string& name,
-                    std::uint64_t value) {
+void H5Writer::attr(const std::string& object_path, const std::string& name, std::uint64_t value) {
   H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
   write_attr(object_path, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, space.get(), &value);
 }
@@ -213,8 +213,7 @@ void H5Writer::attr(const std::string& object_path, const std::string& name,
   write_attr(object_path, name, type.get(), type.get(), space.get(), &ptr);
 }
 
-void H5Writer::attr(const std::string& object_path, const std::string& name,
-                    const char* value) {
+void H5Writer::attr(const std::string& object_path, const std::string& name, const char* value) {
   attr(object_path, name, std::string(value));
 }
 
