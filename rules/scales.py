@@ -32,7 +32,7 @@ SCALES = {
     "long": dict(width3d=16.0, width2d=32.0, width_sweep=8.0, height=400.0,
                  warmup3d=120.0, duration3d=180.0, warmup2d=500.0, duration2d=1500.0,
                  warmup_sweep=100.0, duration_sweep=150.0, seeds=[1, 2], seeds3d=[1, 2],
-                 sweep=[0.01, 0.1, 0.4, 0.6, 0.8, 0.995], checkpoint=100.0,
+                 sweep=[0.01, 0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995], checkpoint=100.0,
                  runs={"disks_mono": dict(seeds=[1]),
                        "spheres3d_poly01": dict(width3d=8.0, seeds3d=[1]),
                        "spheres3d_mono": dict(width3d=8.0, seeds3d=[1])},

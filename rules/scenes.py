@@ -5,10 +5,12 @@ observers the figures read.
 
 Observers (heights h in the paper's 400a chute, scaled with the height of the scale):
   profiles         slabs of 2a, sampled every 0.5
-  width            windows at h = 50, 100, 150, 200 (glass) and 280 (fluid), 32 bins across x
+  width            windows at h = 50, 100, 150, 200 (glass) and 240 ... 320 (where the fluid layer
+                   may lie), 32 bins across x
   collision_times  regions 2.5a x 2.5a (all z) at the centre of x, at h = 25 ... 360 (closer
-                   around the fluid layer of the 3D chute, h = 250 ... 290), 10 blocks,
-                   impulse cut-offs 0.03 ... 3 for reading B
+                   around the top of the column, h = 250 ... 340), 10 blocks, impulse cut-offs
+                   0.03 ... 3, finely spaced around the start of the exponential tail of
+                   P(|J|) (about 0.7), for readings A and B
   snapshots        the final state (3D chutes with 15% and 1% polydispersity: Fig. 1a)
 The sweep runs of Fig. 3 have profiles only. Scales with `checkpoint` add [checkpoint] every = it.
 """
@@ -22,10 +24,10 @@ from scales import SCALES, is_3d_chute, param  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PAPER_HEIGHT = 400.0
-WIDTH_HEIGHTS = [50.0, 100.0, 150.0, 200.0, 280.0]
+WIDTH_HEIGHTS = [50.0, 100.0, 150.0, 200.0, 240.0, 260.0, 280.0, 300.0, 320.0]
 REGION_HEIGHTS = [25.0, 50.0, 100.0, 150.0, 200.0, 250.0, 260.0, 265.0, 270.0, 275.0, 280.0,
-                  290.0, 320.0, 360.0]
-CUTOFFS = [0.03, 0.1, 0.3, 1.0, 3.0]
+                  290.0, 300.0, 310.0, 320.0, 330.0, 340.0, 360.0]
+CUTOFFS = [0.03, 0.1, 0.3, 0.4, 0.5, 0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 3.0]
 
 
 def region_name(h):
@@ -52,6 +54,9 @@ def build(run, scale, seed, width=None, height=None):
     scene["run"].update(warmup=warmup, duration=duration, seed=seed)
 
     f = height / PAPER_HEIGHT
+    bottom = scene["walls"]["bottom"]
+    if "entry_depth" in bottom:  # the sieve's re-entry band scales with the chute
+        bottom["entry_depth"] = bottom["entry_depth"] * f
     observe = {"profiles": {"dy": 2.0, "every": 0.5}}
     if kind != "sweep":
         observe["width"] = {"heights": [h * f for h in WIDTH_HEIGHTS], "half_height": 2.0,

@@ -87,11 +87,16 @@ def face_momenta_y(h5):
 
 
 def test_faces_carry_the_weight(h5, scene):
+    """Faces take g (M T - int M_waiting dt) - feed: the weight of the grains in the box and the
+    momentum the sieve's drop fed in (negative, downward)."""
     g = scene["gravity"]["g"]
-    T = float(h5["/run"].attrs["duration"])
-    weight = float(h5["/state/mass"][:].sum()) * g * T
-    ratio = sum(face_momenta_y(h5).values()) / weight
-    assert abs(ratio + 1.0) <= 0.03, f"faces took {ratio:.4f} of N m g T (expected -1 within 3%)"
+    run = h5["/run"].attrs
+    T = float(run["duration"])
+    in_box = float(h5["/state/mass"][:].sum()) * T - float(run["sieve_waiting_mass_time"])
+    load = g * in_box - float(run["sieve_feed_momentum"])
+    ratio = sum(face_momenta_y(h5).values()) / load
+    assert abs(ratio + 1.0) <= 0.03, (
+        f"faces took {ratio:.4f} of the weight in the box plus the feed (expected -1 within 3%)")
 
 
 def test_side_walls_carry_most_of_the_weight(h5):

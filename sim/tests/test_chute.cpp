@@ -2,6 +2,7 @@
 // faces and gravity, weight carried, sieve's p, no grain in a wall, long runs without overlap.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -25,6 +26,9 @@ struct ChuteRun {
   double mass = 0.0;              // M, total grain mass
   double t0 = 0.0, t1 = 0.0;      // measured interval [t0, t1]
   double py0 = 0.0, py1 = 0.0;    // total grain momentum along y at t0 and t1
+  double waiting_mass_time = 0.0; // integral of the waiting line's mass over [t0, t1]
+  int waiting_end = 0;            // grains waiting at t1
+  double feed = 0.0;              // y-momentum the sieve's drop gave re-entering grains in [t0, t1]
   double seconds = 0.0;           // wall-clock seconds of the whole run
   double measured_seconds = 0.0;  // wall-clock seconds of the measured interval
   long long measured_events = 0;
@@ -53,12 +57,16 @@ ChuteRun<D> run_chute(const std::string& scene, const std::vector<std::string>& 
     const long long events0 = e.counters.events;
     r.t0 = e.time();
     r.py0 = momentum_y<D>(e.state());
+    const double w0 = e.waiting_integral(true), feed0 = e.counters.feed_momentum;
     const auto wall1 = std::chrono::steady_clock::now();
     e.run_until(r.scene.run.warmup + r.scene.run.duration);
     r.measured_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall1).count();
     r.t1 = e.time();
     r.py1 = momentum_y<D>(e.state());
+    r.waiting_mass_time = e.waiting_integral(true) - w0;
+    r.waiting_end = e.waiting();
+    r.feed = e.counters.feed_momentum - feed0;
     r.measured_events = e.counters.events - events0;
   } catch (const InvariantError& x) {
     r.error = x.what();
@@ -99,50 +107,59 @@ double face_momentum_y(const std::array<FaceTally, 6>& tally, bool sides_only = 
 }
 
 // Grains change momentum only by gravity and faces (pair collisions conserve it; the sieve's
-// re-entry keeps velocity): sum of face y-momentum = -(M g T + Delta P_y), to round-off.
+// waiting line keeps velocity but for the drop's feed, and gravity acts on the grains in the box
+// only): sum of face y-momentum = -(g (M T - int M_waiting dt) + Delta P_y - feed), to round-off.
 template <int D>
 void momentum_balance(const ChuteRun<D>& r) {
   ASSERT_EQ(r.error, "");
   ASSERT_EQ(r.counters.rests, 0) << "a grain resting on the floor is supported without a tally";
-  const double weight = r.mass * r.scene.g * (r.t1 - r.t0);
+  const double weight = r.scene.g * (r.mass * (r.t1 - r.t0) - r.waiting_mass_time);
   const double faces = face_momentum_y(r.tally);
-  const double expected = -(weight + (r.py1 - r.py0));
+  const double expected = -(weight + (r.py1 - r.py0) - r.feed);
   std::printf("D = %d, p = %.2f: faces %.10g, -(M g T + dP_y) %.10g, relative difference %.3g\n", D,
               r.scene.walls[1][0].p, faces, expected, std::abs(faces - expected) / weight);
   EXPECT_NEAR(faces, expected, 1e-9 * weight);
 }
 
-// Steady flow: walls and sieve carry the weight, sum of face y-momentum / (M g T) = -1 within 3%.
+// Steady flow: walls and sieve carry the weight of the grains in the box and the momentum the
+// sieve's drop fed in: sum of face y-momentum / (g int M_in dt + feed) = -1 within 3%.
 template <int D>
 void weight_carried(const ChuteRun<D>& r) {
   ASSERT_EQ(r.error, "");
-  const double weight = r.mass * r.scene.g * (r.t1 - r.t0);
+  const double weight = r.scene.g * (r.mass * (r.t1 - r.t0) - r.waiting_mass_time) - r.feed;
   const double all = face_momentum_y(r.tally) / weight;
   const double sides = face_momentum_y(r.tally, true) / weight;
   std::printf(
-      "D = %d: faces carry %.4f of the weight, side walls alone %.4f, sieve %.4f, lid %.4f\n", D,
-      -all, -sides, -r.tally[2].momentum[1] / weight, -r.tally[3].momentum[1] / weight);
+      "D = %d: faces carry %.4f of the weight and feed (feed / weight %.3f), side walls alone "
+      "%.4f, sieve %.4f, lid %.4f\n",
+      D, -all, -r.feed / (weight + r.feed), -sides, -r.tally[2].momentum[1] / weight,
+      -r.tally[3].momentum[1] / weight);
   EXPECT_NEAR(all, -1.0, 0.03);
   EXPECT_LT(sides, -0.1) << "the lossy side walls must carry part of the weight";
   EXPECT_GT(sides, -1.0);
 }
 
-// Every bottom draw reflects with probability p: hits count the reflected and the blocked (drawn to
-// pass but no room at the top), so reflected / draws = (hits - blocked) / (hits + transmitted).
+// Every bottom arrival reflects with probability p and is otherwise transmitted to the waiting
+// line: reflected fraction hits / (hits + transmitted) = p within 3 binomial standard errors; the
+// final state holds all N grains, those waiting flagged.
 template <int D>
 void sieve_fraction(const ChuteRun<D>& r) {
   ASSERT_EQ(r.error, "");
   const double p = r.scene.walls[1][0].p;
   const FaceTally& s = r.tally[2];
   const double draws = static_cast<double>(s.hits + s.transmitted);
-  const double reflected = static_cast<double>(s.hits - s.blocked);
   const double se = std::sqrt(p * (1.0 - p) / draws);
   std::printf(
-      "D = %d, p = %.2f: %.0f draws, reflected fraction %.4f (%+.2f standard errors), "
-      "%lld transmitted, %lld blocked\n",
-      D, p, draws, reflected / draws, (reflected / draws - p) / se, s.transmitted, s.blocked);
+      "D = %d, p = %.2f: %.0f arrivals, reflected fraction %.4f (%+.2f standard errors), "
+      "%lld transmitted, %d waiting at the end, at most %lld\n",
+      D, p, draws, s.hits / draws, (s.hits / draws - p) / se, s.transmitted, r.waiting_end,
+      r.counters.waiting_max);
   ASSERT_GT(draws, 1000.0);
-  EXPECT_NEAR(reflected / draws, p, 4.0 * se);
+  EXPECT_NEAR(s.hits / draws, p, 3.0 * se);
+  ASSERT_EQ(r.final_state.size(), r.scene.grains->count);
+  const int flagged = static_cast<int>(
+      std::count(r.final_state.waiting.begin(), r.final_state.waiting.end(), std::uint8_t{1}));
+  EXPECT_EQ(flagged, r.waiting_end);
 }
 
 // Final positions: r - 1e-9 <= x_a <= L_a - r + 1e-9 on every non-periodic axis.

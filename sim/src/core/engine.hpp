@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,7 +26,11 @@ template <int D, Mode M>
 class Engine {
   static constexpr bool kGravity = M == Mode::gravity;
   static constexpr bool kGrowth = M == Mode::growth;
-  enum Kind : std::uint8_t { kPair, kFace, kApex, kCube };
+  enum Kind : std::uint8_t { kPair, kFace, kApex, kCube, kEnter };
+  // resting_[i]: kInPlay, kOnFloor (held by the floor, no gravity), kWaiting (transmitted by the
+  // sieve, out of the box in the waiting line: not listed, not moving; r is its entry spot and v
+  // the velocity it re-enters with).
+  enum Rest : std::uint8_t { kInPlay = 0, kOnFloor = 1, kWaiting = 2 };
   static constexpr double kRestHorizon = 1.0;  // look-ahead of a pair with one resting grain
   static constexpr double kCollapseRate = 1e7;  // events per grain per time unit: collapse
   struct Event {
@@ -64,10 +69,18 @@ class Engine {
  private:
   double scale_at(double t) const { return kGrowth ? scale0_ + w_.gamma * t : 1.0; }
   double pad_scale() const { return kGrowth ? scale_at(t_rebase_) : 1.0; }
-  bool resting(int i) const { return kGravity && resting_[i]; }
-  double acc_y(int i) const { return kGravity && !resting_[i] ? -w_.g : 0.0; }
-  void advance_grain(int i) { advance<D, kGravity>(g_[i], resting(i), w_.g, now_); }
+  bool resting(int i) const { return kGravity && resting_[i] != kInPlay; }
+  double acc_y(int i) const { return kGravity && resting_[i] == kInPlay ? -w_.g : 0.0; }
+  void advance_grain(int i) {
+    if (resting_[i] == kWaiting) return;
+    advance<D, kGravity>(g_[i], resting(i), w_.g, now_);
+  }
   void pos_at(int k, Vec<D>& r, Vec<D>& v) const {
+    if (resting_[k] == kWaiting) {
+      r = g_[k].r;
+      v = g_[k].v;
+      return;
+    }
     position_at<D, kGravity>(g_[k], resting(k), w_.g, now_, r, v);
   }
 
@@ -75,7 +88,10 @@ class Engine {
   void collide(int i, int j);
   void hit_face(int i, int f, bool apex);
   void exit_cube(int i);
-  void reenter(int i);
+  void transmit(int i, const Face& F);
+  bool enter(int i);
+  void serve_line();
+  void order_line();
   void recentre(int i) {
     wrap(g_[i].r);
     place_cube(i);
@@ -86,7 +102,7 @@ class Engine {
   void thermostat();
   void sort_by_cell();
   // A resting grain is held up by the floor: it takes -m g per unit time (momentum along y).
-  void tally_rest(int i) {
+  void tally_rest(int i) {  // only for grains kOnFloor
     tally[2].momentum[1] -= mass_[i] * w_.g * (now_ - rest_since_[i]);
     rest_since_[i] = now_;
   }
@@ -95,6 +111,14 @@ class Engine {
       if (w_.inv_period[a] != 0.0) r[a] -= w_.L[a] * std::floor(r[a] * w_.inv_period[a]);
   }
   void report_progress();
+
+ public:
+  int waiting() const { return n_waiting_; }
+  // Grains in the waiting line, integrated over time since construction: their number (grain x
+  // time) or, with by_mass, their mass (M x time; gravity acts on the grains in the box only).
+  double waiting_integral(bool by_mass = false) const;
+
+ private:
 
   World<D> w_;
   int n_ = 0;
@@ -112,6 +136,9 @@ class Engine {
   double progress_every_ = 0.0, t_total_ = 0.0, t_start_ = 0.0, last_progress_wall_ = 0.0;
   long long last_progress_events_ = 0;
   double stuck_check_time_ = -1.0;
+  int n_waiting_ = 0;
+  int sieve_ = 0;  // index of the sieve in w_.faces (set at construction)
+  std::deque<std::int32_t> line_;  // the waiting line, first in first out (storage indices)
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
 };
 

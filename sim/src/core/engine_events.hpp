@@ -1,5 +1,6 @@
-// The four grain events: prediction, a pair collision (paper Eq. 1), a face hit (reflect, lossy,
-// sieve, floor rest), and a neighbour-cube exit. Each leaves the grains it touched predicted anew.
+// The grain events: prediction, a pair collision (paper Eq. 1), a face hit (reflect, lossy, sieve,
+// floor rest), a neighbour-cube exit, and an entry from the sieve's waiting line. Each leaves the
+// grains it touched predicted anew.
 #pragma once
 #include "core/engine.hpp"
 
@@ -92,9 +93,9 @@ void Engine<D, M>::collide(int i, int j) {
   }
   if constexpr (kGravity) {
     for (int k : {i, j})
-      if (resting_[k]) {
+      if (resting_[k] == kOnFloor) {
         tally_rest(k);
-        resting_[k] = 0;
+        resting_[k] = kInPlay;
       }
   }
   last_[i] = last_[j] = now_;
@@ -131,7 +132,7 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
       const FaceHit hit{time(), id_[i], 2 * a + F.side, true, zero.data(), p.r.data()};
       for (EventSink* s : face_sinks_) s->face(hit);
     }
-    reenter(i);
+    transmit(i, F);
     return;
   }
   const double vn = F.side == 0 ? -p.v[a] : p.v[a];
@@ -140,7 +141,7 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
   p.v[a] = F.side == 0 ? v_out : -v_out;
   if (F.kind == WallKind::lossy) p.v[1] *= 1.0 - F.loss;
   if (kGravity && a == 1 && F.side == 0 && v_out <= F.rest_speed) {
-    resting_[i] = 1;
+    resting_[i] = kOnFloor;
     rest_since_[i] = now_;
     p.v[1] = 0.0;
     p.r[1] = rho;
@@ -167,25 +168,79 @@ void Engine<D, M>::exit_cube(int i) {
   predict(i);
 }
 
-// Sieve transmission: the grain keeps x, z and velocity and re-enters just below the lid. If that
-// spot is taken, random x (and z) are tried, one layer lower every 16 tries; failing 64, it reflects.
+// Sieve transmission: the grain leaves the box for the end of the waiting line, keeping its
+// velocity; its entry spot is its own x (and z) just below the lid. Nothing is ever reflected in
+// its place, so the reflected fraction of bottom arrivals is the sieve's p.
 template <int D, Mode M>
-void Engine<D, M>::reenter(int i) {
+void Engine<D, M>::transmit(int i, const Face& F) {
+  Grain<D>& p = g_[i];
+  ++tally[2].transmitted;
+  if (F.drop > 0.0) {  // as if it had fallen `drop` more: v_y -> -sqrt(v_y^2 + 2 g drop)
+    const double vy = -std::sqrt(p.v[1] * p.v[1] + 2.0 * w_.g * F.drop);
+    counters.feed_momentum += mass_[i] * (vy - p.v[1]);
+    p.v[1] = vy;
+  }
+  nb_.remove(i);
+  near_[i] = 0;
+  p.r[1] = w_.L[1] - p.R;
+  p.t = now_;
+  resting_[i] = kWaiting;
+  rest_since_[i] = now_;
+  ++n_waiting_;
+  counters.waiting_max = std::max<long long>(counters.waiting_max, n_waiting_);
+  cal_.update(i, kNever);
+  line_.push_back(i);
+  if (line_.size() == 1) serve_line();
+}
+
+// The head of the line enters if it can, then the next, and so on; the first that cannot is
+// tried again after w_.entry_retry (the only event the line has).
+template <int D, Mode M>
+void Engine<D, M>::serve_line() {
+  while (!line_.empty() && enter(line_.front())) line_.pop_front();
+  if (line_.empty()) return;
+  const int h = line_.front();
+  ev_[h] = Event{};
+  ev_[h].kind = kEnter;
+  cal_.update(h, now_ + w_.entry_retry);
+}
+
+// Storage indices change at every rebase (sort_by_cell): the line is rebuilt in the order the
+// grains joined it (time of transmission, then identity), which is also how a resumed engine finds it.
+template <int D, Mode M>
+void Engine<D, M>::order_line() {
+  line_.clear();
+  for (int i = 0; i < n_; ++i)
+    if (resting_[i] == kWaiting) line_.push_back(i);
+  std::sort(line_.begin(), line_.end(), [&](int a, int b) {
+    return rest_since_[a] != rest_since_[b] ? rest_since_[a] < rest_since_[b] : id_[a] < id_[b];
+  });
+}
+
+// An entry attempt: in each layer from just below the lid down to F.entry_depth (layers one
+// largest diameter apart), the grain's own spot (x, and z in 3D) first, then 15 random spots; it
+// takes the first spot where it overlaps no grain in the box, keeping its velocity.
+template <int D, Mode M>
+bool Engine<D, M>::enter(int i) {
   Grain<D>& p = g_[i];
   const double rho = p.R;
-  FaceTally& tal = tally[2];
-  Vec<D> c = p.r;
-  for (int attempt = 0; attempt < 64; ++attempt) {
+  const Face& F = w_.faces[sieve_];
+  const double depth = std::min(F.entry_depth, w_.L[1] - 2.0 * rho);  // never below the floor
+  const int layers = 1 + static_cast<int>(depth / (2.0 * rmax_));
+  ++count_[i];  // a fresh set of random spots at every attempt
+  const Vec<D> own = p.r;
+  for (int attempt = 0; attempt < 16 * layers; ++attempt) {
+    Vec<D> c = own;
     c[1] = w_.L[1] - rho - 2.0 * rmax_ * (attempt / 16);
-    if (attempt > 0)
+    if (attempt % 16 > 0)
       for (int a = 0; a < D; ++a) {
         if (a == 1) continue;
-        const double u = uniform(w_.seed, Stream::reentry, id_[i], (std::uint64_t{count_[i]} << 8) + 4 * attempt + a);
+        const double u = uniform(w_.seed, Stream::reentry, id_[i], (std::uint64_t{count_[i]} << 16) + 4 * attempt + a);
         c[a] = w_.inv_period[a] != 0.0 ? u * w_.L[a] : rho + u * (w_.L[a] - 2.0 * rho);
       }
     bool free = true;
     nb_.for_cells_around(c, [&](int k) {
-      if (!free || k == i) return;
+      if (!free) return;
       Vec<D> rk, vk;
       pos_at(k, rk, vk);
       const double s = rho + g_[k].R;
@@ -194,18 +249,27 @@ void Engine<D, M>::reenter(int i) {
     if (free) {
       p.r = c;
       p.t = now_;
-      resting_[i] = 0;
-      ++tal.transmitted;
+      resting_[i] = kInPlay;
+      counters.waiting_time += now_ - rest_since_[i];
+      counters.waiting_mass_time += mass_[i] * (now_ - rest_since_[i]);
+      --n_waiting_;
       ++counters.reentries;
-      exit_cube(i);
-      return;
+      place_cube(i);
+      nb_.rebuild(i);
+      predict(i);
+      return true;
     }
   }
-  ++tal.blocked;
-  ++tal.hits;
-  tal.momentum[1] += 2.0 * mass_[i] * p.v[1];
-  p.v[1] = -p.v[1];
-  predict(i);
+  ++counters.entry_retries;
+  return false;
+}
+
+template <int D, Mode M>
+double Engine<D, M>::waiting_integral(bool by_mass) const {
+  double s = by_mass ? counters.waiting_mass_time : counters.waiting_time;
+  for (int i = 0; i < n_; ++i)
+    if (resting_[i] == kWaiting) s += (by_mass ? mass_[i] : 1.0) * (now_ - rest_since_[i]);
+  return s;
 }
 
 }  // namespace chute

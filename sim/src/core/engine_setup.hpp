@@ -25,7 +25,14 @@ Engine<D, M>::Engine(const World<D>& w, const State<D>& s) : w_(w), n_(s.size())
     g_[i].t = 0.0;
     g_[i].R = kGrowth ? s.radius[i] / w.scale : s.radius[i];
     rmax_ = std::max(rmax_, g_[i].R);
+    if (!s.waiting.empty() && s.waiting[i]) {
+      resting_[i] = kWaiting;
+      ++n_waiting_;
+    }
   }
+  counters.waiting_max = n_waiting_;
+  for (std::size_t f = 0; f < w_.faces.size(); ++f)
+    if (w_.faces[f].kind == WallKind::sieve) sieve_ = static_cast<int>(f);
   for (const Face& f : w_.faces)
     if (f.kind == WallKind::lossy && f.axis == 1)
       throw std::runtime_error("a lossy face must be a side face (x or z)");
@@ -51,6 +58,9 @@ Engine<D, M>::Engine(const World<D>& w, const EngineImage<D>& im) requires(M != 
   id_ = im.id;
   count_ = im.count;
   resting_ = im.resting;
+  for (std::size_t f = 0; f < w_.faces.size(); ++f)
+    if (w_.faces[f].kind == WallKind::sieve) sieve_ = static_cast<int>(f);
+  n_waiting_ = static_cast<int>(std::count(resting_.begin(), resting_.end(), kWaiting));
   near_.assign(n_, 0);
   ev_.assign(n_, Event{});
   origin_ = t_start_ = im.origin;
@@ -129,16 +139,31 @@ void Engine<D, M>::rebase(double t) {
 }
 
 // Cubes, neighbour lists and events from scratch. A resumed image is wrapped already and is not
-// wrapped again: wrapping is not idempotent to the last bit near a periodic face.
+// wrapped again: wrapping is not idempotent to the last bit near a periodic face. Grains in the
+// waiting line stay out of the grid and try to enter one retry interval later.
 template <int D, Mode M>
 void Engine<D, M>::resync(bool wrap_first) {
   nb_.clear();
   for (int i = 0; i < n_; ++i) {
     if (wrap_first) wrap(g_[i].r);
-    place_cube(i);
+    if (resting_[i] != kWaiting) place_cube(i);
   }
   nb_.rebuild_all(n_);
-  for (int i = 0; i < n_; ++i) predict(i);
+  for (int i = 0; i < n_; ++i) {
+    if (resting_[i] == kWaiting) {
+      near_[i] = 0;
+      cal_.update(i, kNever);
+    } else {
+      predict(i);
+    }
+  }
+  order_line();
+  if (!line_.empty()) {  // the head tries again one retry interval later
+    const int h = line_.front();
+    ev_[h] = Event{};
+    ev_[h].kind = kEnter;
+    cal_.update(h, now_ + w_.entry_retry);
+  }
 }
 
 // Storage order follows the cell grid, so a grain's neighbours sit nearby in memory (counting
@@ -181,6 +206,7 @@ State<D> Engine<D, M>::state() const {
   s.v.resize(n_);
   s.radius.resize(n_);
   s.mass.resize(n_);
+  if (n_waiting_ > 0) s.waiting.assign(n_, 0);
   const double sc = scale_at(now_);
   for (int i = 0; i < n_; ++i) {
     const int id = id_[i];
@@ -189,6 +215,7 @@ State<D> Engine<D, M>::state() const {
       if (w_.inv_period[a] != 0.0) s.r[id][a] -= w_.L[a] * std::floor(s.r[id][a] * w_.inv_period[a]);
     s.radius[id] = g_[i].R * sc;
     s.mass[id] = mass_[i];
+    if (resting_[i] == kWaiting) s.waiting[id] = 1;
   }
   return s;
 }
@@ -233,6 +260,7 @@ void Engine<D, M>::run_until(double t_abs) {
       case kFace: hit_face(i, e.partner, false); break;
       case kApex: hit_face(i, e.partner, true); break;
       case kCube: exit_cube(i); break;
+      case kEnter: serve_line(); break;
     }
     if ((++counters.events & 0xFFFF) == 0) {
       if (progress_every_ > 0.0) report_progress();
@@ -249,7 +277,7 @@ void Engine<D, M>::run_until(double t_abs) {
   now_ = t_abs - origin_;
   for (int k = 0; k < n_; ++k) {
     advance_grain(k);
-    if (resting(k)) tally_rest(k);
+    if (kGravity && resting_[k] == kOnFloor) tally_rest(k);
   }
 }
 

@@ -98,11 +98,19 @@ class Neighbours {
     });
   }
 
-  // All lists from scratch (after every grain was placed).
+  // Take i out of the grid and out of every list (a grain leaving the box); place() puts it back.
+  void remove(int i) {
+    for (const std::int32_t* k = begin(i); k != end(i); ++k) remove_from(partner(*k), i);
+    count_[i] = 0;
+    unlink(i);
+  }
+
+  // All lists from scratch (after every grain in the box was placed; unplaced grains get none).
   void rebuild_all(int n) {
     std::fill(count_.begin(), count_.end(), 0);
     for (int i = 0; i < n; ++i)
-      for_cells_around(r0_[i], [&](int j) {
+      if (cell_of_[i] >= 0)
+        for_cells_around(r0_[i], [&](int j) {
         if (j > i) link(i, j);
       });
   }

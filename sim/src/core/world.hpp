@@ -33,19 +33,27 @@ struct World {
   std::uint64_t seed = 1;
   double rebase_every = 100.0;
   double overlap_tolerance = 1e-9;
+  double entry_retry = 0.05;            // sieve's waiting line: time between entry attempts
 };
 
 template <int D>
 struct State {
   std::vector<Vec<D>> r, v;
   std::vector<double> radius, mass;
+  std::vector<std::uint8_t> waiting;  // 1: in the sieve's waiting line (empty: none waiting)
   int size() const { return static_cast<int>(r.size()); }
+  bool in_box(int i) const { return waiting.empty() || !waiting[i]; }
 };
 
 struct Counters {
   long long events = 0, collisions = 0, face_hits = 0, cube_exits = 0, stale = 0;
   long long tc_elastic = 0, rests = 0, apexes = 0, grazing = 0, reentries = 0, rebases = 0;
   long long overlapping = 0;  // collisions of pairs found overlapping by round-off (collide now)
+  long long entry_retries = 0;  // failed entry attempts from the sieve's waiting line
+  long long waiting_max = 0;    // most grains ever waiting at once
+  double waiting_time = 0.0;    // sum of the waits of grains that have entered (grain x time)
+  double waiting_mass_time = 0.0;  // the same weighted by mass (M x time): gravity's deficit / g
+  double feed_momentum = 0.0;   // y-momentum the sieve's drop gave re-entering grains (M sqrt(g a))
   double max_overlap = 0.0;
 };
 

@@ -45,7 +45,9 @@ State<D> initial_state(const Scene& s, const World<D>& w) {
       st.v.push_back(v);
       st.radius.push_back(g.radius);
       st.mass.push_back(std::pow(g.radius, D));
+      if (g.waiting) st.waiting.resize(st.r.size(), 0), st.waiting.back() = 1;
     }
+    if (!st.waiting.empty()) st.waiting.resize(st.r.size(), 0);
     return st;
   }
   return prepare_grains<D>(*s.grains, w, s.file);

@@ -20,19 +20,26 @@ constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
     {"stale", &Counters::stale},         {"tc_elastic", &Counters::tc_elastic},
     {"rests", &Counters::rests},         {"apexes", &Counters::apexes},
     {"grazing", &Counters::grazing},     {"reentries", &Counters::reentries},
-    {"overlapping", &Counters::overlapping},
+    {"overlapping", &Counters::overlapping}, {"entry_retries", &Counters::entry_retries},
+    {"waiting_max", &Counters::waiting_max},
     {"rebases", &Counters::rebases}};
 
 void write_counters(H5Writer& w, const std::string& g, const Counters& c) {
   w.group(g);
   for (const auto& [name, field] : kCounts) w.attr(g, name, static_cast<std::int64_t>(c.*field));
   w.attr(g, "max_overlap", c.max_overlap);
+  w.attr(g, "waiting_time", c.waiting_time);
+  w.attr(g, "waiting_mass_time", c.waiting_mass_time);
+  w.attr(g, "feed_momentum", c.feed_momentum);
 }
 
 Counters read_counters(const H5Reader& r, const std::string& g) {
   Counters c;
   for (const auto& [name, field] : kCounts) c.*field = r.attr_int64(g, name);
   c.max_overlap = r.attr_double(g, "max_overlap");
+  c.waiting_time = r.attr_double(g, "waiting_time");
+  c.waiting_mass_time = r.attr_double(g, "waiting_mass_time");
+  c.feed_momentum = r.attr_double(g, "feed_momentum");
   return c;
 }
 
@@ -103,10 +110,10 @@ void write_checkpoint_state(H5Writer& w, const Scene& s, const EngineImage<D>& i
   std::vector<std::int64_t> counts;
   for (const FaceTally& t : im.tally) {
     momentum.insert(momentum.end(), t.momentum.begin(), t.momentum.end());
-    counts.insert(counts.end(), {t.hits, t.rests, t.transmitted, t.blocked});
+    counts.insert(counts.end(), {t.hits, t.rests, t.transmitted});
   }
   w.dataset("/engine/tally_momentum", momentum, {6, 3}, "M sqrt(g a)");
-  w.dataset("/engine/tally_counts", counts, {6, 4}, "count");
+  w.dataset("/engine/tally_counts", counts, {6, 3}, "count");
 }
 
 void write_progress(H5Writer& w, const Progress& p) {
@@ -118,6 +125,11 @@ void write_progress(H5Writer& w, const Progress& p) {
   w.attr("/progress", "wall_seconds", p.wall_seconds);
   w.attr("/progress", "measured_seconds", p.measured_seconds);
   write_counters(w, "/progress/at_warmup", p.at_warmup);
+  w.attr("/progress", "waiting_at_warmup", p.waiting_at_warmup);
+  w.attr("/progress", "waiting_mass_at_warmup", p.waiting_mass_at_warmup);
+  const hsize_t k = p.waiting_t.size();
+  w.dataset("/progress/waiting_t", p.waiting_t, {k}, "sqrt(a/g)");
+  w.dataset("/progress/waiting_n", p.waiting_n, {k}, "count");
 }
 
 H5Reader open_checkpoint(const std::string& path, const Scene& s) {
@@ -155,7 +167,7 @@ EngineImage<D> read_image(const H5Reader& r, int n) {
   std::vector<char> seen(n, 0);
   for (int i = 0; i < n; ++i) {
     if (id[i] < 0 || id[i] >= n || seen[id[i]]++) corrupt(r, "'/engine/id' is not a permutation");
-    if (count[i] > 0xFFFFFFFFu || (resting[i] != 0 && resting[i] != 1))
+    if (count[i] > 0xFFFFFFFFu || resting[i] < 0 || resting[i] > 2)
       corrupt(r, "'/engine/count' or '/engine/resting' out of range");
   }
   im.id.assign(id.begin(), id.end());
@@ -165,16 +177,15 @@ EngineImage<D> read_image(const H5Reader& r, int n) {
   im.stuck_check_time = r.attr_double("/engine", "stuck_check_time");
   im.counters = read_counters(r, "/engine/counters");
   std::vector<double> momentum(18);
-  std::vector<std::int64_t> counts(24);
+  std::vector<std::int64_t> counts(18);
   r.fill("/engine/tally_momentum", momentum);
   r.fill("/engine/tally_counts", counts);
   for (int f = 0; f < 6; ++f) {
     FaceTally& t = im.tally[f];
     std::copy_n(momentum.begin() + 3 * f, 3, t.momentum.begin());
-    t.hits = counts[4 * f];
-    t.rests = counts[4 * f + 1];
-    t.transmitted = counts[4 * f + 2];
-    t.blocked = counts[4 * f + 3];
+    t.hits = counts[3 * f];
+    t.rests = counts[3 * f + 1];
+    t.transmitted = counts[3 * f + 2];
   }
   return im;
 }
@@ -188,6 +199,11 @@ Progress read_progress(const H5Reader& r) {
   p.wall_seconds = r.attr_double("/progress", "wall_seconds");
   p.measured_seconds = r.attr_double("/progress", "measured_seconds");
   p.at_warmup = read_counters(r, "/progress/at_warmup");
+  p.waiting_at_warmup = r.attr_double("/progress", "waiting_at_warmup");
+  p.waiting_mass_at_warmup = r.attr_double("/progress", "waiting_mass_at_warmup");
+  p.waiting_t = r.doubles("/progress/waiting_t");
+  p.waiting_n = r.doubles("/progress/waiting_n");
+  if (p.waiting_n.size() != p.waiting_t.size()) corrupt(r, "'/progress/waiting_*' differ in length");
   if (p.next_sample < 0 || p.log_rows < 0) corrupt(r, "'/progress' out of range");
   return p;
 }

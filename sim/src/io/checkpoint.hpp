@@ -20,6 +20,10 @@ struct Progress {
   Counters at_warmup;            // the counters at the end of the warm-up (measuring only)
   std::int64_t log_rows = 0;     // rows of the collision log so far
   double prepare_seconds = 0.0, wall_seconds = 0.0, measured_seconds = 0.0;  // wall clock so far
+  double waiting_at_warmup = 0.0;  // the waiting line's time integrals (count, mass) at the end
+  double waiting_mass_at_warmup = 0.0;  // of the warm-up
+  std::vector<double> waiting_t;   // sampling times and the grains waiting then (measuring)
+  std::vector<double> waiting_n;
 };
 
 inline std::string checkpoint_path(const std::string& output) { return output + ".ckpt"; }

@@ -47,6 +47,9 @@ void write_state(H5Writer& w, const State<D>& s) {
   w.dataset("/state/velocity", v, {N, D}, "sqrt(g a)");
   w.dataset("/state/radius", s.radius, {N}, "a");
   w.dataset("/state/mass", s.mass, {N}, "M");
+  std::vector<std::int32_t> waiting(n, 0);  // 1: in the sieve's waiting line, at its entry spot
+  for (int i = 0; i < std::ssize(s.waiting); ++i) waiting[i] = s.waiting[i];
+  w.dataset("/state/waiting", waiting, {N}, "1");
 }
 
 void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
@@ -65,7 +68,10 @@ void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
   put("overlapping_collisions", c.overlapping);
   put("sieve_reentries", c.reentries);
   put("rebases", c.rebases);
+  put("sieve_entry_retries", c.entry_retries);
+  put("sieve_waiting_max", c.waiting_max);
   w.attr("/run", "max_overlap", c.max_overlap);
+  w.attr("/run", "sieve_feed_momentum", c.feed_momentum - at_warmup.feed_momentum);
 }
 
 // Checkpoints are taken at every m-th clock rebase after the first, m = ceil(every / rebase_every);
@@ -81,6 +87,12 @@ long long rebases_per_checkpoint(const Scene& s) {
 void test_kill_before_rename(int written) {
   static const char* const k = std::getenv("CHUTE_TEST_KILL_BEFORE_RENAME");
   if (k != nullptr && std::atoi(k) == written) std::raise(SIGKILL);
+}
+
+template <int D>
+bool world_has_sieve(const World<D>& w) {
+  return std::any_of(w.faces.begin(), w.faces.end(),
+                     [](const Face& f) { return f.kind == WallKind::sieve; });
 }
 
 template <int D, Mode M>
@@ -155,6 +167,8 @@ void run_engine(const Scene& s, const RunOptions& o) {
   if (!p.measuring) {
     engine.run_until(s.run.warmup);
     p.at_warmup = engine.counters;
+    p.waiting_at_warmup = engine.waiting_integral();
+    p.waiting_mass_at_warmup = engine.waiting_integral(true);
     engine.tally = {};
     p.measuring = true;
   }
@@ -165,6 +179,10 @@ void run_engine(const Scene& s, const RunOptions& o) {
     const double t = samples[k].first;
     engine.run_until(t);
     const State<D> now = engine.state();
+    if (p.waiting_t.empty() || p.waiting_t.back() != t) {
+      p.waiting_t.push_back(t);
+      p.waiting_n.push_back(engine.waiting());
+    }
     for (; k < samples.size() && samples[k].first == t; ++k) samples[k].second->sample(t, now);
   }
   p.next_sample = std::ssize(samples);
@@ -179,6 +197,17 @@ void run_engine(const Scene& s, const RunOptions& o) {
   out.attr("/run", "sim_time", engine.time());
   out.attr("/run", "warmup", s.run.warmup);
   out.attr("/run", "duration", s.run.duration);
+  out.attr("/run", "sieve_waiting_mean",
+           (engine.waiting_integral() - p.waiting_at_warmup) / std::max(s.run.duration, 1e-300));
+  out.attr("/run", "sieve_waiting_mass_time", engine.waiting_integral(true) - p.waiting_mass_at_warmup);
+  out.attr("/run", "sieve_waiting_end", static_cast<std::int64_t>(engine.waiting()));
+  if (world_has_sieve(world)) {
+    const hsize_t k = p.waiting_t.size();
+    out.dataset("/sieve/waiting_time", p.waiting_t, {k}, "sqrt(a/g)");
+    out.dataset("/sieve/waiting", p.waiting_n, {k}, "count");
+    out.attr("/sieve/waiting", "meaning",
+             std::string("grains in the sieve's waiting line at each sampling time"));
+  }
   double rm = 0.0, r2 = 0.0;
   for (double r : end.radius) {
     rm += r / end.size();
@@ -199,7 +228,6 @@ void run_engine(const Scene& s, const RunOptions& o) {
     out.attr(g, "hits", static_cast<std::int64_t>(t.hits));
     out.attr(g, "rests", static_cast<std::int64_t>(t.rests));
     out.attr(g, "sieve_transmitted", static_cast<std::int64_t>(t.transmitted));
-    out.attr(g, "sieve_blocked", static_cast<std::int64_t>(t.blocked));
   }
   out.commit();
   for (const auto& ob : observers)  // sidecars name the finished file, so they come after it

@@ -53,12 +53,16 @@ WallSpec read_wall(SceneReader r, std::string_view face) {
   if (wall.kind == WallKind::periodic && one_face)
     r.fail("type", "periodic needs both faces of the axis: use [walls.y]");
   if (wall.kind == WallKind::lossy) wall.loss = r.number("loss", wall.loss, unit);
-  if (wall.kind == WallKind::sieve) wall.p = r.number("p", wall.p, unit);
+  if (wall.kind == WallKind::sieve) {
+    wall.p = r.number("p", wall.p, unit);
+    wall.drop = r.number("drop", wall.drop, non_negative);
+    wall.entry_depth = r.number("entry_depth", wall.entry_depth, non_negative);
+  }
   if (wall.kind != WallKind::periodic) {
     if (auto law = r.table("restitution")) wall.restitution = read_law(*law, false);
     wall.rest_speed = r.number("rest_speed", wall.rest_speed, non_negative);
   }
-  r.finish({"loss", "p", "restitution", "rest_speed"},
+  r.finish({"loss", "p", "drop", "entry_depth", "restitution", "rest_speed"},
            "with type = " + quoted(wall_names[static_cast<int>(wall.kind)]));
   return wall;
 }

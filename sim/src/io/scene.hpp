@@ -37,6 +37,9 @@ struct WallSpec {
   WallKind kind = WallKind::reflecting;
   double loss = 0.1;                    // lossy: fraction of v_y removed at each hit
   double p = 0.1;                       // sieve: reflection probability
+  double drop = 0.0;                    // sieve: a transmitted grain re-enters as if it had
+                                        // fallen this far above the lid (a)
+  double entry_depth = 0.0;             // sieve: re-entry spots reach this far below the lid (a)
   std::optional<RestitutionSpec> restitution;  // normal restitution; elastic when absent
   double rest_speed = 1e-9;             // floor rest rule: below this outgoing speed, rest
   bool operator==(const WallSpec&) const = default;
@@ -63,6 +66,7 @@ struct ExplicitGrain {
   std::vector<double> position, velocity;
   double radius = 1.0;
   int line = 0;                         // source line, for messages
+  bool waiting = false;                 // [state]: in the sieve's waiting line (at its entry spot)
 };
 
 struct RunSpec {

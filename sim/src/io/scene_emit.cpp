@@ -41,7 +41,11 @@ void section(std::ostream& out, std::string_view name, const Entries& entries) {
 void wall(std::ostream& out, std::string_view face, const WallSpec& w) {
   Entries e{{"type", quoted(wall_names[static_cast<int>(w.kind)])}};
   if (w.kind == WallKind::lossy) e.emplace_back("loss", format_number(w.loss));
-  if (w.kind == WallKind::sieve) e.emplace_back("p", format_number(w.p));
+  if (w.kind == WallKind::sieve) {
+    e.emplace_back("p", format_number(w.p));
+    e.emplace_back("drop", format_number(w.drop));
+    e.emplace_back("entry_depth", format_number(w.entry_depth));
+  }
   if (w.kind != WallKind::periodic) {
     if (w.restitution) {
       std::string inline_table;

@@ -148,6 +148,7 @@ void read_state(SceneReader r, Scene& s) {
   r.finish();
   const auto D = static_cast<std::size_t>(s.dimension);
   std::vector<double> position, velocity, radius;
+  std::vector<std::int64_t> waiting;  // absent in outputs without a sieve's waiting line
   std::vector<hsize_t> dims, vdims;
   std::int64_t dimension = 0;
   try {
@@ -156,6 +157,7 @@ void read_state(SceneReader r, Scene& s) {
     position = h5.doubles("/state/position", &dims);
     velocity = h5.doubles("/state/velocity", &vdims);
     radius = h5.doubles("/state/radius");
+    if (h5.has_object("/state/waiting")) waiting = h5.int64s("/state/waiting");
   } catch (const InputError& e) {
     r.fail("file", std::string("cannot read the state: ") + e.what());
   }
@@ -163,13 +165,15 @@ void read_state(SceneReader r, Scene& s) {
     r.fail("file", s.state_file + " holds a " + std::to_string(dimension) + "D state, the scene is " +
                        std::to_string(s.dimension) + "D");
   const std::size_t n = radius.size();
-  if (n == 0 || dims != std::vector<hsize_t>{n, D} || vdims != dims)
+  if (n == 0 || dims != std::vector<hsize_t>{n, D} || vdims != dims ||
+      (!waiting.empty() && waiting.size() != n))
     r.fail("file", s.state_file + ": /state/position, velocity and radius disagree in shape");
   for (std::size_t i = 0; i < n; ++i) {
     ExplicitGrain g;
     g.position.assign(position.begin() + i * D, position.begin() + (i + 1) * D);
     g.velocity.assign(velocity.begin() + i * D, velocity.begin() + (i + 1) * D);
     g.radius = radius[i];
+    g.waiting = !waiting.empty() && waiting[i] != 0;
     for (std::size_t k = 0; k < D; ++k) {
       const double inset = s.walls[k][0].kind == WallKind::periodic ? 0.0 : g.radius;
       if (!(g.radius > 0) || !(g.position[k] >= inset - state_slack) ||
@@ -181,7 +185,10 @@ void read_state(SceneReader r, Scene& s) {
     }
     s.grain_list.push_back(std::move(g));
   }
-  if (auto pair = first_overlap(s.grain_list, state_slack))
+  std::vector<ExplicitGrain> in_box;  // waiting grains sit at their entry spot, out of the box
+  for (const ExplicitGrain& g : s.grain_list)
+    if (!g.waiting) in_box.push_back(g);
+  if (auto pair = first_overlap(in_box, state_slack))
     r.fail("file", s.state_file + ": grains " + std::to_string(pair->first) + " and " +
                        std::to_string(pair->second) + " overlap");
 }

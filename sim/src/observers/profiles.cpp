@@ -23,6 +23,7 @@ template <int D>
 void Profiles<D>::sample(double, const State<D>& s) {
   ++n_samples_;
   for (int i = 0; i < s.size(); ++i) {
+    if (!s.in_box(i)) continue;  // waiting above the lid
     const double y = s.r[i][1], R = s.radius[i], V = grain_volume<D>(R), m = s.mass[i];
     const Vec<D>& v = s.v[i];
     bins::for_each_overlap(y - R, y + R, dy_, nslab_, Ly_, periodic_, [&](int k, double a, double b) {

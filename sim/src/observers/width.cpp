@@ -42,6 +42,7 @@ void WidthProfiles<D>::sample(double, const State<D>& s) {
   ++n_samples_;
   const int nh = static_cast<int>(heights_.size());
   for (int i = 0; i < s.size(); ++i) {
+    if (!s.in_box(i)) continue;  // waiting above the lid
     const Vec<D>& r = s.r[i];
     const Vec<D>& v = s.v[i];
     const double m = s.mass[i];
