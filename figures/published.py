@@ -1,4 +1,4 @@
-"""The published numbers and their pre-registered tolerances (PHYSICS.md section 3), in one place.
+"""The published numbers and their pre-registered tolerances (docs/model.md, "Published numbers and tolerances"), in one place.
 
 Each check: the figure it belongs to, what is measured, the published value as printed, the
 tolerance as an interval [lo, hi] on the measured value (None for checks that are a yes/no
