@@ -1,4 +1,4 @@
-// Hazards and analytic cases of PHYSICS.md section 4 on hand-made states: head-on restitution,
+// Hazards (docs/model.md, "Numerical hazards") and analytic cases on hand-made states: head-on restitution,
 // the dropped ball's collapse time, the Zeno floor, the TC model, touching triples, lossy walls.
 #include <gtest/gtest.h>
 
