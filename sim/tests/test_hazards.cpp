@@ -1,5 +1,6 @@
-// Hazards (docs/model.md, "Numerical hazards") and analytic cases on hand-made states: head-on restitution,
-// the dropped ball's collapse time, the Zeno floor, the TC model, touching triples, lossy walls.
+// Hazards (docs/model.md, "Numerical hazards") and analytic cases on hand-made states: head-on
+// restitution, the dropped ball's collapse time, the Zeno floor, the TC model, touching triples,
+// lossy walls.
 #include <gtest/gtest.h>
 
 #include <cmath>
