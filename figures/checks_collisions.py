@@ -83,6 +83,17 @@ def tau_power_law(d, run, region):
                 decades=float(np.log10(fit["xmax"] / fit["xmin"])))
 
 
+def exponential_ks(edges, c, k):
+    """(ExponentialFit, KS distance of the binned CDFs) of the exponential fitted to the counts
+    above the bin edge k."""
+    ex = fits.fit_exponential_binned(edges, c, xmin=edges[k])
+    cdf_data = np.cumsum(c[k:]) / c[k:].sum()
+    hi = np.minimum(edges[k + 1:], ex.xmax)
+    cdf_fit = (1 - np.exp(-(hi - edges[k]) / ex.scale)) / (1 - np.exp(-(ex.xmax - edges[k])
+                                                                      / ex.scale))
+    return ex, float(np.max(np.abs(cdf_data - cdf_fit)))
+
+
 def exponential_tail(edges, c, start=0, min_tail=200):
     """Exponential fit of the counts above the bin edge k >= start whose KS distance (binned
     CDFs) is smallest: (k, ExponentialFit, KS) or None with fewer than min_tail counts."""
@@ -90,15 +101,33 @@ def exponential_tail(edges, c, start=0, min_tail=200):
     for k in range(start, len(c)):
         if c[k:].sum() < min_tail:
             break
-        ex = fits.fit_exponential_binned(edges, c, xmin=edges[k])
-        cdf_data = np.cumsum(c[k:]) / c[k:].sum()
-        hi = np.minimum(edges[k + 1:], ex.xmax)
-        cdf_fit = (1 - np.exp(-(hi - edges[k]) / ex.scale)) / (1 - np.exp(-(ex.xmax - edges[k])
-                                                                          / ex.scale))
-        ks = float(np.max(np.abs(cdf_data - cdf_fit)))
+        ex, ks = exponential_ks(edges, c, k)
         if best is None or ks < best[2]:
             best = (k, ex, ks)
     return best
+
+
+KS_CRITICAL = 1.36   # sqrt(n) D at the 5% level (asymptotic Kolmogorov distribution)
+
+
+def tail_start(edges, c, min_tail=200, critical=KS_CRITICAL):
+    """published.IMPULSE_CUTOFF_RULE on a histogram: the lowest bin edge k at or above the mode of
+    the density from which the exponential fitted to all larger values passes the KS test,
+    sqrt(n_above) D < critical; if no edge passes, the edge of smallest D. Returns
+    ((k, ExponentialFit, D), mode index, how: "ks_test" or "ks_min"), or (None, mode, None) with
+    fewer than min_tail counts above the mode."""
+    c = np.asarray(c, float)
+    e = np.asarray(edges, float)
+    mode = int(np.argmax(c / np.diff(e)))
+    for k in range(mode, len(c)):
+        n = c[k:].sum()
+        if n < min_tail:
+            break
+        ex, ks = exponential_ks(e, c, k)
+        if np.sqrt(n) * ks < critical:
+            return (k, ex, ks), mode, "ks_test"
+    best = exponential_tail(e, c, start=mode, min_tail=min_tail)
+    return best, mode, None if best is None else "ks_min"
 
 
 def fluid_exponential(d, run, region):
@@ -118,22 +147,23 @@ def fluid_exponential(d, run, region):
                 z=cmp.z, p=cmp.p, preferred=cmp.preferred)
 
 
-def impulse_tail(d, run, region):
-    """Exponential tail of P(|J|) (pair collisions): its lower end J_c is the bin edge above the
-    mode of the density where the exponential fit's KS distance is smallest."""
+def impulse_tail(d, run, region, min_tail=200):
+    """Exponential tail of P(|J|) (pair collisions): its lower end J_c by tail_start (published
+    IMPULSE_CUTOFF_RULE), Vuong's test of exponential against power law above J_c."""
     edges = runs.edges(d, run, "impulse_edges")
     c = runs.counts(d, run, region, "impulse_counts")
-    if edges is None or c is None or c.sum() < 200:
+    if edges is None or c is None or c.sum() < min_tail:
         return None
-    mode = int(np.argmax(c / np.diff(edges)))
-    tail = exponential_tail(edges, c, start=mode)
+    tail, mode, how = tail_start(edges, c, min_tail)
     if tail is None:
         return None
     k, ex, ks = tail
     cmp = fits.compare_exponential_power_law(edges, c, edges[k])
     return dict(region=region, jc=float(edges[k]), scale=ex.scale, scale_err=ex.scale_err,
                 ks=ks, n=ex.n, R=cmp.R, p=cmp.p, preferred=cmp.preferred,
-                mode=float(np.sqrt(edges[mode] * edges[mode + 1])))
+                mode=float(np.sqrt(edges[mode] * edges[mode + 1])),
+                fraction_above=float(ex.n / c.sum()), rule=how,
+                ks_sqrt_n=float(np.sqrt(ex.n) * ks))
 
 
 def impulse_upturn(d, run, region, mode):
@@ -150,37 +180,100 @@ def impulse_upturn(d, run, region, mode):
                 xmax=float(0.1 * mode), n=float(c[sel].sum()))
 
 
-def cutoff_power_law(d, run, region, jc):
-    """Reading A: tau of the intervals whose ending collision has |J| >= J_c (rows of the
-    (tau, |J|) table above J_c), fitted as a power law. No time blocks (the table is summed)."""
-    edges = runs.edges(d, run, "tau_log_edges")
-    j_edges = runs.edges(d, run, "impulse_edges")
-    table = runs.counts(d, run, region, "tau_impulse_counts")
-    if table is None:
-        return None
-    k = int(np.searchsorted(j_edges, jc * (1 - 1e-12)))
-    c = table[:, k:].sum(axis=1)
-    try:
-        fit = fits.fit_power_law_binned(edges, c, min_tail=200)
-    except ValueError:
-        return None
-    return fit_dict(fit, jc=float(j_edges[k]), region=region, reading="A")
-
-
-def cutoff_reading_b(d, run, region, jc):
-    """Reading B: intervals between a grain's consecutive collisions with |J| > J_c (weaker ones
-    never seen), at the stored cut-off nearest J_c in log; power-law fit with block errors."""
+def stored_cutoff(d, run, jc):
+    """(index, value) of the observer's stored impulse cut-off nearest J_c in log |J|, or None
+    when the run stores none (published.IMPULSE_CUTOFF_RULE: both readings use this one)."""
     cut = runs.edges(d, run, "cutoffs")
-    edges = runs.edges(d, run, "tau_log_edges")
     if cut is None or len(cut) == 0:
         return None
-    c = int(np.argmin(np.abs(np.log(cut / jc))))
+    c = int(np.argmin(np.abs(np.log(np.asarray(cut, float) / jc))))
+    return c, float(cut[c])
+
+
+def window_or_fit(edges, counts, window):
+    """alpha over the whole bins of `window` (published.TAU_WINDOW): with counts per block
+    (B >= 2, n) the block-bootstrap error of running.window_alpha; with 1-D counts (a table summed
+    over blocks) the fit's asymptotic error only. Returns a dict, err_from says which."""
+    counts = np.asarray(counts, float)
+    if counts.ndim == 2 and counts.shape[0] >= 2:
+        w = running.window_alpha(edges, counts, *window)
+        return dict(alpha=w.alpha, alpha_err=w.err, lo=w.lo, hi=w.hi, n=w.n,
+                    err_from="blocks", blocks=int(counts.shape[0]))
+    c = counts.reshape(-1, counts.shape[-1]).sum(axis=0)
+    e = np.asarray(edges, float)
+    a = e[np.searchsorted(e, window[0] * (1 - 1e-9))]
+    b = e[np.searchsorted(e, window[1] * (1 + 1e-9)) - 1]
+    fit = fits.fit_power_law_binned(edges, c, xmin=a, xmax=b)
+    return dict(alpha=float(fit.alpha), alpha_err=float(fit.alpha_err), lo=float(a), hi=float(b),
+                n=float(fit.n_tail), err_from="asymptotic", blocks=1)
+
+
+def cutoff_reading_a(d, run, region, jc, window):
+    """Reading A: tau since the previous collision for the collisions with |J| >= J_c (the
+    tau-marginal of the (tau, |J|) table over the |J| bins from the first edge >= J_c), fitted over
+    the tau window; the KS-chosen tail beside it. Errors from time blocks when the files keep the
+    table per block (B, n_tau, n_J), else asymptotic only (reduce.py sums it over blocks)."""
+    edges = runs.edges(d, run, "tau_log_edges")
+    j_edges = runs.edges(d, run, "impulse_edges")
+    if edges is None or j_edges is None:
+        return None
+    k = int(np.searchsorted(j_edges, jc * (1 - 1e-9)))
+    per_seed, blocked = [], True
+    for p in runs.seed_files(d, run):
+        with h5py.File(p, "r") as f:
+            ds = f.get(f"{CT}/{region}/tau_impulse_counts")
+            if ds is None:
+                continue
+            a = ds[()].astype(float)
+            blocked &= a.ndim == 3 and not ds.attrs.get("summed_over_blocks", 0)
+            per_seed.append(a[..., k:].sum(axis=-1))
+    if not per_seed:
+        return None
+    stack = (np.concatenate(per_seed) if blocked else
+             np.sum([s.reshape(-1, s.shape[-1]).sum(axis=0) for s in per_seed], axis=0))
+    total = stack.sum(axis=0) if stack.ndim == 2 else stack
+    if total.sum() < 200:
+        return None
+    try:
+        w = window_or_fit(edges, stack, window)
+        ks = fits.fit_power_law_binned(edges, total, min_tail=200)
+    except ValueError:
+        return None
+    return dict(w, jc=float(j_edges[k]), region=region, reading="A", n_above=float(total.sum()),
+                mean_tau=float(np.sum(total * binning.centres(edges)) / total.sum()),
+                alpha_ks=float(ks.alpha), alpha_ks_err=float(ks.alpha_err), xmin_ks=float(ks.xmin),
+                xmax_ks=float(ks.xmax), n_tail_ks=float(ks.n_tail),
+                err_note=("block bootstrap" if w["err_from"] == "blocks" else
+                          "asymptotic only: the (tau, |J|) table is summed over time blocks"))
+
+
+def cutoff_reading_b(d, run, region, c, window):
+    """Reading B: intervals between a grain's consecutive collisions with |J| > J_c (weaker ones
+    never seen), stored by the observer per cut-off (index c of /cutoffs); alpha over the tau
+    window with block errors, and the KS-chosen tail beside it."""
+    cut = runs.edges(d, run, "cutoffs")
+    edges = runs.edges(d, run, "tau_log_edges")
+    if cut is None or edges is None:
+        return None
     stack = []
     for p in runs.seed_files(d, run):
         with h5py.File(p, "r") as f:
-            stack.append(f[f"{CT}/{region}/cutoff_tau_counts"][c].astype(float))
-    fit = power_law(edges, np.concatenate(stack))
-    return None if fit is None else dict(fit, jc=float(cut[c]), region=region, reading="B")
+            ds = f.get(f"{CT}/{region}/cutoff_tau_counts")
+            if ds is not None:
+                stack.append(np.atleast_2d(ds[c].astype(float)))
+    if not stack or sum(s.sum() for s in stack) < 200:
+        return None
+    stack = np.concatenate(stack)
+    try:
+        w = window_or_fit(edges, stack, window)
+    except ValueError:
+        return None
+    ks = power_law(edges, stack)
+    extra = {} if ks is None else dict(alpha_ks=ks["alpha"], alpha_ks_err=ks["alpha_err"],
+                                       xmin_ks=ks["xmin"], xmax_ks=ks["xmax"])
+    return dict(w, jc=float(cut[c]), region=region, reading="B", n_total=float(stack.sum()),
+                mean_tau=mean_tau(edges, stack),
+                **extra)
 
 
 def tau_blocks(d, run, region):

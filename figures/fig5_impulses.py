@@ -5,7 +5,8 @@
 (a) counts of (tau, |J|) on log bins, |J| of the collision that ends the interval, with the
 cut-off J_c; (b) P(|J|) = n / (n_tot dJ), semi-log, with the exponential tail
 P = (n_>/n_tot) e^(-(J - xmin)/s) / s and (inset, log-log) the low-|J| power law P ~ J^-beta;
-(c) N(tau) of the intervals whose ending collision has |J| > J_c (reading A), guide slope -1.5.
+(c) N(tau) of the intervals whose ending collision has |J| >= J_c (reading A) and of the intervals
+between a grain's collisions above J_c (reading B), fits over the fixed tau window, guide -1.5.
 """
 import numpy as np
 
@@ -22,7 +23,7 @@ def cutoff(nums, je, nj):
                       ("impulse_tail_spheres2d", "xmin")):
         f = runs.fit(nums, name, key)
         if f:
-            return f[key], "start of the exp. tail"  # measure.py: jc = the tail's start
+            return f[key], "stored cut-off nearest the exp. tail's start"
     c = np.cumsum(nj)
     return je[np.searchsorted(c, 0.5 * c[-1]) + 1], "median $|J|$, no fit"
 
@@ -69,26 +70,30 @@ def impulses(ax, je, nj, nums):
     ax.set_xlim(0, je[np.nonzero(nj)[0][-1] + 1])
 
 
-def above_cutoff(ax, te, je, tj, jc, nums):
-    """N(tau) = counts / dtau over the |J| bins above J_c; all |J| in grey."""
+def above_cutoff(ax, te, je, tj, jc, nums, b_counts=None):
+    """N(tau) = counts / dtau over the |J| bins above J_c (reading A), the intervals between
+    retained collisions (reading B, the observer's cut-off) and all |J| in grey; fits over the
+    window of published.TAU_WINDOW."""
     tau = np.sqrt(te[:-1] * te[1:])
     ax.loglog(tau, runs.density(tj.sum(1), te), color="0.7", lw=0.7, label="all $|J|$")
     n = tj[:, je[:-1] >= jc * (1 - 1e-9)].sum(1)
     N = runs.density(n, te)
-    ax.loglog(tau, N, "k-", label=rf"$|J|>{jc:.3g}$")
-    f = runs.fit(nums, "alpha_cutoff_spheres2d", "alpha", "xmin", "xmax", "n_tail")
-    if f:
-        t = np.geomspace(f["xmin"], f["xmax"], 50)
-        amp = runs.power_law_amplitude(f["n_tail"], f["alpha"], f["xmin"], f["xmax"])
-        ax.loglog(t, amp * t ** -f["alpha"], **FIT,
-                  label=rf"fit $\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$")
+    ax.loglog(tau, N, "k-", label=rf"A: $|J|\geq{jc:.3g}$")
+    if b_counts is not None and b_counts.sum():
+        ax.loglog(tau, runs.density(b_counts, te), "k--", lw=0.8, label=rf"B: $|J|>{jc:.3g}$ only")
+    for name, ls in (("alpha_cutoff_spheres2d", "-"), ("alpha_cutoff_b_spheres2d", "--")):
+        f = runs.fit(nums, name, "alpha", "lo", "hi", "n")
+        if f:
+            t = np.geomspace(f["lo"], f["hi"], 50)
+            amp = runs.power_law_amplitude(f["n"], f["alpha"], f["lo"], f["hi"])
+            ax.loglog(t, amp * t ** -f["alpha"], **dict(FIT, ls=ls),
+                      label=rf"{f.get('reading', '')} $\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$")
     if n.sum():
         median = tau[np.searchsorted(np.cumsum(n), 0.5 * n.sum())]
-        x0 = np.sqrt(f["xmin"] * f["xmax"]) if f else median
         full = np.isfinite(N)
-        style.guide(ax, -1.5, x0, 3 * N[full][np.argmin(np.abs(np.log(tau[full] / x0)))],
+        style.guide(ax, -1.5, median, 3 * N[full][np.argmin(np.abs(np.log(tau[full] / median)))],
                     text="slope $-1.5$")
-    ax.legend(loc="lower left")
+    ax.legend(loc="lower left", fontsize=5)
 
 
 def main():
@@ -108,7 +113,13 @@ def main():
         jc, origin = cutoff(nums, je, nj)
         joint(ax[0], te, je, tj, jc)
         impulses(ax[1], je, nj, nums)
-        above_cutoff(ax[2], te, je, tj, jc, nums)
+        b = runs.fit(nums, "alpha_cutoff_b_spheres2d", "jc")
+        cut = runs.edges(a.runs, RUN, "cutoffs")
+        bc = None
+        if b is not None and cut is not None and len(cut):
+            k = int(np.argmin(np.abs(np.log(np.asarray(cut) / b["jc"]))))
+            bc = runs.counts(a.runs, RUN, reg, "cutoff_tau_counts")[k]
+        above_cutoff(ax[2], te, je, tj, jc, nums, bc)
         style.note(ax[0], f"{RUN}, {reg}\n$J_c={jc:.3g}$ ({origin})", x=0.03, y=0.97,
                    ha="left", va="top")
     for x, letter, xl, yl in zip(ax, "abc", (r"$\tau$ ($\sqrt{a/g}$)", r"$|J|$ ($M\sqrt{ga}$)",

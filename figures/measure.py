@@ -19,7 +19,7 @@ import checks_collisions as cc  # noqa: E402
 import checks_profiles as cp  # noqa: E402
 import runs  # noqa: E402
 import h5py  # noqa: E402
-from published import CHECKS, TAU_WINDOW, in_tolerance  # noqa: E402
+from published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance  # noqa: E402
 from scales import FIGURE_RUNS  # noqa: E402
 
 GEOMETRIES = ("disks", "spheres2d", "spheres3d")
@@ -198,9 +198,10 @@ def fig5(d, n):
     _, region = found
     if region is None:
         n.check("alpha_cutoff_spheres2d", math.nan)
+        n.check("alpha_cutoff_b_spheres2d", math.nan)
         n.check("impulse_shape_spheres2d", math.nan)
         return
-    tail = cc.impulse_tail(d, run, region)
+    tail = cc.impulse_tail(d, run, region, min_tail=IMPULSE_TAIL_MIN)
     up = cc.impulse_upturn(d, run, region, tail["mode"]) if tail else None
     if tail:
         n.out["fits"]["impulse_tail_spheres2d"] = tail
@@ -210,16 +211,29 @@ def fig5(d, n):
                 bool(up["beta"] > 0 and tail["preferred"] == "exponential"))
     n.check("impulse_shape_spheres2d", up["beta"] if up else math.nan, rule_ok=shape_ok,
             tail_preferred=tail["preferred"] if tail else None)
-    fit = cc.cutoff_power_law(d, run, region, tail["jc"]) if tail else None
-    fit_b = cc.cutoff_reading_b(d, run, region, tail["jc"]) if tail else None
+    stored = cc.stored_cutoff(d, run, tail["jc"]) if tail else None
+    jc = stored[1] if stored else (tail["jc"] if tail else None)
+    fit = cc.cutoff_reading_a(d, run, region, jc, TAU_WINDOW) if tail else None
+    fit_b = cc.cutoff_reading_b(d, run, region, stored[0], TAU_WINDOW) if stored else None
     if fit:
         n.out["fits"]["alpha_cutoff_spheres2d"] = fit
     if fit_b:
         n.out["fits"]["alpha_cutoff_b_spheres2d"] = fit_b
+    common = dict(jc_rule=tail["jc"] if tail else None, jc=jc, region=region,
+                  window=list(TAU_WINDOW))
     n.check("alpha_cutoff_spheres2d", fit["alpha"] if fit else math.nan,
-            fit["alpha_err"] if fit else math.nan, jc=tail["jc"] if tail else None,
+            fit["alpha_err"] if fit else math.nan, **common,
+            jc_edge=fit["jc"] if fit else None, err_from=fit["err_from"] if fit else None,
+            err_note=fit["err_note"] if fit else None,
+            alpha_ks=fit["alpha_ks"] if fit else None, mean_tau=fit["mean_tau"] if fit else None,
             reading_b=fit_b["alpha"] if fit_b else None,
             reading_b_jc=fit_b["jc"] if fit_b else None)
+    n.check("alpha_cutoff_b_spheres2d", fit_b["alpha"] if fit_b else math.nan,
+            fit_b["alpha_err"] if fit_b else math.nan, **common,
+            err_from=fit_b["err_from"] if fit_b else None,
+            alpha_ks=fit_b.get("alpha_ks") if fit_b else None,
+            mean_tau=fit_b["mean_tau"] if fit_b else None,
+            reading_a=fit["alpha"] if fit else None)
 
 
 def run_costs(d, names):

@@ -23,6 +23,24 @@ ALPHA_CRYSTAL = dict(published="4", tolerance=(3.8, 4.2))
 # [3, 30] <tau>, is recorded beside it (alpha_relative_window); it moves alpha by up to 0.3.
 TAU_WINDOW = (1e-2, 1e-1)
 
+# The impulse cut-off J_c of Fig. 5 (the paper: "at the start of the exponential tail of P(|J|)").
+# Rule: on the impulse histogram of the glass region, J_c is the lowest bin edge at or above the
+# mode of the density P(|J|) from which the binned maximum-likelihood exponential, fitted to every
+# collision above the edge (at least IMPULSE_TAIL_MIN of them), passes the Kolmogorov-Smirnov test
+# at the 5% level, sqrt(n) D < 1.36 (D the largest distance of the binned CDFs); if no edge passes,
+# the edge of smallest D (recorded as rule "ks_min"). Both readings then use the observer's stored
+# cut-off (/cutoffs) nearest that edge in log |J|. Reasons: (1) "start of the tail" is the lowest
+# point from which the tail's law describes all the data above it: below it ln P bends away from
+# the exponential's straight line and D grows far above its noise level n^-1/2; (2) the smallest
+# D alone (Clauset, Shalizi & Newman 2009) drifts upwards on log bins, whose coarse CDF steps at
+# large |J| make D small by construction: on synthetic data (density ∝ J^2 joined to an
+# exponential at J0 = 0.3, 0.5, 1) the test finds the first edge at or above J0 and the smallest
+# D lands up to three times higher; (3) the search starts at the mode because the tail is the
+# falling side; (4) reading B can only be read at a cut-off the observer stored, and reading A
+# uses the same one, so that the two readings differ only in what the detector sees. The rule's
+# own edge is recorded beside the cut-off used (jc_rule).
+IMPULSE_TAIL_MIN = 200
+
 # Why a check does not reproduce on paper/data/ (measured values from figures/measure.py).
 GLASS_TAIL = ("N(tau) in the glass has no extended power-law range: its local slope steepens "
               "continuously, from about -1 near tau = 3e-3 to -3.5 near tau = 0.1 (3D); the "
@@ -57,9 +75,16 @@ DEVIATIONS = {
                                "about two core-hours)",
     "alpha_crystal_spheres3d": "measured alpha = 3.57 +- 0.12, but the 8a x 8a monodisperse column "
                                "did not crystallize in 300 time units (phi = 0.605, a glass)",
-    "alpha_cutoff_spheres2d": "measured alpha = 2.64 +- 0.04 (reading A, J_c = 0.71 at the start "
-                              "of the exponential tail of P(|J|)) and 2.53 +- 0.06 (reading B, "
-                              "J_c = 1): high-impulse collisions keep a steep tail, no 1.5 law",
+    "alpha_cutoff_spheres2d": "measured alpha = 2.33 +- 0.04 (reading A over tau in [0.01, 0.1]; "
+                              "error asymptotic only, the (tau, |J|) table is summed over time "
+                              "blocks) at J_c = 1, the stored cut-off nearest the tail's start "
+                              "0.71; the KS-chosen tail gives 2.39: high-impulse collisions keep "
+                              "a steep tail, no 1.5 law",
+    "alpha_cutoff_b_spheres2d": "measured alpha = 0.82 +- 0.02 (reading B over tau in [0.01, 0.1], "
+                                "two seeds x 10 blocks) at J_c = 1: the window lies below the mean "
+                                "interval between retained collisions (<tau> = 0.16), on the "
+                                "rising side of N(tau); the KS-chosen tail (tau > 0.5) gives "
+                                "2.53 +- 0.04; no 1.5 law",
     "impulse_shape_spheres2d": "the exponential tail is there (preferred over a power law), but "
                                "there is no low-|J| upturn: below its mode P(|J|) falls as "
                                "|J|^0.97 (beta = -0.97) towards small |J|",
@@ -119,8 +144,18 @@ CHECKS = {
     "fluid_exponential": dict(figure="fig4", what="N(tau) in the fluid region, 3D",
                               published="exponential", tolerance=None,
                               rule="exponential preferred over a power law (Vuong, p < 0.1)"),
-    "alpha_cutoff_spheres2d": dict(figure="fig5", what="alpha of high-|J| collisions, spheres in 2D",
-                                   published="1.5", tolerance=(1.4, 1.6)),
+    "alpha_cutoff_spheres2d": dict(figure="fig5", what="alpha above the impulse cut-off, spheres "
+                                   "in 2D, reading A (tau since the previous collision, ending "
+                                   "collision |J| >= J_c), " + WINDOW_TEXT,
+                                   published="1.5", tolerance=(1.4, 1.6),
+                                   rule="J_c: start of the exponential tail of P(|J|), nearest "
+                                        "stored cut-off"),
+    "alpha_cutoff_b_spheres2d": dict(figure="fig5", what="alpha above the impulse cut-off, spheres "
+                                     "in 2D, reading B (tau between consecutive collisions with "
+                                     "|J| > J_c of a grain), " + WINDOW_TEXT,
+                                     published="1.5", tolerance=(1.4, 1.6),
+                                     rule="J_c: start of the exponential tail of P(|J|), nearest "
+                                          "stored cut-off"),
     "impulse_shape_spheres2d": dict(figure="fig5", what="P(|J|): low-|J| upturn and exponential tail",
                                     published="both present", tolerance=None,
                                     rule="power law with beta > 0 below the mode, and an "
@@ -166,7 +201,8 @@ CAUSE = {
     "alpha_glass_spheres3d": CURVATURE,
     "alpha_crystal_disks": UNKNOWN, "alpha_crystal_spheres2d": None,
     "alpha_crystal_spheres3d": SHOWN,
-    "alpha_cutoff_spheres2d": UNKNOWN, "impulse_shape_spheres2d": UNKNOWN,
+    "alpha_cutoff_spheres2d": UNKNOWN, "alpha_cutoff_b_spheres2d": UNKNOWN,
+    "impulse_shape_spheres2d": UNKNOWN,
     "slope_dv_vy": SUSPECTED,        # an 8a chute, four times narrower than the published 32a
     "phi_bulk_poly01": SUSPECTED,    # too narrow or too short to crystallize
     "freefall_accel": SHOWN,         # reflecting walls and other widths were run

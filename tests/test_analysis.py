@@ -346,3 +346,48 @@ def test_bad_samples_raise():
         fit_power_law_samples(np.array([1.0, 2.0, 3.0]), xmin=5.0)
     with pytest.raises(ValueError, match="min_tail"):
         fit_power_law_samples(np.array([1.0, 2.0, 3.0]))
+
+
+# The impulse cut-off rule (published.IMPULSE_CUTOFF_RULE, figures/checks_collisions.tail_start).
+
+IMPULSE_EDGES = 1e-8 * 10 ** (np.arange(201) / 20)
+
+
+def body_then_exponential(rng, j0, scale, n):
+    """Density ∝ J^2 on [0, j0) joined continuously to ∝ exp(-(J - j0)/scale) above j0."""
+    n_body = rng.binomial(n, j0 / 3 / (j0 / 3 + scale))
+    return np.concatenate([j0 * rng.random(n_body) ** (1 / 3),
+                           j0 + rng.exponential(scale, n - n_body)])
+
+
+@pytest.mark.parametrize("j0", [0.3, 0.5, 1.0])
+def test_tail_start_finds_the_start_of_the_exponential(j0):
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
+    import checks_collisions as cc
+    c = hist(body_then_exponential(np.random.default_rng(3), j0, 0.2, 200_000), IMPULSE_EDGES)
+    (k, ex, _), _, how = cc.tail_start(IMPULSE_EDGES, c)
+    # the first edge at or above j0 (20 per decade), and the tail's scale within 3 errors
+    first = IMPULSE_EDGES[np.searchsorted(IMPULSE_EDGES, j0 * (1 - 1e-9))]
+    assert how == "ks_test" and IMPULSE_EDGES[k] == pytest.approx(first)
+    assert abs(ex.scale - 0.2) < 3 * ex.scale_err
+
+
+def test_tail_start_of_a_pure_exponential_is_its_lowest_edge():
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
+    import checks_collisions as cc
+    c = hist(np.random.default_rng(4).exponential(0.2, 100_000), IMPULSE_EDGES)
+    (k, ex, _), mode, how = cc.tail_start(IMPULSE_EDGES, c)
+    assert how == "ks_test" and c[k:].sum() / c.sum() > 0.999
+    assert abs(ex.scale - 0.2) < 3 * ex.scale_err
+
+
+def test_window_fit_without_blocks_gives_the_asymptotic_error():
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
+    import checks_collisions as cc
+    rng = np.random.default_rng(5)
+    x = pareto(rng, 2.5, 1e-3, 200_000)
+    w1 = cc.window_or_fit(EDGES, hist(x), (1e-2, 1e-1))
+    wb = cc.window_or_fit(EDGES, np.array([hist(s) for s in np.array_split(x, 10)]), (1e-2, 1e-1))
+    assert w1["err_from"] == "asymptotic" and wb["err_from"] == "blocks"
+    for w in (w1, wb):
+        assert abs(w["alpha"] - 2.5) < 3 * w["alpha_err"] and (w["lo"], w["hi"]) == (1e-2, 1e-1)
