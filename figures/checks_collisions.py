@@ -130,21 +130,38 @@ def tail_start(edges, c, min_tail=200, critical=KS_CRITICAL):
     return best, mode, None if best is None else "ks_min"
 
 
+def judge_whole(edges, c):
+    """Exponential against power law over a whole histogram: both fitted from the lowest
+    non-empty bin to the highest, Vuong's R, z, p and the preferred law, the exponential's scale
+    and the power law's exponent."""
+    c = np.asarray(c, float)
+    lo = float(edges[np.flatnonzero(c)[0]])
+    whole = fits.fit_exponential_binned(edges, c, xmin=lo)
+    pl = fits.fit_power_law_binned(edges, c, xmin=lo)
+    cmp = fits.compare_exponential_power_law(edges, c, lo)
+    return dict(xmin=lo, xmax=float(whole.xmax), scale=whole.scale, scale_err=whole.scale_err,
+                n=whole.n, n_total=float(c.sum()), R=cmp.R, z=cmp.z, p=cmp.p,
+                preferred=cmp.preferred, alpha_whole=pl.alpha, alpha_whole_err=pl.alpha_err,
+                mean_tau=mean_tau(edges, c[None, :]))
+
+
 def fluid_exponential(d, run, region):
-    """N(tau) in the fluid region: the exponential tail with the KS-chosen lower end, and Vuong's
-    test of exponential against power law over the same range (R > 0: exponential preferred)."""
+    """N(tau) in the fluid region, judged whole: the exponential and the power law fitted to every
+    interval of the region (from the lowest non-empty bin) and Vuong's test between them (R > 0:
+    exponential preferred); the KS-chosen exponential tail and the test over it kept beside."""
     edges = runs.edges(d, run, "tau_log_edges")
     c = runs.counts(d, run, region, "tau_log_counts")
     if edges is None or c is None or c.sum() < 200:
         return None
+    out = dict(judge_whole(edges, c), region=region)
     tail = exponential_tail(edges, c)
-    if tail is None:
-        return None
-    k, ex, ks = tail
-    cmp = fits.compare_exponential_power_law(edges, c, edges[k])
-    return dict(region=region, xmin=float(edges[k]), xmax=float(ex.xmax), scale=ex.scale,
-                scale_err=ex.scale_err, n=ex.n, n_total=float(c.sum()), ks=ks, R=cmp.R,
-                z=cmp.z, p=cmp.p, preferred=cmp.preferred)
+    if tail is not None:
+        k, ex, ks = tail
+        ct = fits.compare_exponential_power_law(edges, c, edges[k])
+        out.update(tail_xmin=float(edges[k]), tail_xmax=float(ex.xmax), tail_scale=ex.scale,
+                   tail_scale_err=ex.scale_err, tail_n=ex.n, tail_ks=ks, tail_R=ct.R,
+                   tail_p=ct.p, tail_preferred=ct.preferred)
+    return out
 
 
 def impulse_tail(d, run, region, min_tail=200):

@@ -184,18 +184,30 @@ def width_profile(d, run, h):
     return w["x"][0], w["vy"][0][k], w["vy"][1][k]
 
 
-def parabola(d, run, h=280.0):
-    """Least-squares parabola c0 + c1 x + c2 x^2 of v_y(x) at h: coefficients and R^2."""
-    wp = width_profile(d, run, h)
-    if wp is None:
-        return None, np.nan
-    x, v, _ = wp
-    ok = np.isfinite(v)
+def fluid_window(d, run, span):
+    """The stored width window (its height, a) nearest the centre of the fluid layer `span`
+    (y_first, y_last of fluid_layer); None without width profiles or a layer."""
+    w = runs.observer(d, run, "width")
+    if w is None or not np.all(np.isfinite(span)):
+        return None
+    hs = w["heights"][0]
+    return float(hs[int(np.argmin(np.abs(hs - 0.5 * (span[0] + span[1]))))])
+
+
+def parabola(d, run, h):
+    """Least-squares parabola c0 + c1 x + c2 x^2 of v_y(x) in the width window at height h (a,
+    unscaled: the window nearest h): coefficients, R^2 and the window's height."""
+    w = runs.observer(d, run, "width")
+    if w is None or h is None or not np.isfinite(h):
+        return None, np.nan, None
+    k = int(np.argmin(np.abs(w["heights"][0] - h)))
+    x, v = w["x"][0], w["vy"][0][k]
+    ok = np.isfinite(v) & (w["samples"][0][k] > 0)
     if ok.sum() < 4:
-        return None, np.nan
+        return None, np.nan, float(w["heights"][0][k])
     c = np.polyfit(x[ok], v[ok], 2)
     r2 = 1 - np.sum((v[ok] - np.polyval(c, x[ok])) ** 2) / np.sum((v[ok] - v[ok].mean()) ** 2)
-    return [float(c[2]), float(c[1]), float(c[0])], float(r2)
+    return [float(c[2]), float(c[1]), float(c[0])], float(r2), float(w["heights"][0][k])
 
 
 def plug_chi2(d, run, heights=(50.0, 100.0, 150.0, 200.0)):

@@ -2,9 +2,10 @@
 
     /usr/bin/python3 figures/fig2_stress.py --runs DIR --numbers numbers.json --out fig2
 
-(a) P_xy(x) at the glass heights h = 50, 100, 150, 200 (filled squares); (b) v_y(x) there and at
-h = 280 in the fluid (open squares) with the fitted parabola v_y = c0 + c1 x + c2 x^2. Heights
-are those of a 400a chute, scaled by L_y / 400 in shorter ones.
+(a) P_xy(x) at the glass heights h = 50, 100, 150, 200 (filled squares); (b) v_y(x) there and in
+the fluid (open squares: the width window nearest the centre of the fluid layer detected by
+measure.py, else h = 280) with the fitted parabola v_y = c0 + c1 x + c2 x^2. Glass heights are
+those of a 400a chute, scaled by L_y / 400 in shorter ones.
 """
 import numpy as np
 
@@ -54,11 +55,14 @@ def main():
             lab = rf"$h={heights[i]:g}$"
             squares(ax[0], x, *w["pxy"], i, True, shade, lab, n)
             squares(ax[1], x, *w["vy"], i, True, shade, lab, n)
-    i, xs = pick(heights, ly, FLUID), x
+    par = runs.fit(nums, "parabola_fluid_spheres3d", "coeffs", "h")
+    # the fluid window: the one measure.py fitted (nearest the detected layer's centre), else the
+    # paper's h = 280 scaled
+    i = int(np.argmin(np.abs(heights - par["h"]))) if par else pick(heights, ly, FLUID)
+    xs = x
     if i is not None:
         xs = x[np.isfinite(w["vy"][0][i]) & (n[i] > 0)]
         squares(ax[1], x, *w["vy"], i, False, "k", rf"$h={heights[i]:g}$ (fluid)", n)
-    par = runs.fit(nums, "parabola_fluid_spheres3d", "coeffs")
     if par:
         xs = np.linspace(xs.min(), xs.max(), 200) if len(xs) else xs
         ax[1].plot(xs, np.polyval(par["coeffs"][::-1], xs), "k-", lw=0.8, label="parabola fit")

@@ -2,8 +2,9 @@
 
     /usr/bin/python3 figures/fig4_collision_times.py --runs DIR --numbers numbers.json --out fig4
 
-(a) semi-log, fluid region of spheres3d_poly15 (linear bins) with the exponential fit
-N = n e^(-(tau-xmin)/tau0) / (tau0 (1 - e^(-(xmax-xmin)/tau0))); (b) log-log, glass region of
+(a) semi-log, fluid region of spheres3d_poly15 on the stored bins (linear or logarithmic) with the
+most bins per fitted tau0, with the exponential fitted to all the intervals and to the KS-chosen
+tail, N = n e^(-(tau-xmin)/tau0) / (tau0 (1 - e^(-(xmax-xmin)/tau0))); (b) log-log, glass region of
 the 15% polydisperse runs, guide slope -2.85; (c) the monodisperse (crystallized) runs, guide -4.
 Power-law fits N = A tau^-alpha, A = n_tail (alpha-1) / (xmin^(1-alpha) - xmax^(1-alpha)).
 """
@@ -17,25 +18,61 @@ GEOMS = (("disks", "disks", "-."), ("spheres2d", "spheres in 2D", ":"),
 FIT = dict(color="tab:red", lw=0.8)
 
 
+def bins_per_tau0(e, n, tau0):
+    """(bins per tau0 at tau0, at the 99th percentile of the intervals) of a histogram."""
+    c = np.cumsum(n) / n.sum()
+    k99 = min(int(np.searchsorted(c, 0.99)), len(n) - 1)
+    k0 = min(max(int(np.searchsorted(e, tau0)) - 1, 0), len(n) - 1)
+    w = np.diff(e)
+    return tau0 / w[k0], tau0 / w[k99]
+
+
+def fluid_histogram(a, run, reg, tau0):
+    """The stored N(tau) of the fluid region with the most bins per fitted tau0 where the
+    intervals are (the 99th percentile): the linear or the logarithmic bins. Returns
+    (edges, counts, name, bins per tau0 at tau0 and at the 99th percentile) or None."""
+    best = None
+    for name in ("tau_lin", "tau_log"):
+        n, e = runs.counts(a.runs, run, reg, f"{name}_counts"), runs.edges(a.runs, run,
+                                                                          f"{name}_edges")
+        if n is None or e is None or not n.sum():
+            continue
+        per = bins_per_tau0(e, n, tau0) if tau0 else (np.nan, np.nan)
+        if best is None or (np.isfinite(per[1]) and per[1] > best[3][1]):
+            best = (e, n, name, per)
+    return best
+
+
 def fluid_panel(ax, a, nums):
-    """Semi-log N(tau) of the fluid region on the linear bins, with the exponential fit."""
+    """Semi-log N(tau) of the fluid region on the stored bins finest at the fitted tau0, with the
+    exponential fitted to every interval (the judgement) and the KS-chosen tail fit."""
     run = "spheres3d_poly15"
     reg = runs.region(nums, "fluid_region", run, "h280")
-    n, e = runs.counts(a.runs, run, reg, "tau_lin_counts"), runs.edges(a.runs, run, "tau_lin_edges")
-    if n is None or not n.sum():
+    f = runs.fit(nums, "exp_fluid_spheres3d", "scale", "xmin", "xmax", "n")
+    got = fluid_histogram(a, run, reg, f["scale"] if f else None)
+    if got is None:
         style.note(ax, f"no intervals in {run} {reg}", x=0.5, y=0.5, ha="center")
         return
+    e, n, name, per = got
     last = np.nonzero(n)[0][-1] + 1
-    ax.semilogy(0.5 * (e[:-1] + e[1:])[:last], runs.density(n, e)[:last], "k-",
-                drawstyle="steps-mid", label=f"{run}, {reg}")
-    f = runs.fit(nums, "exp_fluid_spheres3d", "scale", "xmin", "xmax", "n")
+    mid = (np.sqrt(e[:-1] * e[1:]) if name == "tau_log" else 0.5 * (e[:-1] + e[1:]))[:last]
+    lab = f"{run}, {reg}"
+    if np.all(np.isfinite(per)):
+        lab += f"\n{per[0]:.0f} bins per $\\tau_0$ at $\\tau_0$, {per[1]:.1f} at 99%"
+    ax.semilogy(mid, runs.density(n, e)[:last], "k.", ms=2, label=lab)
     if f:
-        t0, lo, hi = f["scale"], f["xmin"], f["xmax"]
-        t = np.linspace(lo, hi, 100)
-        amp = f["n"] / (t0 * -np.expm1(-(hi - lo) / t0))
-        ax.semilogy(t, amp * np.exp(-(t - lo) / t0), **FIT, label=rf"exp. fit, $\tau_0={t0:.3g}$")
+        for (t0, lo, hi, cnt), ls, what in (((f["scale"], f["xmin"], f["xmax"], f["n"]), "-",
+                                             "all intervals"),
+                                            ((f.get("tail_scale"), f.get("tail_xmin"),
+                                              f.get("tail_xmax"), f.get("tail_n")), "--", "tail")):
+            if not all(runs.finite(v) for v in (t0, lo, hi, cnt)):
+                continue
+            t = np.linspace(lo, hi, 100)
+            amp = cnt / (t0 * -np.expm1(-(hi - lo) / t0))
+            ax.semilogy(t, amp * np.exp(-(t - lo) / t0), **dict(FIT, ls=ls),
+                        label=rf"exp., {what}: $\tau_0={t0:.3g}$")
     ax.set_xlim(0, e[last])
-    ax.legend(loc="upper right")
+    ax.legend(loc="upper right", fontsize=5.5)
 
 
 def log_panel(ax, a, nums, poly, kind, slope):

@@ -72,11 +72,14 @@ def fig2(d, n):
     if p15 is None:
         return
     thick, span = cp.fluid_layer(p15)
-    coeffs, r2 = cp.parabola(d, "spheres3d_poly15")
+    h = cp.fluid_window(d, "spheres3d_poly15", span)
+    coeffs, r2, h_used = cp.parabola(d, "spheres3d_poly15", h)
     if coeffs is not None:
-        n.out["fits"]["parabola_fluid_spheres3d"] = dict(coeffs=coeffs, r2=r2)
+        n.out["fits"]["parabola_fluid_spheres3d"] = dict(coeffs=coeffs, r2=r2, h=h_used)
+    centre = 0.5 * (span[0] + span[1]) if math.isfinite(thick) else math.nan
     n.check("fluid_layer", thick, rule_ok=(r2 >= 0.9) if math.isfinite(r2) else None,
-            span=span, parabola_r2=r2)
+            span=span, parabola_r2=r2, parabola_h=h_used, layer_centre=centre,
+            parabola_offset=h_used - centre if h_used is not None else None)
     chi2 = cp.plug_chi2(d, "spheres3d_poly15")
     n.check("plug_profiles", chi2, rule_ok=chi2 < 3 if math.isfinite(chi2) else None)
 
@@ -187,7 +190,11 @@ def fig4(d, n):
     n.out["fits"]["exp_fluid_spheres3d"] = ex
     n.check("fluid_exponential", ex["R"], rule_ok=ex["preferred"] == "exponential",
             region=region, p=ex["p"], preferred=ex["preferred"], tau0=ex["scale"],
-            tail_start=ex["xmin"], tail_fraction=ex["n"] / ex["n_total"])
+            intervals=ex["n_total"], alpha_whole=ex["alpha_whole"],
+            tail_start=ex.get("tail_xmin"),
+            tail_fraction=ex["tail_n"] / ex["n_total"] if "tail_n" in ex else None,
+            tail_R=ex.get("tail_R"), tail_preferred=ex.get("tail_preferred"),
+            tail_tau0=ex.get("tail_scale"))
 
 
 def fig5(d, n):

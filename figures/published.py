@@ -143,7 +143,8 @@ CHECKS = {
                                     "KS-chosen tail", **ALPHA_CRYSTAL),
     "fluid_exponential": dict(figure="fig4", what="N(tau) in the fluid region, 3D",
                               published="exponential", tolerance=None,
-                              rule="exponential preferred over a power law (Vuong, p < 0.1)"),
+                              rule="exponential preferred over a power law (Vuong, p < 0.1), "
+                                   "both fitted to every interval of the fluid region"),
     "alpha_cutoff_spheres2d": dict(figure="fig5", what="alpha above the impulse cut-off, spheres "
                                    "in 2D, reading A (tau since the previous collision, ending "
                                    "collision |J| >= J_c), " + WINDOW_TEXT,
@@ -171,7 +172,8 @@ CHECKS = {
                            published="-1", tolerance=(-1.03, -0.97)),
     "fluid_layer": dict(figure="fig2", what="thickness of the fluid layer, 3D (a)",
                         published="~25", tolerance=(15.0, 35.0),
-                        rule="and a parabola fits v_y(x) at h = 280 (R^2 >= 0.9)"),
+                        rule="and a parabola fits v_y(x) (R^2 >= 0.9) in the width window "
+                             "nearest the detected layer's centre (the paper: h = 280)"),
     "plug_profiles": dict(figure="fig2", what="v_y(x) at h = 50 ... 200 coincide, 3D",
                           published="coincide", tolerance=None,
                           rule="chi^2 / dof < 3 between each profile and their mean"),

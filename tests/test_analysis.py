@@ -391,3 +391,16 @@ def test_window_fit_without_blocks_gives_the_asymptotic_error():
     assert w1["err_from"] == "asymptotic" and wb["err_from"] == "blocks"
     for w in (w1, wb):
         assert abs(w["alpha"] - 2.5) < 3 * w["alpha_err"] and (w["lo"], w["hi"]) == (1e-2, 1e-1)
+
+
+def test_whole_distribution_judgement():
+    """checks_collisions.judge_whole: an exponential sample is judged exponential with its
+    scale; a power law of exponent 2.5 above 1e-3 is judged a power law with alpha = 2.5."""
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
+    import checks_collisions as cc
+    rng = np.random.default_rng(6)
+    ex = cc.judge_whole(EDGES, hist(rng.exponential(0.04, 100_000)))
+    assert ex["preferred"] == "exponential" and abs(ex["scale"] - 0.04) < 3 * ex["scale_err"]
+    pl = cc.judge_whole(EDGES, hist(pareto(rng, 2.5, 1e-3, 100_000)))
+    assert pl["preferred"] == "power law"
+    assert abs(pl["alpha_whole"] - 2.5) < 3 * pl["alpha_whole_err"] + 0.02
