@@ -2,13 +2,14 @@
 
 Power laws N(tau) ∝ tau^-alpha are fitted by binned maximum likelihood with the lower cut-off
 chosen by the Kolmogorov-Smirnov distance (analysis.fits); the error bar is the larger of the
-fit's asymptotic error and the bootstrap over time blocks and seeds with the range held fixed.
+fit's asymptotic error and the bootstrap over time blocks and seeds, each replicate choosing its
+own KS cut-off (analysis.running.ks_tail_alpha).
 """
 import h5py
 import numpy as np
 
 import runs
-from analysis import binning, errors, fits, running, slopes
+from analysis import binning, fits, running, slopes
 
 CT = runs.CT
 
@@ -43,12 +44,10 @@ def power_law(edges, blocks, min_tail=200):
     plateau check of the compensated histogram; None when the counts do not allow a fit."""
     total = blocks.sum(axis=0)
     try:
-        fit = fits.fit_power_law_binned(edges, total, min_tail=min_tail)
+        ks = running.ks_tail_alpha(edges, blocks, min_tail=min_tail, n_boot=100)
     except ValueError:
         return None
-    boot = errors.block_bootstrap(
-        blocks, lambda c: fits.fit_power_law_binned(edges, c, xmin=fit.xmin,
-                                                    xmax=fit.xmax).alpha, n_boot=100)
+    fit, boot = ks.fit, ks
     flat = slopes.plateau(edges, total, fit.alpha, fit.xmin, fit.xmax)
     # cross-check: weighted least squares of ln density against ln tau over the same bins
     sel = (edges[:-1] >= fit.xmin * (1 - 1e-9)) & (edges[1:] <= fit.xmax * (1 + 1e-9)) & (total > 0)
@@ -56,7 +55,8 @@ def power_law(edges, blocks, min_tail=200):
                       np.log(total[sel] / np.diff(edges)[sel]), 1, w=np.sqrt(total[sel]))[0]
     err = max(fit.alpha_err, boot.err if np.isfinite(boot.err) else 0.0)
     return dict(fit_dict(fit), alpha_err=err, alpha_err_fit=fit.alpha_err,
-                alpha_err_bootstrap=boot.err, plateau_slope=flat.slope,
+                alpha_err_bootstrap=boot.err, xmin_boot_16=ks.xmin_lo, xmin_boot_84=ks.xmin_hi,
+                plateau_slope=flat.slope,
                 plateau_slope_err=flat.slope_err, flat=bool(flat.flat), alpha_wls=float(wls))
 
 

@@ -62,18 +62,18 @@ DEVIATIONS = {
                                       "not crystallize (phi = 0.605, a glass)",
     "power_law_decade_spheres3d": "no decade above <tau> holds one slope: the best, tau in "
                                   "[0.018, 0.18], changes alpha by 0.66 +- 0.07 (3.01 to 3.66)",
-    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.06 +- 0.03 (disks, two seeds); the local slope "
+    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.06 +- 0.06 (disks, two seeds); the local slope "
                          "passes -2.85 near tau = 0.04",
     "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.08 +- 0.02 (spheres in 2D, two seeds); the "
                              "local slope passes -2.85 near tau = 0.024",
-    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 3.73 +- 0.06 (spheres in 3D, 16a wide, two "
+    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 3.73 +- 0.09 (spheres in 3D, 16a wide, two "
                              "seeds, 180 time units); the local slope passes -2.85 near tau = 0.021",
-    "alpha_crystal_disks": "measured alpha = 3.74 +- 0.11 for the crystallized monodisperse disks "
+    "alpha_crystal_disks": "measured alpha = 3.74 +- 0.13 for the crystallized monodisperse disks "
                            "(phi = 0.88 in the column), below the tolerance 3.8-4.2; one seed",
     "alpha_crystal_spheres2d": "not measured: monodisperse spheres in 2D are left out of the long "
                                "scale (front/back-wall hits in the 0.002a gap make a run cost "
                                "about two core-hours)",
-    "alpha_crystal_spheres3d": "measured alpha = 3.57 +- 0.12, but the 8a x 8a monodisperse column "
+    "alpha_crystal_spheres3d": "measured alpha = 3.57 +- 0.40, but the 8a x 8a monodisperse column "
                                "did not crystallize in 300 time units (phi = 0.605, a glass)",
     "alpha_cutoff_spheres2d": "measured alpha = 2.33 +- 0.04 (reading A over tau in [0.01, 0.1]; "
                               "error asymptotic only, the (tau, |J|) table is summed over time "

@@ -39,3 +39,25 @@ def test_curved_distribution_fails_the_decade_test():
     assert not t.holds and t.d > 1.0
     best = best_decade(EDGES, b, 1e-3, n_boot=20)
     assert best is None or not best.holds
+
+
+def test_ks_tail_bootstrap_reselects_the_cut_off():
+    """A power law of exponent 2.5 above 1e-3 below a lognormal body: the KS-chosen fit returns
+    2.5 within its error, and the bootstrap replicates choose their own cut-offs (a spread), the
+    error not smaller than the bootstrap at the full sample's fixed range."""
+    from figures.analysis.errors import block_bootstrap
+    from figures.analysis.fits import fit_power_law_binned
+    from figures.analysis.running import ks_tail_alpha
+    rng = np.random.default_rng(7)
+    g = 2 / np.sqrt(2 * np.pi)
+    n, x0 = 200_000, 1e-3
+    n_tail = int(round(n * g / (g + 1.5)))
+    body = x0 * np.exp(rng.standard_normal(4 * n))
+    body = body[body < x0][:n - n_tail]
+    b = blocks(np.concatenate([body, x0 * rng.random(n_tail) ** (-1 / 1.5)])[rng.permutation(n)])
+    r = ks_tail_alpha(EDGES, b, n_boot=30)
+    assert abs(r.fit.alpha - 2.5) < 3 * max(r.err, r.fit.alpha_err)
+    assert r.n_finite == 30 and r.xmin_lo <= r.fit.xmin <= r.xmin_hi * (1 + 1e-9)
+    fixed = block_bootstrap(b, lambda c: fit_power_law_binned(EDGES, c, xmin=r.fit.xmin,
+                                                              xmax=r.fit.xmax).alpha, n_boot=30)
+    assert r.err >= 0.8 * fixed.err

@@ -32,6 +32,17 @@ class WindowAlpha(NamedTuple):
     n: float
 
 
+class KSTailAlpha(NamedTuple):
+    """KS-chosen power-law tail of the summed blocks (fit: fits.PowerLawFit) with the bootstrap
+    error over blocks when each replicate chooses its own lower cut-off; xmin_lo, xmin_hi: the
+    16th and 84th percentiles of the replicates' cut-offs, n_finite the replicates that fitted."""
+    fit: object
+    err: float
+    xmin_lo: float
+    xmin_hi: float
+    n_finite: int
+
+
 class DecadeTest(NamedTuple):
     """One slope over [lo, 10 lo]? d = alpha(upper half decade) - alpha(lower half), its error;
     holds when |d| < 2 err."""
@@ -111,3 +122,23 @@ def best_decade(edges, blocks, start, max_err=0.1, n_boot=50):
         if best is None or abs(t.d) / t.err < abs(best.d) / best.err:
             best = t
     return best
+
+
+def ks_tail_alpha(edges, blocks, min_tail=200, n_boot=100, seed=0):
+    """Binned MLE power law with the lower cut-off chosen by the KS distance (fits.
+    fit_power_law_binned, xmin=None) on the summed blocks; its error is the block bootstrap in
+    which every replicate re-selects its own cut-off (and upper end), so the error includes the
+    uncertainty of the fit range, which a bootstrap at the full sample's range leaves out."""
+    blocks = np.asarray(blocks, float)
+    fit = fit_power_law_binned(edges, blocks.sum(axis=0), min_tail=min_tail)
+    xmins = []
+
+    def alpha(c):
+        f = fit_power_law_binned(edges, c, min_tail=min_tail)
+        xmins.append(f.xmin)
+        return f.alpha
+
+    boot = block_bootstrap(blocks, alpha, n_boot=n_boot, seed=seed)
+    reps = np.array(xmins[1:]) if len(xmins) > 1 else np.array([fit.xmin])
+    return KSTailAlpha(fit, float(boot.err), float(np.percentile(reps, 16)),
+                       float(np.percentile(reps, 84)), int(boot.n_finite))
