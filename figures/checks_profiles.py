@@ -286,3 +286,64 @@ def log_slope(x, y):
         return np.nan, np.nan, np.nan
     (s, c), cov = np.polyfit(x[ok], y[ok], 1, cov=True)
     return float(s), float(c), float(np.sqrt(cov[0, 0]))
+
+
+def glass_velocity_errors(d, run, glass):
+    """Errors of (|v_y|, dv_full, dv_y) of glass_velocities over the slabs of `glass`: from time
+    blocks when the files keep profiles per block (velocity of shape (B, slabs, 3)), else from
+    seeds (std / sqrt(seeds)) with two or more seeds. Returns (errors or None, how)."""
+    files = runs.seed_files(d, run)
+    per, blocked = [], False
+    for p in files:
+        with h5py.File(p, "r") as f:
+            g = f["observers/profiles"]
+            y, v, var = g["y"][()], g["velocity"][()], g["fluctuation"][()]
+        sel = (y >= glass[0]) & (y <= glass[1])
+        if v.ndim == 3:        # (B, slabs, 3): one point per time block
+            blocked = True
+            for b in range(v.shape[0]):
+                per.append((np.mean(np.abs(v[b][sel, 1])),
+                            np.mean(np.sqrt(var[b][sel].sum(axis=1))),
+                            np.mean(np.sqrt(var[b][sel, 1]))))
+        else:
+            per.append((np.mean(np.abs(v[sel, 1])), np.mean(np.sqrt(var[sel].sum(axis=1))),
+                        np.mean(np.sqrt(var[sel, 1]))))
+    if len(per) < 2:
+        return None, "none: one seed and the profiles keep no time blocks"
+    err = np.std(np.array(per), axis=0, ddof=1) / np.sqrt(len(per))
+    return [float(e) for e in err], ("time blocks" if blocked else "seeds")
+
+
+def sweep_slopes(vy, dv, dv_err=None):
+    """The scaling dv ∝ |v_y|^s of the sweep: the range of |v_y| spanned (and its decades), the
+    least-squares slope of log10 dv against log10 |v_y| over all points with its standard error
+    (weighted by the points' errors when every point has one, else from the scatter), and the
+    slope between each pair of neighbouring points (sorted by |v_y|) with its error when the
+    points have errors."""
+    vy, dv = np.asarray(vy, float), np.asarray(dv, float)
+    ok = np.isfinite(vy) & np.isfinite(dv) & (vy > 0) & (dv > 0)
+    order = np.argsort(vy[ok])
+    x, y = np.log10(vy[ok][order]), np.log10(dv[ok][order])
+    sy = None
+    if dv_err is not None:
+        e = np.asarray(dv_err, float)[ok][order]
+        if np.all(np.isfinite(e) & (e > 0)):
+            sy = e / (dv[ok][order] * np.log(10))
+    out = dict(points=int(ok.sum()), vy_min=float(10 ** x[0]) if x.size else np.nan,
+               vy_max=float(10 ** x[-1]) if x.size else np.nan,
+               decades=float(x[-1] - x[0]) if x.size else np.nan, weighted=sy is not None)
+    if x.size >= 3:
+        if sy is not None:
+            (s, c), cov = np.polyfit(x, y, 1, w=1 / sy, cov="unscaled")
+        else:
+            (s, c), cov = np.polyfit(x, y, 1, cov=True)
+        out.update(slope=float(s), slope_err=float(np.sqrt(cov[0, 0])), intercept=float(c))
+    else:
+        out.update(slope=np.nan, slope_err=np.nan, intercept=np.nan)
+    dx = np.diff(x)
+    nb = np.where(dx > 0, np.diff(y) / np.where(dx > 0, dx, 1), np.nan)
+    nb_err = (np.sqrt(sy[1:] ** 2 + sy[:-1] ** 2) / np.where(dx > 0, dx, np.nan)
+              if sy is not None else np.full(nb.shape, np.nan))
+    out.update(neighbour_vy=[[float(10 ** a), float(10 ** b)] for a, b in zip(x[:-1], x[1:])],
+               neighbour_slopes=nb.tolist(), neighbour_slope_errs=nb_err.tolist())
+    return out

@@ -85,21 +85,31 @@ def fig2(d, n):
 
 
 def fig3(d, n):
-    pts = []
+    pts, errs, how = [], [], set()
     for p, run in runs.sweep(d):
         prof = cp.profile(d, run)
         gv = cp.glass_velocities(d, run)
         if prof is None or gv is None:
             continue
-        n.out["glass_y"][run] = cp.glass_y(prof)
+        y = cp.glass_y(prof)
+        n.out["glass_y"][run] = y
+        e, h = cp.glass_velocity_errors(d, run, y)
         pts.append((p, *gv))
-    n.out["fits"]["sweep_points"] = [dict(p=p, vy=v, dv_full=a, dv_y=b) for p, v, a, b in pts]
+        errs.append(e if e is not None else [math.nan] * 3)
+        how.add(h)
+    n.out["fits"]["sweep_points"] = [dict(p=p, vy=v, dv_full=a, dv_y=b, vy_err=e[0],
+                                          dv_full_err=e[1], dv_y_err=e[2])
+                                     for (p, v, a, b), e in zip(pts, errs)]
     for name, col in (("slope_dv_vy_full", 2), ("slope_dv_vy_y", 3)):
-        s, c, e = cp.log_slope([q[1] for q in pts], [q[col] for q in pts])
-        n.out["fits"][name] = dict(slope=s, slope_err=e, intercept=c)
+        n.out["fits"][name] = cp.sweep_slopes([q[1] for q in pts], [q[col] for q in pts],
+                                              [e[col - 1] for e in errs])
     f = n.out["fits"]["slope_dv_vy_full"]
     n.check("slope_dv_vy", f["slope"], f["slope_err"],
-            slope_dv_y=n.out["fits"]["slope_dv_vy_y"]["slope"], points=len(pts))
+            slope_dv_y=n.out["fits"]["slope_dv_vy_y"]["slope"], points=f["points"],
+            p=[q[0] for q in pts], vy_range=[f["vy_min"], f["vy_max"]], vy_decades=f["decades"],
+            neighbour_slopes=f["neighbour_slopes"],
+            neighbour_slope_errs=f["neighbour_slope_errs"], weighted=f["weighted"],
+            point_err_from=sorted(how))
 
 
 def glass_region(d, n, run):

@@ -88,8 +88,11 @@ DEVIATIONS = {
     "impulse_shape_spheres2d": "the exponential tail is there (preferred over a power law), but "
                                "there is no low-|J| upturn: below its mode P(|J|) falls as "
                                "|J|^0.97 (beta = -0.97) towards small |J|",
-    "slope_dv_vy": "measured slope 0.81 +- 0.03 (dv of all components; 0.77 for dv_y) over six "
-                   "sieve probabilities in an 8a x 8a chute, 150 time units each",
+    "slope_dv_vy": "measured slope 0.81 +- 0.03 over all six points (dv of all components; 0.77 "
+                   "for dv_y), |v_y| = 0.26-2.07 (0.9 decade), sieve p = 0.01-0.995 in an 8a x 8a "
+                   "chute, 150 time units each; the slope between neighbouring points rises "
+                   "from 0.65-0.78 at low |v_y| to 1.36 at the top; the error is the scatter's "
+                   "(one seed per point, profiles without time blocks)",
     "phi_bulk_poly01": "the 1% polydisperse column, 8a x 8a and 300 time units long, stays a glass: "
                        "smallest bulk phi 0.598, mean 0.606; no crystal above 0.64",
     "freefall_accel": "measured -0.953 +- 0.003 g at 16a width: the lossy side walls brake the "

@@ -404,3 +404,23 @@ def test_whole_distribution_judgement():
     pl = cc.judge_whole(EDGES, hist(pareto(rng, 2.5, 1e-3, 100_000)))
     assert pl["preferred"] == "power law"
     assert abs(pl["alpha_whole"] - 2.5) < 3 * pl["alpha_whole_err"] + 0.02
+
+
+def test_sweep_slopes_of_a_two_thirds_law():
+    """checks_profiles.sweep_slopes: points on dv = 0.3 |v_y|^(2/3) with 1% noise and their
+    errors: the all-points slope is 2/3 within its error, each neighbour slope within 3 of its
+    errors, and the range spanned is that of the points."""
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
+    import checks_profiles as cp
+    rng = np.random.default_rng(8)
+    vy = np.array([0.26, 0.5, 0.9, 1.3, 1.7, 2.1])
+    err = 0.01 * 0.3 * vy ** (2 / 3)
+    dv = 0.3 * vy ** (2 / 3) + err * rng.standard_normal(vy.size)
+    r = cp.sweep_slopes(vy[::-1], dv[::-1], err[::-1])
+    assert r["weighted"] and r["points"] == 6
+    assert (r["vy_min"], r["vy_max"]) == pytest.approx((0.26, 2.1))
+    assert abs(r["slope"] - 2 / 3) < 3 * r["slope_err"]
+    nb, nb_err = np.array(r["neighbour_slopes"]), np.array(r["neighbour_slope_errs"])
+    assert nb.size == 5 and np.all(np.abs(nb - 2 / 3) < 3 * nb_err)
+    u = cp.sweep_slopes(vy, dv)
+    assert not u["weighted"] and abs(u["slope"] - 2 / 3) < 3 * u["slope_err"] + 1e-3
