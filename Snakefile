@@ -1,22 +1,72 @@
 # The paper's workflow: runs -> reduced runs -> measurements -> figures -> paper/main.pdf.
 #   snakemake --cores 2 figures|paper|test [--config scale=smoke|quick|long|paper]
-# Scales and runs: rules/scales.py. The committed long runs (paper/data/) enter the paper's
-# table through ancient(), so a newer binary does not re-run them (rules/data.smk).
+#   snakemake --cores 2 variant --config scale=smoke variant=NAME
+# Scales, variants and cluster resources: config/config.yaml (schema: config/schema.yaml); the runs
+# of each figure: rules/scales.py. The committed long runs (paper/data/) enter the paper's table
+# through ancient(), so a newer binary does not re-run them (rules/data.smk).
+import re
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+
+# Next to the Snakefile itself (also when it is a link, as in a checkout of links to the workflow).
+CONFIG_DIR = Path(workflow.main_snakefile).resolve().parent / "config"
+
+
+configfile: str(CONFIG_DIR / "config.yaml")
+
+
+validate(config, str(CONFIG_DIR / "schema.yaml"))
+
+
+include: "rules/common.smk"
 
 
 wildcard_constraints:
-    scale="smoke|quick|long|paper",
-    run="[a-z][a-z0-9_.]*?",
+    scale="|".join(re.escape(s) for s in SCALES),
+    run="|".join(re.escape(r) for r in sorted(ALL_RUN_NAMES, key=len, reverse=True)),
     seed="[0-9][0-9]*",
     fig="fig[0-9]",
 
 
-include: "rules/common.smk"
 include: "rules/simulate.smk"
 include: "rules/figures.smk"
 include: "rules/data.smk"
 include: "rules/accuracy.smk"
 include: "rules/paper.smk"
+
+
+# Everything but the simulation runs is small: on a cluster it runs where snakemake runs. The
+# cluster jobs are the rules of SIMULATIONS; a new rule must be added to one of the two lists.
+SIMULATIONS = {"run", "run_paper", "accuracy_warm", "accuracy_run"}
+
+
+localrules:
+    figures,
+    test,
+    binary,
+    scene,
+    reduce,
+    variant,
+    measure,
+    figure,
+    data,
+    reduce_data,
+    measure_committed,
+    accuracy,
+    accuracy_scene,
+    accuracy_reduce,
+    accuracy_collect,
+    figure_accuracy,
+    accuracy_generated,
+    generated,
+    paper,
+
+
+_unplaced = {r.name for r in workflow.rules} - workflow._localrules - SIMULATIONS
+if _unplaced:
+    raise WorkflowError(f"rules neither local nor simulations (Snakefile): {sorted(_unplaced)}")
 
 
 rule figures:

@@ -16,7 +16,6 @@ rule accuracy:
 rule accuracy_scene:
     input:
         "rules/accuracy.py",
-        "rules/scales.py",
         "rules/scenes.py",
     output:
         f"{ACC}/scenes/{{kind}}_{{name}}_s{{seed}}.toml",

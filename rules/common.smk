@@ -1,14 +1,29 @@
-# Shared by the rule files: the interpreter, the scale, the runs of a figure.
+# Shared by the rule files: the interpreter, the scale, the variant, the runs of a figure.
 import sys
 
 sys.path.insert(0, str(Path(workflow.basedir) / "rules"))
-from scales import SCALES, FIGURE_RUNS, all_runs, present, run_files, seeds  # noqa: E402
+import scales  # noqa: E402
+
+scales.use(config)  # the scales and variants of config/config.yaml, --config and --configfile
+from scales import SCALES, VARIANTS, FIGURE_RUNS, RUNS, all_runs, present, run_files, seeds  # noqa: E402
+from scales import settings_json, tree_parts, variant_files  # noqa: E402
+import cluster  # noqa: E402
 
 PY = sys.executable
-SCALE = config.get("scale", "quick")
+SCALE = config["scale"]
 if SCALE not in SCALES:
     raise ValueError(f"--config scale={SCALE}: must be one of {', '.join(SCALES)}")
+VARIANT = config.get("variant", "")
+if VARIANT and VARIANT not in VARIANTS:
+    raise ValueError(f"--config variant={VARIANT}: must be one of {', '.join(VARIANTS) or '(none)'}"
+                     " (config/config.yaml: variants)")
 FIGURES = sorted(FIGURE_RUNS)
 LONG = "long"
 CONDA = "../envs/environment.yml"
+
+# Every run name of every scale (the wildcard `run`), and the trees of results/: a scale
+# (results/<scale>/) or a scale and a variant (results/<scale>/<variant>/).
+ALL_RUN_NAMES = sorted({r for s in SCALES for r in RUNS + scales.sweep_runs(s)})
+TREE = "({})(/({}))?".format("|".join(re.escape(s) for s in SCALES),
+                             "|".join(re.escape(v) for v in VARIANTS) or "(?!)")
 

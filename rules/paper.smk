@@ -8,7 +8,7 @@ rule generated:
         committed=expand("results/committed/numbers/{fig}.json", fig=FIGURES),
         script="figures/tables.py",
         published="figures/published.py",
-        scales="rules/scales.py",
+        config="config/config.yaml",
         timings="paper/data/timings.json",
     output:
         numbers="paper/generated/numbers.tex",

@@ -3,47 +3,39 @@
 A run is a scene of sim/scenes/paper/ resized to a scale: the widths (x, and z in 3D chutes) and
 the height are set, the grain count follows the volume (so the column fills the same fraction of
 the height), and warm-up, duration and seeds are set. rules/scenes.py writes the
-scene of one (run, scale, seed) with the observers the figures read.
+scene of one (run, scale, seed) with the observers the figures read. The values of each scale are
+in config/config.yaml.
 """
 
-# Monodisperse spheres in 2D sit in a gap of 0.002a between the front and back walls, so they hit
-# those walls about a thousand times more often than the polydisperse ones: a 2,400-grain run
-# costs about 4 core-seconds per time unit here, two core-hours at the long scale. Left out of the
-# quick and long scales (`skip`); the smoke and paper scales keep it.
-SLOW = ["spheres2d_mono"]
+import json
+import pathlib
 
-# Each scale: widths (x, and z in 3D) of the 3D chutes, the 2D chutes and the Fig. 3 sweep, in a;
-# the height in a; warm-up and measured time of the 2D, 3D and sweep runs; seeds (the sweep uses
-# seed 1); the p values of the sweep; `checkpoint`, the simulated time between checkpoints (a
-# killed run is resumed by the next `snakemake` call); and `runs`, settings of single runs that
-# differ. The paper's widths are 32a (16a for one sweep) and its height 400a.
-SCALES = {
-    # Seconds per run: checks that every stage runs, not the physics.
-    "smoke": dict(width3d=8.0, width2d=8.0, width_sweep=8.0, height=100.0,
-                  warmup3d=4.0, duration3d=4.0, warmup2d=4.0, duration2d=4.0,
-                  warmup_sweep=4.0, duration_sweep=4.0, seeds=[1], seeds3d=[1],
-                  sweep=[0.1, 0.9]),
-    # The default: the whole figure set in well under an hour on two cores.
-    "quick": dict(width3d=8.0, width2d=32.0, width_sweep=8.0, height=400.0,
-                  warmup3d=80.0, duration3d=100.0, warmup2d=150.0, duration2d=300.0,
-                  warmup_sweep=80.0, duration_sweep=60.0, seeds=[1], seeds3d=[1],
-                  sweep=[0.01, 0.1, 0.6, 0.995], skip=SLOW),
-    # The committed runs of paper/data/ (about four core-hours here).
-    "long": dict(width3d=16.0, width2d=32.0, width_sweep=8.0, height=400.0,
-                 warmup3d=120.0, duration3d=180.0, warmup2d=500.0, duration2d=1500.0,
-                 warmup_sweep=100.0, duration_sweep=150.0, seeds=[1, 2], seeds3d=[1, 2],
-                 sweep=[0.01, 0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995], checkpoint=100.0,
-                 runs={"disks_mono": dict(seeds=[1]),
-                       "spheres3d_poly01": dict(width3d=8.0, seeds3d=[1]),
-                       "spheres3d_mono": dict(width3d=8.0, seeds3d=[1])},
-                 skip=SLOW),
-    # The published sizes and run lengths: for a cluster.
-    "paper": dict(width3d=32.0, width2d=32.0, width_sweep=16.0, height=400.0,
-                  warmup3d=1000.0, duration3d=10000.0, warmup2d=1000.0, duration2d=10000.0,
-                  warmup_sweep=1000.0, duration_sweep=10000.0, seeds=[1], seeds3d=[1],
-                  sweep=[0.01, 0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995],
-                  checkpoint=500.0),
-}
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+CONFIG = ROOT / "config" / "config.yaml"
+
+
+def load(path=CONFIG):
+    """The configuration file (validated by the Snakefile against config/schema.yaml)."""
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+# The scales (sizes, lengths, seeds, checkpoints, skipped runs) and the variants: config/config.yaml.
+# The workflow replaces them with its own config (--config, --configfile: use()).
+_config = load()
+SCALES = _config["scales"]
+VARIANTS = _config.get("variants", {})
+
+
+def use(config):
+    """Takes the scales and variants of the workflow's config (after --config and --configfile)."""
+    SCALES.clear()
+    SCALES.update(config["scales"])
+    VARIANTS.clear()
+    VARIANTS.update(config.get("variants", {}))
+
 
 # Runs other than the sweep, by the figures that read them. A run named here is a scene of
 # sim/scenes/paper/ with the same name.
@@ -93,6 +85,45 @@ FIGURE_RUNS = {
                            "spheres3d_mono", "disks_mono", "spheres2d_mono"],
     "fig5": lambda scale: ["spheres2d_poly15"],
 }
+
+
+def settings(run, scale, seed, variant=None):
+    """Everything a run's scene takes from the configuration (the scene rule's params): box,
+    lengths, seed, checkpoint interval, and the variant's `--set` overrides."""
+    kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "2d")
+    suffix = "_sweep" if kind == "sweep" else kind
+    out = dict(kind=kind, width=param(run, scale, "width" + suffix), height=param(run, scale, "height"),
+               warmup=param(run, scale, "warmup" + suffix),
+               duration=param(run, scale, "duration" + suffix), seed=int(seed),
+               checkpoint=param(run, scale, "checkpoint") if "checkpoint" in SCALES[scale] else None,
+               set=[])
+    if variant:
+        v = VARIANTS[variant]
+        if run not in v["runs"]:
+            raise ValueError(f"variant {variant} has no run {run} (its runs: {', '.join(v['runs'])})")
+        out["set"] = list(v["set"])
+    return out
+
+
+def tree_parts(tree):
+    """(scale, variant or None) of a tree of results/: results/<scale>/ or results/<scale>/<variant>/."""
+    scale, _, variant = tree.partition("/")
+    return scale, variant or None
+
+
+def settings_json(tree, run, seed):
+    """settings() of a run in a tree of results/ as JSON (the scene rule's params)."""
+    scale, variant = tree_parts(tree)
+    return json.dumps(settings(run, scale, seed, variant), sort_keys=True)
+
+
+def variant_files(scale, variant):
+    """The reduced files of a variant's runs at a scale."""
+    if not variant:
+        raise ValueError("target variant: give --config variant=NAME, one of "
+                         f"{', '.join(VARIANTS) or '(none)'} (config/config.yaml: variants)")
+    return [f"results/{scale}/{variant}/reduced/{r}_s{s}.h5"
+            for r in present(scale, VARIANTS[variant]["runs"]) for s in seeds(r, scale)]
 
 
 def run_files(scale, fig, where="reduced"):

@@ -1,7 +1,11 @@
 """Writes the scene of one workflow run: a scene of sim/scenes/paper/ resized to a scale, with the
 observers the figures read.
 
-    /usr/bin/python3 rules/scenes.py RUN SCALE SEED OUT.toml
+    /usr/bin/python3 rules/scenes.py RUN SCALE SEED OUT.toml [SETTINGS]
+
+SETTINGS is the JSON of scales.settings(RUN, SCALE, SEED[, variant]) (the workflow passes it, so a
+scene depends on the values of config/config.yaml it reads, not on the file); without it they are
+looked up in config/config.yaml.
 
 Observers (heights h in the paper's 400a chute, scaled with the height of the scale):
   profiles         slabs of 2a, sampled every 0.5
@@ -13,14 +17,16 @@ Observers (heights h in the paper's 400a chute, scaled with the height of the sc
                    P(|J|) (about 0.7), for readings A and B
   snapshots        the final state (3D chutes with 15% and 1% polydispersity: Fig. 1a)
 The sweep runs of Fig. 3 have profiles only. Scales with `checkpoint` add [checkpoint] every = it.
+A variant's overrides (`set`, the syntax of `chute run --set`) are put in last.
 """
+import json
 import math
 import pathlib
 import sys
 import tomllib
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from scales import SCALES, is_3d_chute, param  # noqa: E402
+import scales  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PAPER_HEIGHT = 400.0
@@ -36,22 +42,25 @@ def region_name(h):
 
 def build(run, scale, seed, width=None, height=None):
     """The scene as a dict, ready for to_toml; `width` and `height` replace the scale's."""
+    s = scales.settings(run, scale, seed)
+    s.update({k: v for k, v in dict(width=width, height=height).items() if v})
+    return build_from(run, s)
+
+
+def build_from(run, settings):
+    """The scene of `run` with the settings of scales.settings()."""
     scene = tomllib.loads((ROOT / "sim/scenes/paper" / f"{run}.toml").read_text())
     size = scene["box"]["size"]
-    kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "2d")
-    width = width or param(run, scale, {"3d": "width3d", "2d": "width2d", "sweep": "width_sweep"}[kind])
-    height = height or param(run, scale, "height")
+    kind, width, height = settings["kind"], settings["width"], settings["height"]
     ratio = width / size[0] * height / size[1]
-    if is_3d_chute(run):
+    if kind != "2d":
         ratio *= width / size[2]
         scene["box"]["size"] = [width, height, width]
     else:
         scene["box"]["size"] = [width, height] + size[2:]
     scene["grains"]["count"] = max(1, round(scene["grains"]["count"] * ratio))
-    suffix = "_sweep" if kind == "sweep" else kind
-    warmup = param(run, scale, "warmup" + suffix)
-    duration = param(run, scale, "duration" + suffix)
-    scene["run"].update(warmup=warmup, duration=duration, seed=seed)
+    warmup, duration = settings["warmup"], settings["duration"]
+    scene["run"].update(warmup=warmup, duration=duration, seed=settings["seed"])
 
     f = height / PAPER_HEIGHT
     bottom = scene["walls"]["bottom"]
@@ -68,9 +77,28 @@ def build(run, scale, seed, width=None, height=None):
     if run in ("spheres3d_poly15", "spheres3d_poly01"):
         observe["snapshots"] = {"times": [warmup + duration]}
     scene["observe"] = observe
-    if "checkpoint" in SCALES[scale]:
-        scene["checkpoint"] = {"every": SCALES[scale]["checkpoint"]}
+    if settings.get("checkpoint") is not None:
+        scene["checkpoint"] = {"every": settings["checkpoint"]}
+    for override in settings.get("set", []):
+        put(scene, override)
     return scene
+
+
+def put(scene, override):
+    """Puts one `key.path=value` into the scene, as `chute run --set` does: the value is TOML, a
+    bare word a string; tables on the path are made as needed."""
+    key, _, text = override.partition("=")
+    try:
+        v = tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        v = text
+    *path, last = key.strip().split(".")
+    d = scene
+    for k in path:
+        d = d.setdefault(k, {})
+        if not isinstance(d, dict):
+            raise ValueError(f"{override}: {k} is not a table")
+    d[last] = v
 
 
 def value(v):
@@ -108,11 +136,13 @@ def to_toml(d, prefix=""):
 
 
 def main(argv):
-    if len(argv) != 5:
-        sys.exit("usage: scenes.py RUN SCALE SEED OUT.toml")
+    if len(argv) not in (5, 6):
+        sys.exit("usage: scenes.py RUN SCALE SEED OUT.toml [SETTINGS]")
     run, scale, seed, out = argv[1], argv[2], int(argv[3]), pathlib.Path(argv[4])
-    write(out, f"# {run} at the {scale} scale, seed {seed}: written by rules/scenes.py from "
-               f"sim/scenes/paper/{run}.toml", build(run, scale, seed))
+    settings = json.loads(argv[5]) if len(argv) == 6 else scales.settings(run, scale, seed)
+    extra = "".join(f"\n# --set {o}" for o in settings.get("set", []))
+    write(out, f"# {run} at the {scale} scale, seed {settings['seed']}: written by rules/scenes.py "
+               f"from sim/scenes/paper/{run}.toml" + extra, build_from(run, settings))
 
 
 def write(out, header, scene):

@@ -1,0 +1,122 @@
+# The workflow's configuration (validated against config/schema.yaml when the workflow starts).
+# Override on the command line: --config scale=smoke variant=mu09, or --configfile MORE.yaml.
+# Documentation: docs/workflow.md (Configuration).
+
+# The scale a call makes (targets figures, paper, test): one of `scales` below.
+scale: quick
+
+# A variant of `variants` below, for the target `variant` ("" = none).
+variant: ""
+
+# Each scale: widths (x, and z in 3D) of the 3D chutes, the 2D chutes and the Fig. 3 sweep, in a;
+# the height in a; warm-up and measured time (units of sqrt(a/g)) of the 3D, 2D and sweep runs;
+# seeds of the 2D and 3D runs (the sweep uses seed 1); the p values of the sweep; `checkpoint`,
+# the simulated time between checkpoints (a killed run is resumed by the next snakemake call);
+# `skip`, runs the scale leaves out; and `runs`, settings of single runs that differ. The paper's
+# widths are 32a (16a for the sweep) and its height 400a.
+#
+# Monodisperse spheres in 2D (spheres2d_mono) sit in a gap of 0.002a between the front and back
+# walls, so they hit those walls about a thousand times more often than the polydisperse ones: a
+# 2,400-grain run costs about 4 core-seconds per time unit here, two core-hours at the long scale.
+# The quick and long scales leave it out; the smoke and paper scales keep it.
+scales:
+  # Every stage of the workflow in seconds: tiny boxes and runs, checks the plumbing, not the physics.
+  smoke:
+    width3d: 8.0
+    width2d: 8.0
+    width_sweep: 8.0
+    height: 100.0
+    warmup3d: 4.0
+    duration3d: 4.0
+    warmup2d: 4.0
+    duration2d: 4.0
+    warmup_sweep: 4.0
+    duration_sweep: 4.0
+    seeds: [1]
+    seeds3d: [1]
+    sweep: [0.1, 0.9]
+  # The default: the whole figure set in well under an hour on two cores.
+  quick:
+    width3d: 8.0
+    width2d: 32.0
+    width_sweep: 8.0
+    height: 400.0
+    warmup3d: 80.0
+    duration3d: 100.0
+    warmup2d: 150.0
+    duration2d: 300.0
+    warmup_sweep: 80.0
+    duration_sweep: 60.0
+    seeds: [1]
+    seeds3d: [1]
+    sweep: [0.01, 0.1, 0.6, 0.995]
+    skip: [spheres2d_mono]
+  # The committed runs of paper/data/ (about four core-hours here).
+  long:
+    width3d: 16.0
+    width2d: 32.0
+    width_sweep: 8.0
+    height: 400.0
+    warmup3d: 120.0
+    duration3d: 180.0
+    warmup2d: 500.0
+    duration2d: 1500.0
+    warmup_sweep: 100.0
+    duration_sweep: 150.0
+    seeds: [1, 2]
+    seeds3d: [1, 2]
+    sweep: [0.01, 0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
+    checkpoint: 100.0
+    runs:
+      disks_mono: {seeds: [1]}
+      spheres3d_poly01: {width3d: 8.0, seeds3d: [1]}
+      spheres3d_mono: {width3d: 8.0, seeds3d: [1]}
+    skip: [spheres2d_mono]
+  # The published sizes and run lengths: for a cluster.
+  paper:
+    width3d: 32.0
+    width2d: 32.0
+    width_sweep: 16.0
+    height: 400.0
+    warmup3d: 1000.0
+    duration3d: 10000.0
+    warmup2d: 1000.0
+    duration2d: 10000.0
+    warmup_sweep: 1000.0
+    duration_sweep: 10000.0
+    seeds: [1]
+    seeds3d: [1]
+    sweep: [0.01, 0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
+    checkpoint: 500.0
+
+# Variants: named sets of scene overrides for some runs, in the syntax of `chute run --set`
+# (key.path=TOML value; a bare word is a string). Made by
+#   snakemake --cores 2 variant --config scale=smoke variant=NAME
+# into results/<scale>/<NAME>/ (the baseline stays in results/<scale>/). A key the chosen
+# restitution law does not read is an error, so a new law replaces the whole table.
+variants:
+  mu09:
+    runs: [disks_poly15]
+    set: ['restitution={ law = "constant", mu = 0.9 }']
+  p03:
+    runs: [disks_poly15, spheres2d_poly15]
+    set: [walls.bottom.p=0.3]
+
+# Cluster resources of the simulation runs (rule `run`). runtime (minutes, per attempt; a retry
+# asks for `attempt` times as much) = margin x the planner's prediction (figures/analysis/cost.py,
+# from the committed accuracy study) where it has one, at least `min_runtime`; otherwise the
+# scale's `default_runtime`.
+cluster:
+  margin: 2.0
+  min_runtime: 10
+  default_runtime:
+    smoke: 10
+    quick: 120
+    long: 1440
+    paper: 4320
+  # the partition's time limit, if any (minutes): a run cut there resumes from its checkpoint
+  max_runtime: null
+  mem_mb: 4000
+  # -march=native for the binary (rule `binary`); the SLURM profile turns it off
+  # (config/slurm.yaml), since the binary is built on the login node and runs on compute nodes.
+  native: true

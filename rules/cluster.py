@@ -1,0 +1,82 @@
+"""Cluster resources of the simulation runs: the wall-clock minutes a run asks for.
+
+runtime = margin x the planner's prediction (figures/analysis/cost.py, the cost model fitted on the
+committed accuracy study paper/data/accuracy.json, applied as figures/plan.py does), at least
+`min_runtime`, times the attempt (a retry after a time-out asks for more and resumes from its
+checkpoint). Where the model has nothing for a run (no committed run of its geometry, or the study
+or numpy missing) the scale's `default_runtime` of config/config.yaml is used, times the attempt;
+`max_runtime`, when set, caps it (a run cut there is resumed from its checkpoint by the retry).
+"""
+import functools
+import json
+import math
+import pathlib
+import sys
+
+import scales
+import scenes
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+STUDY = ROOT / "paper" / "data" / "accuracy.json"
+
+
+@functools.lru_cache(maxsize=1)
+def _model():
+    """(study, cost model), or None when either cannot be had."""
+    try:
+        sys.path.insert(0, str(ROOT / "figures"))
+        from analysis import cost
+        with open(STUDY) as f:
+            study = json.load(f)
+        return study, cost.CostModel(study, study["runs"])
+    except Exception:  # noqa: BLE001 -- no model: the stated default
+        return None
+
+
+def summary(scene):
+    """The planner's summary of a scene dict (figures/plan.py scene_summary, without the file)."""
+    D = int(scene["dimension"])
+    box = scene["box"]["size"]
+    bottom = scene.get("walls", {}).get("bottom", {})
+    return dict(D=D, grains=int(scene["grains"]["count"]), width=float(box[0]),
+                height=float(box[1]), depth=float(box[2]) if D == 3 else 0.0,
+                p=float(bottom.get("p", 0.0)) if bottom.get("type") == "sieve" else 0.0,
+                polydispersity=float(scene["grains"].get("polydispersity", 0.15)),
+                duration=float(scene["run"]["duration"]), warmup=float(scene["run"]["warmup"]))
+
+
+@functools.lru_cache(maxsize=None)
+def predicted_seconds(run, scale, seed):
+    """The planner's wall-clock seconds of a run, or None."""
+    m = _model()
+    if m is None:
+        return None
+    study, cm = m
+    try:
+        sc = summary(scenes.build(run, scale, seed))
+        nu, _ = cm.nu_scene(study, sc)
+        return cm.wall_nu(sc["D"], sc["grains"], sc["warmup"] + sc["duration"], nu)
+    except Exception:  # noqa: BLE001 -- a geometry the model has no runs of
+        return None
+
+
+def runtime(config, run, scale, seed, attempt=1):
+    """Minutes a run asks for at this attempt."""
+    c = config.get("cluster", {})
+    s = predicted_seconds(run, scale, int(seed))
+    if s is None:
+        minutes = c.get("default_runtime", {}).get(scale, 4320)
+    else:
+        minutes = max(c.get("min_runtime", 10), math.ceil(c.get("margin", 2.0) * s / 60))
+    minutes *= attempt
+    if c.get("max_runtime"):  # a partition's limit: a longer run continues from its checkpoint
+        minutes = min(minutes, c["max_runtime"])
+    return int(minutes)
+
+
+if __name__ == "__main__":  # a table of the runtimes of a scale: cluster.py SCALE
+    cfg = scales.load()
+    for r, s in scales.all_runs(sys.argv[1]):
+        p = predicted_seconds(r, sys.argv[1], s)
+        print(f"{r}_s{s}: predicted {'-' if p is None else f'{p / 3600:.2f} h'}, "
+              f"asks {runtime(cfg, r, sys.argv[1], s)} min")
