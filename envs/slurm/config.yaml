@@ -1,18 +1,44 @@
-# Snakemake 7.21 profile for a SLURM cluster: snakemake --profile envs/slurm paper --config scale=paper
-# Set your account and partition below (or on the command line with --default-resources).
-# Runtime in minutes: a paper-scale 3D run (43,200 grains, 11,000 time units) takes about
-# 60 wall-clock hours on one core of the machine the timings of docs/workflow.md come from; a 2D run about 2.
+# Snakemake 7.21 profile for a SLURM cluster:
+#   snakemake --profile envs/slurm figures paper --config scale=paper
+# (Snakemake 8 and later: envs/slurm8/.) Set your account and partition below (or on the command
+# line with --default-resources). Only the simulation runs (rules run, run_paper, accuracy_warm,
+# accuracy_run) are submitted; every other rule is a localrule and runs where snakemake runs.
+#
+# Runtime: rule run asks for cluster.margin (2) x the planner's prediction of each run
+# (rules/cluster.py, the cost model of figures/analysis/cost.py) in minutes, or the scale's
+# cluster.default_runtime (config/config.yaml), times the attempt: a paper-scale 3D run
+# (43,200 grains, 11,000 time units; predicted 35 h, about 60 h measured, docs/workflow.md)
+# asks for 4233 minutes, a 2D run for one to four hours. Do not set run:runtime here: it would
+# replace those. cluster.max_runtime caps the request at a partition's limit.
+#
+# Time limits: a run killed by SIGTERM or SIGUSR1 writes its checkpoint
+# (results/<scale>/runs/RUN.h5.ckpt) and exits with status 4; the retry (retries: 2, with
+# `attempt` times the runtime) or the next snakemake call continues it there (--resume).
+# SLURM sends SIGTERM at the time limit and SIGKILL KillWait seconds later (often 30 s); to warn
+# the run earlier, slurm_extra below asks for SIGTERM 300 s before the limit. Snakemake 7.21 runs
+# each job inside an `srun` step of the batch job, and the plain form --signal=TERM@300 signals
+# the job steps; --signal=B:TERM@300 signals only the batch shell (not the processes under srun),
+# so use the B: form only where the simulator is started from the batch script itself (or the
+# batch script forwards the signal to it).
+#
+# config/slurm.yaml (configfile below) builds the binary without -march=native
+# (-DCHUTE_NATIVE=OFF): it is built where snakemake runs and runs on the compute nodes. A
+# --configfile on the command line replaces this one; give both then.
 slurm: true
 jobs: 50
 latency-wait: 60
 rerun-incomplete: true
 printshellcmds: true
 keep-going: true
+retries: 2
+configfile:
+  - config/slurm.yaml
 default-resources:
   - slurm_account=YOUR_ACCOUNT
   - slurm_partition=YOUR_PARTITION
   - runtime=120
   - mem_mb=2000
 set-resources:
-  - run:runtime=4320
-  - run:mem_mb=4000
+  - run:slurm_extra=--signal=TERM@300
+  - run_paper:slurm_extra=--signal=TERM@300
+  - accuracy_run:slurm_extra=--signal=TERM@300
