@@ -11,8 +11,10 @@ the clock of this test):
 import json
 import math
 import os
+import pathlib
 import subprocess
 import sys
+import tomllib
 
 import numpy as np
 import pytest
@@ -103,7 +105,8 @@ def test_planner_plans_the_paper_scene():
     r = plan(SCENE, "--target", "alpha=0.05", "--target", "phi=1e-3", "--json")
     assert r.returncode == 0, r.stderr
     p = json.loads(r.stdout)
-    assert p["scene"]["grains"] == 2400 and p["scene"]["D"] == 2
+    written = tomllib.loads(pathlib.Path(SCENE).read_text())
+    assert p["scene"]["grains"] == written["grains"]["count"] and p["scene"]["D"] == 2
     for key in ("alpha", "phi"):
         t = p["targets"][key]
         assert t["length"] > 0 and t["wall_seconds"] > 0
