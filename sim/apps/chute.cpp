@@ -1,6 +1,7 @@
 // The `chute` command line: run | check (each with --help) | --help | --version. Exit status: 0
 // done, 2 bad input (an output that cannot be created included, checked before the run), 3 broken
-// invariant, 1 anything else (e.g. the output cannot be written: disk full).
+// invariant (a stall included), 4 stopped by SIGTERM or SIGUSR1 after a checkpoint (resume me), 1
+// anything else (e.g. the output cannot be written: disk full).
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "io/h5_writer.hpp"
 #include "io/output_path.hpp"
 #include "io/run.hpp"
+#include "io/watch.hpp"
 #include "io/scene.hpp"
 
 namespace {
@@ -105,6 +107,9 @@ int main(int argc, char** argv) {
   } catch (const chute::InputError& e) {
     std::fprintf(stderr, "chute: %s\n", e.what());
     return 2;
+  } catch (const chute::Interrupted& e) {
+    std::fprintf(stderr, "chute: %s\n", e.what());
+    return chute::kExitInterrupted;
   } catch (const chute::InvariantError& e) {
     std::fprintf(stderr, "chute: broken invariant: %s\n", e.what());
     return 3;

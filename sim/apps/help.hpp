@@ -18,7 +18,8 @@ inline constexpr const char* kUsage =
     "       chute check SCENE.toml [--set key.path=value]...\n"
     "       chute --help | --version\n"
     "'chute run --help' and 'chute check --help' describe the options.\n"
-    "Exit status: 0 done, 2 bad input, 3 broken invariant, 1 other failure.\n";
+    "Exit status: 0 done, 2 bad input, 3 broken invariant (a stall included), 4 stopped by\n"
+    "SIGTERM or SIGUSR1 after a checkpoint (run again with --resume), 1 other failure.\n";
 
 inline constexpr const char* kSetHelp =
     "  --set key.path=value  put one TOML value into the scene before it is checked\n"
@@ -45,7 +46,8 @@ inline std::string help(std::string_view command) {
          "  --resume              continue from the checkpoint OUT.h5.ckpt when it exists,\n"
          "                        start afresh when it does not\n"
          "  -h, --help            print this help\n\n" +
-         kReference + "Exit status: 0 done, 2 bad input, 3 broken invariant, 1 other failure.\n";
+         kReference + "Exit status: 0 done, 2 bad input, 3 broken invariant (a stall included), 4 stopped by\n"
+    "SIGTERM or SIGUSR1 after a checkpoint (run again with --resume), 1 other failure.\n";
 }
 
 }  // namespace chute::cli

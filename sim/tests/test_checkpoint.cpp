@@ -149,6 +149,32 @@ TEST_P(Checkpoint, KilledAndResumedRunsGiveTheUninterruptedFile) {
             (std::set<std::string>{scene_, "ref.h5", "ref.h5.xmf", "out.h5", "out.h5.xmf"}));
 }
 
+// SIGTERM (or SIGUSR1, as a batch system sends before its time limit) mid-run: the run writes a
+// checkpoint at its next clock rebase and exits with status 4; --resume then finishes it with
+// the uninterrupted run's file.
+TEST_P(Checkpoint, SignalledRunCheckpointsAndResumesExactly) {
+  const double wall = reference();
+  int stopped = 0;
+  for (int sig : {SIGTERM, SIGUSR1}) {
+    const pid_t pid = start({"-o", "out.h5"});
+    std::this_thread::sleep_for(std::chrono::duration<double>(0.3 * wall));
+    kill(pid, sig);
+    const Outcome r = finish(pid);
+    if (r.status == 0) continue;  // finished before the signal arrived: nothing to resume
+    ASSERT_EQ(r.status, 4) << r.err;
+    ++stopped;
+    EXPECT_NE(r.err.find("stopped by a signal"), std::string::npos) << r.err;
+    ASSERT_TRUE(fs::exists(path("out.h5.ckpt")));
+    EXPECT_FALSE(fs::exists(path("out.h5")));
+    const Outcome again = run({"-o", "out.h5", "--resume"});
+    ASSERT_EQ(again.status, 0) << again.err;
+    expect_same_as_reference();
+    fs::remove(path("out.h5"));
+    fs::remove(path("out.h5.xmf"));
+  }
+  EXPECT_GT(stopped, 0) << "every run finished before its signal";
+}
+
 // A kill between a checkpoint's .tmp and its rename leaves the previous checkpoint, which
 // resumes (the final file keeps the preparation time it records) to the uninterrupted file.
 // Checkpoints come at t = 1, 2, ..., 11, the warm-up ends at 4; k = 1: none yet, a fresh start.

@@ -29,6 +29,7 @@ struct ChuteRun {
   double waiting_mass_time = 0.0; // integral of the waiting line's mass over [t0, t1]
   int waiting_end = 0;            // grains waiting at t1
   double feed = 0.0;              // y-momentum the sieve's drop gave re-entering grains in [t0, t1]
+  double v0_max = 0.0;            // largest initial speed
   double seconds = 0.0;           // wall-clock seconds of the whole run
   double measured_seconds = 0.0;  // wall-clock seconds of the measured interval
   long long measured_events = 0;
@@ -49,6 +50,7 @@ ChuteRun<D> run_chute(const std::string& scene, const std::vector<std::string>& 
   r.world = build_world<D>(r.scene);
   const State<D> start = initial_state<D>(r.scene, r.world);
   for (double m : start.mass) r.mass += m;
+  for (const Vec<D>& v : start.v) r.v0_max = std::max(r.v0_max, v.norm());
   const auto wall0 = std::chrono::steady_clock::now();
   Engine<D, Mode::gravity> e(r.world, start);
   try {
@@ -182,18 +184,25 @@ void inside_walls(const ChuteRun<D>& r) {
   EXPECT_EQ(outside, 0);
 }
 
-// No overlap beyond 1e-9, no InvariantError, the requested end reached; events/s printed.
+// No overlap beyond 1e-9, no InvariantError, the requested end reached; events/s printed. No
+// storm of bookkeeping events: besides cube exits, events are mostly collisions; and cube exits
+// stay below their kinematic bound. A grain is recentred in its cube (half-width h) at each exit,
+// so it exits at most |v| / h times per time unit, and |v| <= v_max = sqrt(v0^2 + 2 g L_y) (the
+// sieve, the lid and the walls reflect without gain; collisions dissipate; re-entry keeps v).
 template <int D>
 void run_clean(const ChuteRun<D>& r) {
   const double t_end = r.scene.run.warmup + r.scene.run.duration;
+  const double v_max = std::sqrt(r.v0_max * r.v0_max + 2.0 * r.scene.g * r.world.L[1]);
+  const double exits_bound = r.scene.grains->count * t_end * v_max / r.world.h;
   std::printf(
-      "D = %d, p = %.2f: %lld events (%lld collisions) to t = %.6g in %.2f s, %.3g events/s "
-      "measured, max overlap %.3g\n",
-      D, r.scene.walls[1][0].p, r.counters.events, r.counters.collisions, r.t1, r.seconds,
-      r.measured_events / r.measured_seconds, r.counters.max_overlap);
+      "D = %d, p = %.2f: %lld events (%lld collisions, %lld cube exits, bound %.3g) to t = %.6g "
+      "in %.2f s, %.3g events/s measured, max overlap %.3g\n",
+      D, r.scene.walls[1][0].p, r.counters.events, r.counters.collisions, r.counters.cube_exits,
+      exits_bound, r.t1, r.seconds, r.measured_events / r.measured_seconds, r.counters.max_overlap);
   ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.t1, t_end);
-  EXPECT_GT(r.counters.collisions, r.counters.events / 4);
+  EXPECT_GT(r.counters.collisions, (r.counters.events - r.counters.cube_exits) / 2);
+  EXPECT_LT(r.counters.cube_exits, exits_bound);
   EXPECT_LT(r.counters.max_overlap, 1e-9);
 }
 

@@ -213,6 +213,33 @@ TEST_F(Cli, BrokenInvariantExitsThree) {
   }
 }
 
+// A closed chute (p = 1) settles into a pile whose grains, at rest on grains at rest, keep
+// colliding: simulated time slows to a crawl. With a window of 1 s (and 3e3 events per grain per
+// time unit, 30 times a flowing chute's) the stall is named within seconds: exit 3, the message
+// says what happened and what may help, and a checkpoint is left from which --resume continues
+// the same scene (and stalls again).
+TEST_F(Cli, StalledPileExitsThreeWithACheckpoint) {
+  for (int d : {2, 3}) {
+    const std::string scene = copy_scene(chute_scene(d));
+    const std::string sets =
+        " --set walls.bottom.p=1.0 --set run.warmup=0 --set run.duration=10000"
+        " --set run.stall_window=1 --set run.stall_rate=3e3";
+    const Result r = chute("run " + scene + " -o out.h5 --quiet" + sets);
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_NE(r.err.find("chute: broken invariant: stalled at t = "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("events per grain per time unit"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+    EXPECT_EQ(files(), (std::set<std::string>{scene, "out.h5.ckpt"}));
+    if (d == 2) {  // the checkpoint resumes (the same scene stalls again)
+      const Result again = chute("run " + scene + " -o out.h5 --quiet --resume" + sets);
+      EXPECT_EQ(again.status, 3) << again.err;
+      EXPECT_NE(again.err.find("stalled"), std::string::npos) << again.err;
+    }
+    fs::remove(work_ / "out.h5.ckpt");
+    fs::remove(work_ / scene);
+  }
+}
+
 // An output that cannot be created is refused before the run (no progress or summary lines, not
 // --quiet) in one line naming it and the reason; nothing is written.
 TEST_F(Cli, OutputThatCannotBeCreatedExitsTwoBeforeTheRun) {

@@ -52,6 +52,10 @@ class Engine {
   EngineImage<D> image() const;
   // Called after every clock rebase but the first (at construction), inside run_until().
   void on_rebase(std::function<void()> hook) { on_rebase_ = std::move(hook); }
+  // Called every 2^16 events inside run_until() (watchdogs: stalls, signals). The hook may call
+  // rebase_now() and then image(), and may throw to end the run.
+  void on_tick(std::function<void()> hook) { on_tick_ = std::move(hook); }
+  void rebase_now() { rebase(now_); }
 
   // Deliver pair collisions and/or face hits to `sink` from now on.
   void add_sink(EventSink* sink, bool pairs, bool faces) {
@@ -132,7 +136,7 @@ class Engine {
   Neighbours<D> nb_;
   double now_ = 0.0, origin_ = 0.0, scale0_ = 1.0, t_rebase_ = 0.0, rmax_ = 0.0;
   std::vector<EventSink*> pair_sinks_, face_sinks_;
-  std::function<void()> on_rebase_;
+  std::function<void()> on_rebase_, on_tick_;
   double progress_every_ = 0.0, t_total_ = 0.0, t_start_ = 0.0, last_progress_wall_ = 0.0;
   long long last_progress_events_ = 0;
   double stuck_check_time_ = -1.0;

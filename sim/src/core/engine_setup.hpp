@@ -264,6 +264,7 @@ void Engine<D, M>::run_until(double t_abs) {
     }
     if ((++counters.events & 0xFFFF) == 0) {
       if (progress_every_ > 0.0) report_progress();
+      if (on_tick_) on_tick_();
       if ((counters.events & 0x3FFFFF) == 0) {  // every 2^22 events: is time still advancing?
         const double t_now = time();
         if ((t_now - stuck_check_time_) * kCollapseRate * n_ < 0x400000)

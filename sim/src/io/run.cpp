@@ -19,6 +19,7 @@
 #include "io/checkpoint.hpp"
 #include "io/collision_log.hpp"
 #include "io/h5_writer.hpp"
+#include "io/watch.hpp"
 #include "observers/observer.hpp"
 #include "observers/snapshots.hpp"
 
@@ -147,8 +148,7 @@ void run_engine(const Scene& s, const RunOptions& o) {
   auto measure0 = Clock::now();  // this process's start of the measured time (set below)
   const long long every = rebases_per_checkpoint(s);
   int written = 0;
-  engine.on_rebase([&] {
-    if (every == 0 || (engine.counters.rebases - 1) % every != 0) return;
+  auto save = [&] {  // a checkpoint of the engine just rebased
     H5Writer w(ckpt);
     write_checkpoint_state<D>(w, s, engine.image());
     Progress q = p;
@@ -161,6 +161,24 @@ void run_engine(const Scene& s, const RunOptions& o) {
     w.seal();
     test_kill_before_rename(++written);
     w.commit();
+  };
+  catch_stop_signals();
+  engine.on_rebase([&] {  // a stop signal ends the run at the next rebase, so a resume is exact
+    if (stop_requested()) {
+      save();
+      throw Interrupted("stopped by a signal: checkpoint at t = " + std::to_string(engine.time()) +
+                        " written to " + ckpt + "; run again with --resume");
+    }
+    if (every == 0 || (engine.counters.rebases - 1) % every != 0) return;
+    save();
+  });
+  StallWatch stall(s.run.stall_window, s.run.stall_rate);
+  engine.on_tick([&] {  // a stall: checkpoint at the present, then end the run
+    const auto stalled = stall.check(engine.counters.events, engine.time(), n);
+    if (!stalled) return;
+    engine.rebase_now();
+    save();
+    throw StallError(*stalled);
   });
 
   if (!o.quiet) engine.set_progress(s.run.progress_every, s.run.warmup + s.run.duration);

@@ -92,6 +92,8 @@ void read_run(SceneReader& top, RunSpec& run) {
   run.shell = r->number("shell", run.shell, positive);
   run.progress_every = r->number("progress_every", run.progress_every, positive);
   run.overlap_tolerance = r->number("overlap_tolerance", run.overlap_tolerance, positive);
+  run.stall_rate = r->number("stall_rate", run.stall_rate, positive);
+  run.stall_window = r->number("stall_window", run.stall_window, positive);
   r->finish();
 }
 

@@ -77,6 +77,8 @@ struct RunSpec {
   double shell = 0.4;                   // neighbour box half-width, in units of a
   double progress_every = 5.0;          // wall seconds between progress lines
   double overlap_tolerance = 1e-9;      // invariant check (units of a), exit 3 beyond it
+  double stall_rate = 3e4;              // stall: events per grain per time unit, over
+  double stall_window = 60.0;           // this many wall-clock seconds: exit 3
   bool operator==(const RunSpec&) const = default;
 };
 

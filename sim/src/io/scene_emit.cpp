@@ -129,7 +129,9 @@ std::string to_toml(const Scene& s) {
            {"rebase_every", format_number(r.rebase_every)},
            {"shell", format_number(r.shell)},
            {"progress_every", format_number(r.progress_every)},
-           {"overlap_tolerance", format_number(r.overlap_tolerance)}});
+           {"overlap_tolerance", format_number(r.overlap_tolerance)},
+           {"stall_rate", format_number(r.stall_rate)},
+           {"stall_window", format_number(r.stall_window)}});
   section(out, "output", {{"collision_log", s.output.collision_log ? "true" : "false"}});
   if (s.checkpoint_every) section(out, "checkpoint", {{"every", format_number(*s.checkpoint_every)}});
   observe(out, s.observe);
