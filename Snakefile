@@ -50,7 +50,10 @@ localrules:
     reduce,
     variant,
     measure,
+    provenance,
     figure,
+    provenance_committed,
+    figure_committed,
     data,
     reduce_data,
     measure_committed,
@@ -72,6 +75,7 @@ if _unplaced:
 rule figures:
     input:
         expand("results/{scale}/figures/{fig}.{ext}", scale=SCALE, fig=FIGURES, ext=["pdf", "png"]),
+        expand("results/committed/figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         rules.figure_accuracy.output,
 
 

@@ -104,7 +104,7 @@ def main():
             r"$P$ ($Mg/a^2$)"]
     for i, x in enumerate(ax):
         x.set_ylabel(ylab[i]), x.set_xlabel(r"$y$ ($a$)"), style.label(x, "bcde"[i])
-    style.save(fig, a.out)
+    style.save(fig, a.out, style.source(a.numbers))
 
 
 if __name__ == "__main__":

@@ -46,7 +46,7 @@ def main():
     if w is None:
         for x in ax:
             style.note(x, f"no {RUN} width profiles")
-        style.save(fig, a.out)
+        style.save(fig, a.out, style.source(a.numbers))
         return
     x, heights, ly, n = w["x"][0], w["heights"][0], inf["box"][1], w["samples"][0]
     for h, shade in zip(GLASS, SHADES):
@@ -76,7 +76,7 @@ def main():
     if np.isfinite(frac):
         note += f"\nside walls carry {100 * frac:.1f}% of the weight"
     style.note(ax[0], note, x=0.03, ha="left")
-    style.save(fig, a.out)
+    style.save(fig, a.out, style.source(a.numbers))
 
 
 if __name__ == "__main__":

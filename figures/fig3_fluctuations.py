@@ -65,7 +65,7 @@ def main():
              "; labels: sieve $p$") if sections else None
     ax.legend(loc="best", title=title, title_fontsize=6)
     style.plain_log_ticks(ax)
-    style.save(fig, a.out)
+    style.save(fig, a.out, style.source(a.numbers))
 
 
 if __name__ == "__main__":

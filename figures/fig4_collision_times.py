@@ -124,7 +124,7 @@ def main():
         style.label(x, letter)
         x.set_xlabel(r"$\tau$ ($\sqrt{a/g}$)")
     ax[0].set_ylabel(r"$N(\tau)$ (counts per unit $\tau$)")
-    style.save(fig, a.out)
+    style.save(fig, a.out, style.source(a.numbers))
 
 
 if __name__ == "__main__":

@@ -128,7 +128,7 @@ def main():
                                   r"$N(\tau)$ (counts per unit $\tau$)")):
         style.label(x, letter)
         x.set(xlabel=xl, ylabel=yl)
-    style.save(fig, a.out)
+    style.save(fig, a.out, style.source(a.numbers))
 
 
 if __name__ == "__main__":

@@ -1,10 +1,11 @@
 """The figures' shared look: serif fonts at two-column article sizes, panel labels, guide lines.
 
-    import style; fig = style.figure("full", 3.0); ...; style.save(fig, "out/fig4")
+    import style; fig = style.figure("full", 3.0); ...; style.save(fig, "out/fig4", style.source(numbers))
 
 Widths: one column 3.4 in, the full page 7 in. `save` writes PREFIX.pdf (fonts embedded as
 TrueType, pdf.fonttype 42) and PREFIX.png, each through a temporary file and a rename.
 """
+import json
 import os
 
 import matplotlib
@@ -99,11 +100,30 @@ def pm(value, err, fmt=".2f"):
     return f"{value:{fmt}}" + (rf"\pm{err:{fmt}}" if ok else "")
 
 
-def save(fig, prefix):
-    """Writes prefix.pdf and prefix.png atomically (a temporary name, then os.replace)."""
+def source(numbers):
+    """The label of the runs a figure shows ("committed long runs", "scale: quick"), with the
+    code that measured them, from the provenance record beside its numbers file
+    (figN.json -> figN.provenance.json, figures/provenance.py); None without a record."""
+    path = os.path.splitext(numbers)[0] + ".provenance.json"
+    try:
+        with open(path) as f:
+            rec = json.load(f)
+    except (OSError, ValueError):
+        return None
+    label = rec.get("label") or f"scale: {rec.get('scale', '?')}"
+    return f"{label} ({rec['describe']})" if rec.get("describe") else label
+
+
+def save(fig, prefix, source=None):
+    """Writes prefix.pdf and prefix.png atomically (a temporary name, then os.replace), with
+    `source` (style.source) as a small footer in the lower right corner; the PDF carries no
+    creation date, so the same figure gives the same file."""
+    if source:
+        fig.text(0.995, 0.004, source, ha="right", va="bottom", fontsize=5, color="0.45")
     os.makedirs(os.path.dirname(os.path.abspath(prefix)), exist_ok=True)
     for ext in ("pdf", "png"):
         tmp = f"{prefix}.tmp.{ext}"
-        fig.savefig(tmp, format=ext)
+        meta = {"CreationDate": None} if ext == "pdf" else None
+        fig.savefig(tmp, format=ext, metadata=meta)
         os.replace(tmp, f"{prefix}.{ext}")
     plt.close(fig)

@@ -1,4 +1,5 @@
-# Shared by the rule files: the interpreter, the scale, the variant, the runs of a figure.
+# Shared by the files of rules/ - the interpreter, the scale, the variant, the runs of a figure, the
+# committed long runs of a figure.
 import sys
 
 sys.path.insert(0, str(Path(workflow.basedir) / "rules"))
@@ -27,3 +28,9 @@ ALL_RUN_NAMES = sorted({r for s in SCALES for r in RUNS + scales.sweep_runs(s)})
 TREE = "({})(/({}))?".format("|".join(re.escape(s) for s in SCALES),
                              "|".join(re.escape(v) for v in VARIANTS) or "(?!)")
 
+
+
+def committed_runs(w):
+    """The committed long runs of a figure (paper/data/), read through ancient()."""
+    return [ancient(f"paper/data/{r}_s{s}.h5")
+            for r in present(LONG, FIGURE_RUNS[w.fig](LONG)) for s in seeds(r, LONG)]

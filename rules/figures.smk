@@ -1,4 +1,8 @@
-# Measurements and figures of one scale: each figure reads only the runs it shows.
+# Measurements and figures of one scale: each figure reads only the runs it shows. Beside each
+# figure's numbers a provenance record (figN.provenance.json, figures/provenance.py): the commit
+# and `git describe --dirty`, the scale, the run files read with their sizes and git_commit.
+# Figures 1-5 of the committed long runs (paper/data/, through ancient() like the table) are drawn
+# into results/committed/figures/; each figure names its source in a footer.
 
 ANALYSIS = sorted(str(p.relative_to(workflow.basedir))
                   for p in Path(workflow.basedir).glob("figures/analysis/*.py"))
@@ -26,12 +30,31 @@ rule measure:
         "--scale {wildcards.scale} --out {output} > {log} 2>&1"
 
 
+rule provenance:
+    input:
+        runs=lambda w: run_files(w.scale, w.fig),
+        numbers="results/{scale}/numbers/{fig}.json",
+        script="figures/provenance.py",
+    output:
+        "results/{scale}/numbers/{fig}.provenance.json",
+    log:
+        "results/{scale}/logs/provenance_{fig}.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} record --figure {wildcards.fig} --scale {wildcards.scale} "
+        "--label 'scale: {wildcards.scale}' --out {output} {input.runs} > {log} 2>&1"
+
+
 rule figure:
     input:
         runs=lambda w: run_files(w.scale, w.fig),
         numbers="results/{scale}/numbers/{fig}.json",
         script=lambda w: next(str(p.relative_to(workflow.basedir))
                               for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
+        provenance="results/{scale}/numbers/{fig}.provenance.json",
         style="figures/style.py",
         loading="figures/runs.py",
     output:
@@ -46,3 +69,45 @@ rule figure:
     shell:
         "{params.py} {input.script} --runs results/{wildcards.scale}/reduced --numbers {input.numbers} "
         "--out results/{wildcards.scale}/figures/{wildcards.fig} > {log} 2>&1"
+
+
+rule provenance_committed:
+    input:
+        runs=committed_runs,
+        numbers="results/committed/numbers/{fig}.json",
+        script="figures/provenance.py",
+    output:
+        "results/committed/numbers/{fig}.provenance.json",
+    log:
+        "results/committed/logs/provenance_{fig}.log",
+    params:
+        py=PY,
+        long=LONG,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} record --figure {wildcards.fig} --scale {params.long} "
+        "--label 'committed long runs' --out {output} {input.runs} > {log} 2>&1"
+
+
+rule figure_committed:
+    input:
+        runs=committed_runs,
+        numbers="results/committed/numbers/{fig}.json",
+        provenance="results/committed/numbers/{fig}.provenance.json",
+        script=lambda w: next(str(p.relative_to(workflow.basedir))
+                              for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
+        style="figures/style.py",
+        loading="figures/runs.py",
+    output:
+        pdf="results/committed/figures/{fig}.pdf",
+        png="results/committed/figures/{fig}.png",
+    log:
+        "results/committed/logs/{fig}.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} --runs paper/data --numbers {input.numbers} "
+        "--out results/committed/figures/{wildcards.fig} > {log} 2>&1"

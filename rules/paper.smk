@@ -1,5 +1,9 @@
 # The article: generated numbers and table, then latexmk. The table sets the committed long runs
-# (paper/data/) beside the published numbers; the figures and \resFig values come from SCALE.
+# (paper/data/) beside the published numbers; so do Figures 1-5 (results/committed/figures/,
+# included through \figfile and labelled by \figsource of generated/figures.tex, which setup.tex
+# inputs); the \resFig values come from SCALE, whose figures (results/<scale>/figures/) are drawn
+# too. The PDF carries the commit and `git describe --dirty` of its build (generated/pdfinfo.tex)
+# and no creation date (SOURCE_DATE_EPOCH: the commit's time), so it is reproducible.
 
 
 rule generated:
@@ -10,10 +14,12 @@ rule generated:
         published="figures/published.py",
         config="config/config.yaml",
         timings="paper/data/timings.json",
+        provenance="figures/provenance.py",
     output:
         numbers="paper/generated/numbers.tex",
         table="paper/generated/table.tex",
         setup="paper/generated/setup.tex",
+        figures="paper/generated/figures.tex",
     log:
         f"results/{SCALE}/logs/generated.log",
     params:
@@ -25,7 +31,9 @@ rule generated:
         "{params.py} {input.script} --scale {params.scale} "
         "--figure-numbers results/{params.scale}/numbers --committed results/committed/numbers "
         "--figures ../results/{params.scale}/figures/ "
-        "--timings {input.timings} --out paper/generated > {log} 2>&1"
+        "--timings {input.timings} --out paper/generated > {log} 2>&1 && "
+        "{params.py} {input.provenance} tex --figures ../results/committed/figures "
+        "--label 'committed long runs' --setup {output.setup} --out {output.figures} >> {log} 2>&1"
 
 
 rule paper:
@@ -33,15 +41,21 @@ rule paper:
         tex="paper/main.tex",
         bib="paper/refs.bib",
         generated=rules.generated.output,
-        figures=expand("results/{scale}/figures/{fig}.pdf", scale=SCALE, fig=FIGURES),
+        figures=expand("results/committed/figures/{fig}.pdf", fig=FIGURES),
+        scale_figures=expand("results/{scale}/figures/{fig}.pdf", scale=SCALE, fig=FIGURES),
+        provenance="figures/provenance.py",
         accuracy=rules.accuracy_generated.output,
         accuracy_figure=rules.figure_accuracy.output.pdf,
     output:
         "paper/main.pdf",
     log:
         f"results/{SCALE}/logs/paper.log",
+    params:
+        py=PY,
     conda:
         CONDA
     shell:
-        "cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error main.tex "
-        "> ../{log} 2>&1"
+        "{params.py} {input.provenance} pdfinfo --out paper/generated/pdfinfo.tex > {log} 2>&1 && "
+        "cd paper && SOURCE_DATE_EPOCH=$(git log -1 --format=%ct 2>/dev/null || echo 0) "
+        "FORCE_SOURCE_DATE=1 latexmk -pdf -interaction=nonstopmode -halt-on-error main.tex "
+        ">> ../{log} 2>&1"
