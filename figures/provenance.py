@@ -1,12 +1,13 @@
 """Provenance of the workflow's outputs: which code measured which run files, and the article's
 PDF metadata.
 
-    provenance.py record --figure fig1 --scale smoke --label "scale: smoke" --out X.provenance.json RUN.h5...
+    provenance.py record --figure fig1 --scale smoke --label "scale: smoke" --out provenance_fig1.json RUN.h5...
     provenance.py tex --figures ../results/committed/figures --label "committed long runs" \
         --setup paper/generated/setup.tex --out paper/generated/figures.tex
     provenance.py pdfinfo --out paper/generated/pdfinfo.tex
 
-`record` writes a JSON record beside a figure's numbers (results/<scale>/numbers/figN.json):
+`record` writes a JSON record beside a figure's numbers (results/<scale>/numbers/figN.json), as
+provenance_figN.json (not fig*.json, which figures/tables.py merges):
 the commit (`git rev-parse HEAD`), `git describe --always --dirty`, the scale, the variant (""
 for none), the label the figure prints (style.source), and each run file read, with its size in
 bytes and the `git_commit` attribute at the root of the HDF5 file (the commit of the binary that
@@ -103,13 +104,15 @@ FIGURES_TEX = r"""%% Written by figures/provenance.py (rules/paper.smk): the fil
 \newcommand{\figfile}[1]{%(dir)s/#1}
 \newcommand{\figlabel}{%(label)s}
 %% \figsource, after \includegraphics in a figure: its \caption starts with the label.
+%% (@ is a letter here; its catcode is restored at the end, as main.tex inputs this under \makeatletter.)
+\expandafter\edef\csname chute@figat\endcsname{\catcode`\noexpand\@=\the\catcode`\@\relax}
 \makeatletter
 \newcommand{\figsource}{\let\chute@plaincaption\caption
   \def\caption{\@ifnextchar[\chute@sourcecaption@opt\chute@sourcecaption}}
 \def\chute@sourcecaption#1{\chute@plaincaption{\chute@sourcelabel#1}}
 \def\chute@sourcecaption@opt[#1]#2{\chute@plaincaption[#1]{\chute@sourcelabel#2}}
 \def\chute@sourcelabel{\textit{%(Label)s.}\ }
-\makeatother
+\csname chute@figat\endcsname
 \InputIfFileExists{generated/pdfinfo.tex}{}{}
 """
 

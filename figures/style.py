@@ -103,8 +103,8 @@ def pm(value, err, fmt=".2f"):
 def source(numbers):
     """The label of the runs a figure shows ("committed long runs", "scale: quick"), with the
     code that measured them, from the provenance record beside its numbers file
-    (figN.json -> figN.provenance.json, figures/provenance.py); None without a record."""
-    path = os.path.splitext(numbers)[0] + ".provenance.json"
+    (DIR/figN.json -> DIR/provenance_figN.json, figures/provenance.py); None without a record."""
+    path = os.path.join(os.path.dirname(numbers), "provenance_" + os.path.basename(numbers))
     try:
         with open(path) as f:
             rec = json.load(f)

@@ -1,5 +1,5 @@
 # Measurements and figures of one scale: each figure reads only the runs it shows. Beside each
-# figure's numbers a provenance record (figN.provenance.json, figures/provenance.py): the commit
+# figure's numbers a provenance record (provenance_figN.json, figures/provenance.py): the commit
 # and `git describe --dirty`, the scale, the run files read with their sizes and git_commit.
 # Figures 1-5 of the committed long runs (paper/data/, through ancient() like the table) are drawn
 # into results/committed/figures/; each figure names its source in a footer.
@@ -36,7 +36,7 @@ rule provenance:
         numbers="results/{scale}/numbers/{fig}.json",
         script="figures/provenance.py",
     output:
-        "results/{scale}/numbers/{fig}.provenance.json",
+        "results/{scale}/numbers/provenance_{fig}.json",
     log:
         "results/{scale}/logs/provenance_{fig}.log",
     params:
@@ -54,7 +54,7 @@ rule figure:
         numbers="results/{scale}/numbers/{fig}.json",
         script=lambda w: next(str(p.relative_to(workflow.basedir))
                               for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
-        provenance="results/{scale}/numbers/{fig}.provenance.json",
+        provenance="results/{scale}/numbers/provenance_{fig}.json",
         style="figures/style.py",
         loading="figures/runs.py",
     output:
@@ -77,7 +77,7 @@ rule provenance_committed:
         numbers="results/committed/numbers/{fig}.json",
         script="figures/provenance.py",
     output:
-        "results/committed/numbers/{fig}.provenance.json",
+        "results/committed/numbers/provenance_{fig}.json",
     log:
         "results/committed/logs/provenance_{fig}.log",
     params:
@@ -94,7 +94,7 @@ rule figure_committed:
     input:
         runs=committed_runs,
         numbers="results/committed/numbers/{fig}.json",
-        provenance="results/committed/numbers/{fig}.provenance.json",
+        provenance="results/committed/numbers/provenance_{fig}.json",
         script=lambda w: next(str(p.relative_to(workflow.basedir))
                               for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
         style="figures/style.py",

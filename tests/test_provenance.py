@@ -37,7 +37,7 @@ def test_record_names_the_code_and_every_run_read(tmp_path):
     a = tiny_run(tmp_path / "disks_poly15_s1.h5", "abc123def456")
     b = tiny_run(tmp_path / "disks_poly15_s2.h5", b"0123456789ab")
     c = tiny_run(tmp_path / "disks_mono_s1.h5")
-    out = tmp_path / "numbers" / "fig4.provenance.json"
+    out = tmp_path / "numbers" / "provenance_fig4.json"
     provenance("record", "--figure", "fig4", "--scale", "smoke", "--variant", "mu09",
                "--label", "scale: smoke", "--out", str(out), a, b, c)
     rec = json.loads(out.read_text())
@@ -58,8 +58,8 @@ def test_record_without_variant_and_the_figure_footer(tmp_path):
     numbers.write_text("{}")
     run = tiny_run(tmp_path / "spheres3d_poly15_s1.h5", "feed")
     provenance("record", "--figure", "fig2", "--scale", "long", "--label", "committed long runs",
-               "--out", str(tmp_path / "fig2.provenance.json"), run)
-    rec = json.loads((tmp_path / "fig2.provenance.json").read_text())
+               "--out", str(tmp_path / "provenance_fig2.json"), run)
+    rec = json.loads((tmp_path / "provenance_fig2.json").read_text())
     assert rec["variant"] == ""
     import style
     label = style.source(str(numbers))
