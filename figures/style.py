@@ -13,9 +13,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib import ticker  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 import numpy as np  # noqa: E402
 
 WIDTH = {"column": 3.4, "full": 7.0}
+FOOTER = 0.1  # inches below a figure for its source (save)
 GUIDE = dict(color="0.6", lw=4, alpha=0.6, solid_capstyle="round", zorder=0)
 
 RC = {
@@ -116,14 +118,19 @@ def source(numbers):
 
 def save(fig, prefix, source=None):
     """Writes prefix.pdf and prefix.png atomically (a temporary name, then os.replace), with
-    `source` (style.source) as a small footer in the lower right corner; the PDF carries no
-    creation date, so the same figure gives the same file."""
+    `source` (style.source) as a small footer in a strip of FOOTER inches added below the
+    figure (its drawing and width unchanged); the PDF carries no creation date, so the same
+    figure gives the same file."""
+    bbox = None
     if source:
-        fig.text(0.995, 0.004, source, ha="right", va="bottom", fontsize=5, color="0.45")
+        w, h = fig.get_size_inches()
+        fig.text(0.995, -FOOTER / 2 / h, source, ha="right", va="center", fontsize=5,
+                 color="0.45")
+        bbox = Bbox.from_bounds(0, -FOOTER, w, h + FOOTER)
     os.makedirs(os.path.dirname(os.path.abspath(prefix)), exist_ok=True)
     for ext in ("pdf", "png"):
         tmp = f"{prefix}.tmp.{ext}"
         meta = {"CreationDate": None} if ext == "pdf" else None
-        fig.savefig(tmp, format=ext, metadata=meta)
+        fig.savefig(tmp, format=ext, metadata=meta, bbox_inches=bbox)
         os.replace(tmp, f"{prefix}.{ext}")
     plt.close(fig)
