@@ -26,18 +26,21 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CHUTE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CHUTE_GIT_COMMIT)
-  set(CHUTE_GIT_COMMIT "unknown")
-endif()
+# The build's identity (git describe --dirty), refreshed at every build: sim/src/io/version.hpp.
+set(CHUTE_STAMP ${CMAKE_BINARY_DIR}/generated/chute_stamp.hpp)
+add_custom_target(chute_stamp
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CHUTE_STAMP}
+                          -P ${CMAKE_SOURCE_DIR}/sim/cmake/stamp.cmake
+                  BYPRODUCTS ${CHUTE_STAMP} COMMENT "stamping git describe --dirty")
 
 file(GLOB_RECURSE CHUTE_SOURCES CONFIGURE_DEPENDS sim/src/*.cpp)
 add_library(chute_lib STATIC ${CHUTE_SOURCES})
 target_include_directories(chute_lib PUBLIC sim/src ${HDF5_INCLUDE_DIRS})
+target_include_directories(chute_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(chute_lib chute_stamp)
 target_link_libraries(chute_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
 target_compile_definitions(chute_lib PUBLIC CHUTE_VERSION="${PROJECT_VERSION}"
-                           CHUTE_GIT_COMMIT="${CHUTE_GIT_COMMIT}" ${HDF5_C_DEFINITIONS})
+                           ${HDF5_C_DEFINITIONS})
 
 add_executable(chute sim/apps/chute.cpp)
 target_link_libraries(chute PRIVATE chute_lib)

@@ -13,8 +13,9 @@
 #include "io/h5_writer.hpp"
 #include "io/output_path.hpp"
 #include "io/run.hpp"
-#include "io/watch.hpp"
 #include "io/scene.hpp"
+#include "io/version.hpp"
+#include "io/watch.hpp"
 
 namespace {
 
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
-    std::printf("chute %s (%s)\n", CHUTE_VERSION, CHUTE_GIT_COMMIT);
+    std::printf("chute %s (%s)\n", CHUTE_VERSION, chute::git_describe());
     return 0;
   }
   try {

@@ -9,6 +9,8 @@
 #include <system_error>
 #include <utility>
 
+#include "io/version.hpp"
+
 namespace chute {
 namespace {
 
@@ -89,7 +91,7 @@ void write_checkpoint_state(H5Writer& w, const Scene& s, const EngineImage<D>& i
   w.attr("/", "format", kFormat);
   w.attr("/", "scene", s.resolved_toml);
   w.attr("/", "chute_version", std::string(CHUTE_VERSION));
-  w.attr("/", "git_commit", std::string(CHUTE_GIT_COMMIT));
+  w.attr("/", "git_commit", std::string(git_describe()));
   w.attr("/", "dimension", static_cast<std::int64_t>(D));
   const hsize_t n = im.size();
   w.dataset("/engine/r", flat<D>(im.r), {n, D}, "a");
@@ -138,9 +140,9 @@ H5Reader open_checkpoint(const std::string& path, const Scene& s) {
     throw InputError(path + ": not a chute checkpoint (no root attribute format = '" +
                      std::string(kFormat) + "')");
   const std::string commit = r.has_attr("/", "git_commit") ? r.attr_string("/", "git_commit") : "";
-  if (commit != CHUTE_GIT_COMMIT)
+  if (commit != git_describe())
     throw InputError(path + ": checkpoint written by another build of chute (commit '" + commit +
-                     "', this is '" + CHUTE_GIT_COMMIT + "'): remove it to run from the start");
+                     "', this is '" + git_describe() + "'): remove it to run from the start");
   const std::string scene = r.attr_string("/", "scene");
   if (scene != s.resolved_toml)
     throw InputError(path + ": checkpoint of another scene than " + s.file + " (" +

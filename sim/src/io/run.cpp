@@ -19,6 +19,7 @@
 #include "io/checkpoint.hpp"
 #include "io/collision_log.hpp"
 #include "io/h5_writer.hpp"
+#include "io/version.hpp"
 #include "io/watch.hpp"
 #include "observers/observer.hpp"
 #include "observers/snapshots.hpp"
@@ -131,7 +132,7 @@ void run_engine(const Scene& s, const RunOptions& o) {
 
   H5Writer out(o.output);
   out.attr("/", "chute_version", std::string(CHUTE_VERSION));
-  out.attr("/", "git_commit", std::string(CHUTE_GIT_COMMIT));
+  out.attr("/", "git_commit", std::string(git_describe()));
   out.attr("/", "scene", s.resolved_toml);
   out.attr("/", "seed", static_cast<std::uint64_t>(s.run.seed));
   out.attr("/", "dimension", static_cast<std::int64_t>(s.dimension));
