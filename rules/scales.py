@@ -60,6 +60,14 @@ def seeds(run, scale):
     return param(run, scale, "seeds3d" if is_3d_chute(run) else "seeds")
 
 
+def scene_source(run):
+    """The scene file of sim/scenes/paper/ a run is made from, and the sieve's p it sets (None:
+    the file's own). The Fig. 3 sweep is one scene, sweep16.toml, run as sweep16_p<p>."""
+    if run.startswith("sweep16_p"):
+        return "sim/scenes/paper/sweep16.toml", float(run[len("sweep16_p"):])
+    return f"sim/scenes/paper/{run}.toml", None
+
+
 def sweep_runs(scale):
     """The Fig. 3 sweep: the 16a x 16a scenes of the paper shrunk to the scale."""
     return [f"sweep16_p{p:g}" for p in SCALES[scale]["sweep"]]

@@ -49,7 +49,10 @@ def build(run, scale, seed, width=None, height=None):
 
 def build_from(run, settings):
     """The scene of `run` with the settings of scales.settings()."""
-    scene = tomllib.loads((ROOT / "sim/scenes/paper" / f"{run}.toml").read_text())
+    source, p = scales.scene_source(run)
+    scene = tomllib.loads((ROOT / source).read_text())
+    if p is not None:
+        scene["walls"]["bottom"]["p"] = p
     size = scene["box"]["size"]
     kind, width, height = settings["kind"], settings["width"], settings["height"]
     ratio = width / size[0] * height / size[1]
@@ -142,7 +145,7 @@ def main(argv):
     settings = json.loads(argv[5]) if len(argv) == 6 else scales.settings(run, scale, seed)
     extra = "".join(f"\n# --set {o}" for o in settings.get("set", []))
     write(out, f"# {run} at the {scale} scale, seed {settings['seed']}: written by rules/scenes.py "
-               f"from sim/scenes/paper/{run}.toml" + extra, build_from(run, settings))
+               f"from {scales.scene_source(run)[0]}" + extra, build_from(run, settings))
 
 
 def write(out, header, scene):

@@ -30,7 +30,7 @@ rule binary:
 rule scene:
     input:
         "rules/scenes.py",
-        "sim/scenes/paper/{run}.toml",
+        lambda w: scales.scene_source(w.run)[0],
     output:
         "results/{tree}/scenes/{run}_s{seed}.toml",
     wildcard_constraints:

@@ -11,6 +11,7 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "rules"))
 import scenes  # noqa: E402
+import scales  # noqa: E402
 from scales import SCALES, all_runs  # noqa: E402
 
 CHUTE = os.path.join(ROOT, "build", "bin", "chute")
@@ -22,8 +23,10 @@ def test_scene_is_valid_and_scaled(tmp_path, scale, run, seed):
     path = tmp_path / "scene.toml"
     scenes.main(["scenes.py", run, scale, str(seed), str(path)])
     scene = tomllib.loads(path.read_text())
-    paper = tomllib.loads(open(os.path.join(ROOT, "sim/scenes/paper", f"{run}.toml"),
-                               "rb").read().decode())
+    source, p = scales.scene_source(run)
+    paper = tomllib.loads(open(os.path.join(ROOT, source), "rb").read().decode())
+    if p is not None:
+        assert scene["walls"]["bottom"]["p"] == p
     size, size0 = scene["box"]["size"], paper["box"]["size"]
     volume = size[0] * size[1] * (size[2] if run.startswith(("spheres3d", "sweep")) else 1)
     volume0 = size0[0] * size0[1] * (size0[2] if run.startswith(("spheres3d", "sweep")) else 1)
