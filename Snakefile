@@ -89,7 +89,7 @@ rule test:
         py=PY,
     threads: workflow.cores
     conda:
-        CONDA
+        "envs/environment.yml"  # relative to this file
     shell:
         "(ctest --test-dir build --output-on-failure -j{threads} && "
         "{params.py} -m pytest -q tests) > {log} 2>&1"

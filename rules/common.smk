@@ -10,7 +10,9 @@ from scales import SCALES, VARIANTS, FIGURE_RUNS, RUNS, all_runs, present, run_f
 from scales import settings_json, tree_parts, variant_files  # noqa: E402
 import cluster  # noqa: E402
 
-PY = sys.executable
+# The interpreter of the scripts: Snakemake's own (Debian's, with numpy and h5py), or under
+# --use-conda the environment's `python`.
+PY = "python" if workflow.use_conda else sys.executable
 SCALE = config["scale"]
 if SCALE not in SCALES:
     raise ValueError(f"--config scale={SCALE}: must be one of {', '.join(SCALES)}")
@@ -20,7 +22,7 @@ if VARIANT and VARIANT not in VARIANTS:
                      " (config/config.yaml: variants)")
 FIGURES = sorted(FIGURE_RUNS)
 LONG = "long"
-CONDA = "../envs/environment.yml"
+CONDA = "../envs/environment.yml"  # relative to rules/, where the rules that use it live
 
 # Every run name of every scale (the wildcard `run`), and the trees of results/: a scale
 # (results/<scale>/) or a scale and a variant (results/<scale>/<variant>/).
