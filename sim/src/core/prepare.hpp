@@ -30,9 +30,10 @@ inline double draw_radius(const GrainsSpec& g, std::uint64_t seed, int i) {
   return a;
 }
 
-// Random sequential addition at scale s0 inside the box (walls keep a radius away).
+// Random sequential addition at scale s0 inside the box (walls keep a radius away); false when a
+// grain finds no free spot in 100,000 tries.
 template <int D>
-void place_random(State<D>& st, const World<D>& w, double s0, std::uint64_t seed, const std::string& file) {
+bool place_random(State<D>& st, const World<D>& w, double s0, std::uint64_t seed) {
   const int n = st.size();
   double rmax = 0.0;
   for (double r : st.radius) rmax = std::max(rmax, r * s0);
@@ -86,10 +87,9 @@ void place_random(State<D>& st, const World<D>& w, double s0, std::uint64_t seed
         placed = true;
       }
     }
-    if (!placed)
-      throw InputError(file + ": key 'grains.count': cannot place grain " + std::to_string(i) +
-                       " of " + std::to_string(n) + " without overlap; lower the count or enlarge the box");
+    if (!placed) return false;
   }
+  return true;
 }
 
 template <int D>
@@ -108,8 +108,15 @@ State<D> prepare_grains(const GrainsSpec& g, const World<D>& w, const std::strin
   }
   const double phi = vol / w.L.prod();
   const double phi_rsa = D == 2 ? 0.35 : 0.25;
-  const double s0 = g.placement == "random" || phi <= phi_rsa ? 1.0 : std::pow(phi_rsa / phi, 1.0 / D);
-  place_random<D>(st, w, s0, w.seed, file);
+  double s0 = g.placement == "random" || phi <= phi_rsa ? 1.0 : std::pow(phi_rsa / phi, 1.0 / D);
+  // Growth starts from the largest scale (a tenth smaller each time) at which every grain finds a
+  // spot: a thin slab (spheres in 2D) packs like disks, so phi_rsa can be too much for it.
+  while (!place_random<D>(st, w, s0, w.seed)) {
+    if (g.placement == "random" || s0 < 0.3)
+      throw InputError(file + ": key 'grains.count': cannot place " + std::to_string(n) +
+                       " grains without overlap; lower the count or enlarge the box");
+    s0 *= 0.9;
+  }
   Vec<D> p = Vec<D>::Zero();
   double m = 0.0;
   for (int i = 0; i < n; ++i) {
