@@ -64,9 +64,9 @@ def free_fall_slabs(h5):
 
 @pytest.mark.xfail(strict=True, reason=(
     "physics of the scene, not free fall: the lossy side walls (loss = 0.1 of v_y per hit) brake "
-    "the falling grains. Measured mean acceleration_y = -0.883 g (fit of u_y^2/2: -0.878 g) over "
-    "y = 43..105 a (32 slabs, phi 0.10..0.20); the same run with reflecting side walls gives "
-    "-1.046 g; at y = 70 a v_y is -9.4 next to the walls against -10.1 in the middle"))
+    "the falling grains. Measured (sieve p = 0.7) mean acceleration_y = -0.863 g (fit of u_y^2/2: "
+    "-0.873 g) over y = 45..105 a (31 slabs, phi 0.10..0.20); the same run with reflecting side "
+    "walls gives -1.038 g"))
 def test_free_fall_acceleration_near_minus_g(h5, scene):
     p = h5["/observers/profiles"]
     y, acc, vy = p["y"][:], p["acceleration_y"][:], p["velocity"][:, 1]
