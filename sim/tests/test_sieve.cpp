@@ -15,10 +15,10 @@
 namespace chute {
 namespace {
 
-// A column of width 2.2 a: one entry spot. A grain transmitted at t = 0 enters at once with its
-// velocity (drop = 0) or with v_y = -sqrt(v_y^2 + 2 g drop), at x (and z) kept, y = L - R.
+// A column 2.2a wide and 20a tall (one entry spot) under g = 1, closed by a sieve that lets every
+// grain through (p = 0), with the given re-entry drop and entry band.
 template <int D>
-void reenters_at_its_spot(double drop) {
+World<D> narrow_column(double drop = 0.0, double entry_depth = 0.0) {
   Vec<D> L = Vec<D>::Constant(2.2);
   L[1] = 20.0;
   World<D> w = test::box_world<D>(L);
@@ -27,6 +27,28 @@ void reenters_at_its_spot(double drop) {
   sieve.kind = WallKind::sieve;
   sieve.p = 0.0;
   sieve.drop = drop;
+  sieve.entry_depth = entry_depth;
+  return w;
+}
+
+// Grain A at rest on the only entry spot (y = L - 1), grain B falling at v_y = -1 from 1e-3 above
+// the sieve: B is transmitted at t_b = -1 + sqrt(1 + 2e-3) (1e-3 = t + t^2 / 2).
+template <int D>
+State<D> blocked_spot() {
+  test::Grains<D> g;
+  Vec<D> ra = Vec<D>::Constant(1.1), rb = ra, vb = Vec<D>::Zero();
+  ra[1] = 19.0;
+  rb[1] = 1.0 + 1e-3;
+  vb[1] = -1.0;
+  g.add(ra, Vec<D>::Zero(), 1.0).add(rb, vb, 1.0);
+  return g.s;
+}
+
+// In the narrow column a grain transmitted at t = 0 enters at once with its
+// velocity (drop = 0) or with v_y = -sqrt(v_y^2 + 2 g drop), at x (and z) kept, y = L - R.
+template <int D>
+void reenters_at_its_spot(double drop) {
+  const World<D> w = narrow_column<D>(drop);
   test::Grains<D> g;
   Vec<D> r = Vec<D>::Constant(1.05), v = Vec<D>::Zero();
   r[1] = 1.0 + 1e-3;
@@ -57,20 +79,8 @@ TEST(Sieve, ReentersWithTheDropsSpeed3D) { reenters_at_its_spot<3>(50.0); }
 // i.e. t >= 2. Until then B is in the line, flagged in the state, and out of the profiles' way.
 template <int D>
 void waits_until_its_spot_is_free() {
-  Vec<D> L = Vec<D>::Constant(2.2);
-  L[1] = 20.0;
-  World<D> w = test::box_world<D>(L);
-  w.g = 1.0;
-  Face& sieve = test::face(w, 1, 0);
-  sieve.kind = WallKind::sieve;
-  sieve.p = 0.0;
-  test::Grains<D> g;
-  Vec<D> ra = Vec<D>::Constant(1.1), rb = ra, vb = Vec<D>::Zero();
-  ra[1] = 19.0;
-  rb[1] = 1.0 + 1e-3;
-  vb[1] = -1.0;
-  g.add(ra, Vec<D>::Zero(), 1.0).add(rb, vb, 1.0);
-  Engine<D, Mode::gravity> e(w, g.s);
+  const World<D> w = narrow_column<D>();
+  Engine<D, Mode::gravity> e(w, blocked_spot<D>());
   const double t_b = -1.0 + std::sqrt(1.0 + 2.0 * 1e-3);  // 1e-3 = t + t^2 / 2
   const int k = static_cast<int>(std::ceil((2.0 - t_b) / w.entry_retry));
   const double t_in = t_b + k * w.entry_retry;
@@ -96,21 +106,8 @@ TEST(Sieve, WaitsUntilItsSpotIsFree3D) { waits_until_its_spot_is_free<3>(); }
 // is taken by A, enters at once one largest diameter lower (y = L - 1 - 2), keeping its velocity.
 template <int D>
 void enters_a_lower_layer() {
-  Vec<D> L = Vec<D>::Constant(2.2);
-  L[1] = 20.0;
-  World<D> w = test::box_world<D>(L);
-  w.g = 1.0;
-  Face& sieve = test::face(w, 1, 0);
-  sieve.kind = WallKind::sieve;
-  sieve.p = 0.0;
-  sieve.entry_depth = 2.0;
-  test::Grains<D> g;
-  Vec<D> ra = Vec<D>::Constant(1.1), rb = ra, vb = Vec<D>::Zero();
-  ra[1] = 19.0;
-  rb[1] = 1.0 + 1e-3;
-  vb[1] = -1.0;
-  g.add(ra, Vec<D>::Zero(), 1.0).add(rb, vb, 1.0);
-  Engine<D, Mode::gravity> e(w, g.s);
+  const World<D> w = narrow_column<D>(0.0, 2.0);
+  Engine<D, Mode::gravity> e(w, blocked_spot<D>());
   const double t_b = -1.0 + std::sqrt(1.0 + 2.0 * 1e-3), t = t_b + 0.01;
   e.run_until(t);
   ASSERT_EQ(e.waiting(), 0);

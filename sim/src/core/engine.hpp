@@ -75,17 +75,16 @@ class Engine {
   double pad_scale() const { return kGrowth ? scale_at(t_rebase_) : 1.0; }
   bool resting(int i) const { return kGravity && resting_[i] != kInPlay; }
   double acc_y(int i) const { return kGravity && resting_[i] == kInPlay ? -w_.g : 0.0; }
-  void advance_grain(int i) {
-    if (resting_[i] == kWaiting) return;
-    advance<D, kGravity>(g_[i], resting(i), w_.g, now_);
-  }
+  // Grains in play or on the floor only: a waiting grain is in no list and never advanced (its r
+  // and v are its entry spot and velocity); the loops over all grains skip it.
+  void advance_grain(int i) { advance<D, kGravity>(g_[i], resting(i), w_.g, now_); }
   void pos_at(int k, Vec<D>& r, Vec<D>& v) const {
-    if (resting_[k] == kWaiting) {
-      r = g_[k].r;
-      v = g_[k].v;
-      return;
-    }
     position_at<D, kGravity>(g_[k], resting(k), w_.g, now_, r, v);
+  }
+  void schedule_entry(int h) {  // the head of the waiting line tries again after entry_retry
+    ev_[h] = Event{};
+    ev_[h].kind = kEnter;
+    cal_.update(h, now_ + w_.entry_retry);
   }
 
   void predict(int i);

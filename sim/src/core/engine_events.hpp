@@ -198,11 +198,7 @@ void Engine<D, M>::transmit(int i, const Face& F) {
 template <int D, Mode M>
 void Engine<D, M>::serve_line() {
   while (!line_.empty() && enter(line_.front())) line_.pop_front();
-  if (line_.empty()) return;
-  const int h = line_.front();
-  ev_[h] = Event{};
-  ev_[h].kind = kEnter;
-  cal_.update(h, now_ + w_.entry_retry);
+  if (!line_.empty()) schedule_entry(line_.front());
 }
 
 // Storage indices change at every rebase (sort_by_cell): the line is rebuilt in the order the

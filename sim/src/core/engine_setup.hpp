@@ -116,7 +116,8 @@ void Engine<D, M>::place_cube(int i) {
 template <int D, Mode M>
 void Engine<D, M>::rebase(double t) {
   now_ = t;
-  for (int i = 0; i < n_; ++i) advance_grain(i);
+  for (int i = 0; i < n_; ++i)
+    if (resting_[i] != kWaiting) advance_grain(i);
   origin_ += t;
   scale0_ = scale_at(t);
   for (int i = 0; i < n_; ++i) {
@@ -158,12 +159,7 @@ void Engine<D, M>::resync(bool wrap_first) {
     }
   }
   order_line();
-  if (!line_.empty()) {  // the head tries again one retry interval later
-    const int h = line_.front();
-    ev_[h] = Event{};
-    ev_[h].kind = kEnter;
-    cal_.update(h, now_ + w_.entry_retry);
-  }
+  if (!line_.empty()) schedule_entry(line_.front());
 }
 
 // Storage order follows the cell grid, so a grain's neighbours sit nearby in memory (counting
@@ -210,7 +206,12 @@ State<D> Engine<D, M>::state() const {
   const double sc = scale_at(now_);
   for (int i = 0; i < n_; ++i) {
     const int id = id_[i];
-    pos_at(i, s.r[id], s.v[id]);
+    if (resting_[i] == kWaiting) {
+      s.r[id] = g_[i].r;
+      s.v[id] = g_[i].v;
+    } else {
+      pos_at(i, s.r[id], s.v[id]);
+    }
     for (int a = 0; a < D; ++a)
       if (w_.inv_period[a] != 0.0) s.r[id][a] -= w_.L[a] * std::floor(s.r[id][a] * w_.inv_period[a]);
     s.radius[id] = g_[i].R * sc;
@@ -277,6 +278,7 @@ void Engine<D, M>::run_until(double t_abs) {
   }
   now_ = t_abs - origin_;
   for (int k = 0; k < n_; ++k) {
+    if (resting_[k] == kWaiting) continue;
     advance_grain(k);
     if (kGravity && resting_[k] == kOnFloor) tally_rest(k);
   }

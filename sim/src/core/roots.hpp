@@ -17,7 +17,7 @@ struct Exit {
 };
 
 // Stable form: roots q/A and C/q with q = -(B + sign(B) sqrt(B^2 - 4AC))/2, never the
-// difference of two nearly equal numbers. Round-off rules (PHYSICS.md section 4):
+// difference of two nearly equal numbers. Round-off rules (docs/model.md, "Numerical hazards"):
 //  f <= 0 and moving out (B < 0, or B = 0 with A < 0): leave now (t = 0);
 //  f < 0 and moving in: the later crossing if f turns back down, else never, or the apex.
 [[gnu::always_inline]] inline Exit exit_time(double A, double B, double C) {
