@@ -145,7 +145,7 @@ def collect(runs_dir, scratch):
         for s in design.seeds_of(pt["warm"]):
             path = os.path.join(runs_dir, f"{name}_s{s}.h5")
             rec = dict(name=name, seed=s, warm=pt["warm"], T=pt["T"], shortcut=pt["shortcut"],
-                       width=design.WARM[pt["warm"]]["width"],
+                       warmup=pt["warmup"], width=design.WARM[pt["warm"]]["width"],
                        height=design.WARM[pt["warm"]]["height"], **attrs(path))
             if name.startswith("disks"):
                 d = linked(scratch, [path], [f"{DISKS}_s1.h5"])

@@ -13,7 +13,7 @@ longer than the grid's longest run:
           these three; reference sweep16_p*_s1, 150 each.
 Axes: run length T (two decades each), size (cross-section and height), seeds 1-4, and the
 shortcuts (TC at three t_c, an elastic threshold, coarser sampling, constant restitution), each at
-T = 50 against the exact run of the same seed.
+T = 50 after SHORTCUT_WARMUP against the exact run of the same seed, warm-up and window.
 """
 import pathlib
 import sys
@@ -55,16 +55,19 @@ SHORTCUTS = {"tc1e-4": ({"tc": 1e-4}, SAMPLING), "tc1e-3": ({"tc": 1e-3}, SAMPLI
              "constant0.9": ({"law": "constant", "mu": 0.9}, SAMPLING)}
 
 
-def point(warm, T, shortcut=None):
-    return dict(warm=warm, T=T, shortcut=shortcut)
+def point(warm, T, shortcut=None, warmup=0.0):
+    return dict(warm=warm, T=T, shortcut=shortcut, warmup=warmup)
 
 
-# The grid: name -> point. "disks32x400_T50" is the exact run the shortcuts are set against.
+# The grid: name -> point. "disks32x400_T50_paired" is the exact run the shortcuts are set
+# against: the same seed, warm-up and window in time as each shortcut run.
 POINTS = {f"disks32x400_T{T:g}": point("disks32x400", T) for T in LENGTHS_DISKS}
 POINTS.update({f"{w}_T{SHORTCUT_T:g}": point(w, SHORTCUT_T) for w in ("disks16x400", "disks16x200",
                                                                    "disks64x400")})
-POINTS.update({f"disks32x400_T{SHORTCUT_T:g}_{c}": point("disks32x400", SHORTCUT_T, c)
-               for c in SHORTCUTS})
+POINTS.update({f"disks32x400_T{SHORTCUT_T:g}_{c}":
+               point("disks32x400", SHORTCUT_T, c, SHORTCUT_WARMUP) for c in SHORTCUTS})
+POINTS[f"disks32x400_T{SHORTCUT_T:g}_paired"] = point("disks32x400", SHORTCUT_T,
+                                                      warmup=SHORTCUT_WARMUP)
 POINTS.update({f"sweep8_p{p:g}_T{T:g}": point(f"sweep8_p{p:g}", T)
                for p in SWEEP_P for T in LENGTHS_SWEEP})
 POINTS.update({f"{n}_T{SHORTCUT_T:g}": point(n, SHORTCUT_T) for n in CHECK_SIZES})
@@ -117,7 +120,7 @@ def point_scene(name, seed):
         if obs in scene["observe"]:
             scene["observe"][obs]["every"] = every
     scene["observe"].pop("snapshots", None)
-    scene["run"].update(warmup=SHORTCUT_WARMUP if p["shortcut"] else 0.0, duration=p["T"],
+    scene["run"].update(warmup=p["warmup"], duration=p["T"],
                         seed=GRID_SEED + seed)
     scene.pop("checkpoint", None)
     return scene

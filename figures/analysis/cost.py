@@ -51,7 +51,7 @@ def errors(study, key, records):
     else:
         rows = defaultdict(list)
         for r in records:
-            if r["warm"] == MAIN and r["shortcut"] is None:
+            if r["warm"] == MAIN and r["shortcut"] is None and not r.get("warmup"):
                 rows[r["T"]].append(r)
     out = {}
     for T, rs in sorted(rows.items()):
@@ -82,7 +82,8 @@ def size_offsets(study, records):
     ref, T = study["reference"], study["design"]["shortcut_T"]
     out = {}
     for name, rs in by_point(records).items():
-        if rs[0]["shortcut"] is None and rs[0]["T"] == T and name.startswith("disks"):
+        if (rs[0]["shortcut"] is None and not rs[0].get("warmup") and rs[0]["T"] == T
+                and name.startswith("disks")):
             out[name] = {k: (float(np.mean([r[k] for r in rs]) - ref[k]),
                              float(np.std([r[k] for r in rs], ddof=1)), rs[0]["grains"])
                          for k in ("alpha", "phi", "wall")}
@@ -224,10 +225,11 @@ class ErrorModel:
 
 def shortcuts(study, records):
     """{shortcut: {speedup, key: (bias, bias_err, exact seed std)}} against the exact run of the
-    same seed and length (speed-up: exact wall seconds per simulated time over the shortcut's)."""
+    same seed, warm-up and length (speed-up: exact wall seconds per simulated time over the
+    shortcut's)."""
     pts = by_point(records)
     T = study["design"]["shortcut_T"]
-    exact = {r["seed"]: r for r in pts[f"{MAIN}_T{T:g}"]}
+    exact = {r["seed"]: r for r in pts[f"{MAIN}_T{T:g}_paired"]}
     out = {}
     for c in study["design"]["shortcuts"]:
         rs = pts.get(f"{MAIN}_T{T:g}_{c}")
