@@ -26,6 +26,7 @@ dependencies:
   - scipy
   - matplotlib
   - h5py
+  - tomli-w            # rules/scenes.py writes the scenes
   - pytest
   # paper (texlive-core has no journal classes; a system TeX Live may be needed)
   - texlive-core        # linux-64 and osx only

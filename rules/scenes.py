@@ -20,10 +20,11 @@ The sweep runs of Fig. 3 have profiles only. Scales with `checkpoint` add [check
 A variant's overrides (`set`, the syntax of `chute run --set`) are put in last.
 """
 import json
-import math
 import pathlib
 import sys
 import tomllib
+
+import tomli_w
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import scales  # noqa: E402
@@ -41,7 +42,7 @@ def region_name(h):
 
 
 def build(run, scale, seed, width=None, height=None):
-    """The scene as a dict, ready for to_toml; `width` and `height` replace the scale's."""
+    """The scene as a dict, ready for write; `width` and `height` replace the scale's."""
     s = scales.settings(run, scale, seed)
     s.update({k: v for k, v in dict(width=width, height=height).items() if v})
     return build_from(run, s)
@@ -104,40 +105,6 @@ def put(scene, override):
     d[last] = v
 
 
-def value(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, (int, float)):
-        if isinstance(v, float) and not math.isfinite(v):
-            raise ValueError(f"not a finite number: {v}")
-        return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list):
-        return "[" + ", ".join(value(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{ " + ", ".join(f"{k} = {value(x)}" for k, x in v.items()) + " }"
-    raise TypeError(f"cannot write {type(v).__name__} as TOML")
-
-
-def to_toml(d, prefix=""):
-    """TOML of nested dicts: plain keys first, then tables, then arrays of tables."""
-    plain = {k: v for k, v in d.items()
-             if not isinstance(v, dict)
-             and not (isinstance(v, list) and v and all(isinstance(x, dict) for x in v))}
-    out = [f"{k} = {value(v)}" for k, v in plain.items()]
-    for k, v in d.items():
-        name = f"{prefix}{k}"
-        if isinstance(v, dict):
-            body = to_toml(v, name + ".")
-            header = [] if body.startswith("\n") else ["", f"[{name}]"]
-            out += header + [body]
-        elif k not in plain:
-            for t in v:
-                out += ["", f"[[{name}]]", to_toml(t, name + ".")]
-    return "\n".join(out)
-
-
 def main(argv):
     if len(argv) not in (5, 6):
         sys.exit("usage: scenes.py RUN SCALE SEED OUT.toml [SETTINGS]")
@@ -149,10 +116,11 @@ def main(argv):
 
 
 def write(out, header, scene):
-    """Writes the scene to `out` through a temporary file."""
+    """Writes the scene to `out` as TOML (tomli_w) under the comment `header`, through a temporary
+    file."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".tmp")
-    tmp.write_text(header + "\n" + to_toml(scene) + "\n")
+    tmp.write_text(header + "\n" + tomli_w.dumps(scene))
     tmp.replace(out)
 
 

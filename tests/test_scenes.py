@@ -1,6 +1,8 @@
 """The workflow's scenes (rules/scenes.py): every run of every scale is a valid scene for the
 simulator, keeps the paper's column (grain count proportional to the chute volume) and puts its
-collision-time regions inside the box at the centre of x."""
+collision-time regions inside the box at the centre of x; the file written reads back as the
+scene built."""
+import json
 import os
 import subprocess
 import sys
@@ -40,3 +42,14 @@ def test_scene_is_valid_and_scaled(tmp_path, scale, run, seed):
         pytest.skip("build/bin/chute not built")
     done = subprocess.run([CHUTE, "check", str(path)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+@pytest.mark.parametrize("scale,run,seed", CASES, ids=[f"{a}-{b}-s{c}" for a, b, c in CASES])
+def test_written_scene_reads_back_as_built(tmp_path, scale, run, seed):
+    # the file holds the scene of build(), every value and type (JSON tells 1 from 1.0), under
+    # the header as a comment
+    path = tmp_path / "scene.toml"
+    scenes.main(["scenes.py", run, scale, str(seed), str(path)])
+    read, built = tomllib.loads(path.read_text()), scenes.build(run, scale, seed)
+    assert json.dumps(read, sort_keys=True) == json.dumps(built, sort_keys=True)
+    assert path.read_text().startswith(f"# {run} at the {scale} scale")
