@@ -12,12 +12,14 @@ reference: alpha (collision-time exponent in the glass),
 phi (glass packing fraction), wall (weight share of the side walls), slope (delta v against v_y,
 3D sweep). The models were fitted on 2D disks chutes of 16a-64a by 200a-400a and 3D chutes of
 8a x 400a x 8a at sieve p = 0.1, 0.8, 0.995, two runs at a time on the two cores here; the plan says
-when a scene lies outside that range.
+when a scene lies outside that range. The scene is read as the simulator resolves it (every
+default written out: `build/bin/chute check SCENE.toml`), so build the simulator first.
 """
 import argparse
 import json
 import math
 import os
+import subprocess
 import sys
 import tomllib
 
@@ -26,30 +28,46 @@ sys.path.insert(0, HERE)
 from analysis import cost  # noqa: E402
 
 DEFAULT_STUDY = os.path.join(HERE, "..", "paper", "data", "accuracy.json")
+CHUTE = os.path.join(HERE, "..", "build", "bin", "chute")  # resolves the scene (chute check)
 UNMODELLED = 3.0  # an error model off by more than this factor at a grid length gives no length
 
 
+def resolved_scene(path):
+    """The scene as the simulator reads it, every default written out (`chute check`,
+    docs/command-line.md). Raises OSError without build/bin/chute, ValueError when the simulator
+    refuses the scene (its message)."""
+    if not os.access(CHUTE, os.X_OK):
+        raise OSError(f"{os.path.normpath(CHUTE)} not built (README.md: build)")
+    done = subprocess.run([CHUTE, "check", path], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise ValueError(done.stderr.strip())
+    return tomllib.loads(done.stdout)
+
+
 def scene_summary(path):
-    """(dimension, grains, width, height, sieve p, duration, warmup) of a scene file."""
-    with open(path, "rb") as f:
-        sc = tomllib.load(f)
+    """(dimension, grains, width, height, sieve p, polydispersity, duration, warmup) of a scene
+    file, from its resolved scene. Grains given one by one ([[grain]], or [state]: its file's
+    /state/radius) have the polydispersity of their radii, (r_max - r_min) / (r_max + r_min) to
+    two decimals (the precision of the paper's 0.01 and 0.15)."""
+    sc = resolved_scene(path)
     D = int(sc["dimension"])
     box = sc["box"]["size"]
     if "grains" in sc:
-        n = int(sc["grains"]["count"])
-    elif "grain" in sc:
-        n = len(sc["grain"])
+        n, delta = int(sc["grains"]["count"]), float(sc["grains"]["polydispersity"])
     else:
-        import h5py
-        with h5py.File(sc["state"]["file"], "r") as h:
-            n = int(h["state/radius"].shape[0])
-    bottom = sc.get("walls", {}).get("bottom", {})
-    p = float(bottom.get("p", 0.0)) if bottom.get("type") == "sieve" else 0.0
-    run = sc.get("run", {})
+        if "grain" in sc:
+            r = [g["radius"] for g in sc["grain"]]
+        else:
+            import h5py
+            with h5py.File(sc["state"]["file"], "r") as h:
+                r = h["state/radius"][()]
+        n, delta = len(r), round((max(r) - min(r)) / (max(r) + min(r)), 2)
+    bottom, run = sc["walls"].get("bottom", {}), sc["run"]  # no bottom: periodic in y
     return dict(D=D, grains=n, width=float(box[0]), height=float(box[1]),
-                depth=float(box[2]) if D == 3 else 0.0, p=p,
-                polydispersity=float(sc.get("grains", {}).get("polydispersity", 0.15)),
-                duration=float(run.get("duration", 0.0)), warmup=float(run.get("warmup", 0.0)))
+                depth=float(box[2]) if D == 3 else 0.0,
+                p=float(bottom["p"]) if bottom.get("type") == "sieve" else 0.0,
+                polydispersity=delta, duration=float(run["duration"]),
+                warmup=float(run["warmup"]))
 
 
 def region_costs(study):

@@ -154,3 +154,17 @@ def test_planner_gives_no_length_where_the_error_model_fails(study):
     t = p["targets"]["wall"]
     assert t["fit_worst"] > 3 and t["length"] == math.inf and t["error_at_own_duration"] is None
     assert any(n.startswith("wall: the error model") for n in p["notes"])
+
+
+def test_planner_reads_the_resolved_scene(tmp_path):
+    # the simulator's defaults (chute check), not the planner's: no polydispersity key is 0
+    sys.path.insert(0, os.path.join(ROOT, "figures"))
+    import plan as planner
+    if not os.path.exists(planner.CHUTE):
+        pytest.skip("build/bin/chute not built")
+    assert planner.scene_summary(SCENE)["polydispersity"] == 0.15
+    text = pathlib.Path(SCENE).read_text()
+    mono = tmp_path / "mono.toml"
+    mono.write_text("\n".join(l for l in text.splitlines() if not l.startswith("polydispersity")))
+    assert "polydispersity" not in tomllib.loads(mono.read_text())["grains"]
+    assert planner.scene_summary(str(mono))["polydispersity"] == 0.0
