@@ -2,10 +2,10 @@
 
     /usr/bin/python3 figures/fig2_stress.py --runs DIR --numbers numbers.json --out fig2
 
-(a) P_xy(x) at the glass heights h = 50, 100, 150, 200 (filled squares); (b) v_y(x) there and in
-the fluid (open squares: the width window nearest the centre of the fluid layer detected by
-measure.py, else h = 280) with the fitted parabola v_y = c0 + c1 x + c2 x^2. Glass heights are
-those of a 400a chute, scaled by L_y / 400 in shorter ones.
+(a) P_xy(x) at the glass heights h = 50, 100, 150, 200 (filled markers, style.series 0-3); (b)
+v_y(x) there and in the fluid (open black squares: the width window nearest the centre of the fluid
+layer detected by measure.py, else h = 280) with the fitted parabola v_y = c0 + c1 x + c2 x^2.
+Glass heights are those of a 400a chute, scaled by L_y / 400 in shorter ones.
 """
 import numpy as np
 
@@ -14,7 +14,7 @@ import style
 
 RUN = "spheres3d_poly15"
 GLASS, FLUID = (50, 100, 150, 200), 280
-SHADES = ("0.0", "0.3", "0.5", "0.7")
+FLUID_LOOK = dict(color="k", marker="s")
 
 
 def pick(heights, ly, wanted):
@@ -23,11 +23,13 @@ def pick(heights, ly, wanted):
     return i if abs(heights[i] - wanted * ly / 400) < 0.01 * ly else None
 
 
-def squares(ax, x, m, e, i, filled, shade, label, samples):
-    """Row i of a width table, bins that held a grain centre only, +- the seed error."""
+def points(ax, x, m, e, i, filled, look, label, samples):
+    """Row i of a width table with look = dict(color, marker), filled or open, bins that held a
+    grain centre only, +- the seed error."""
     ok = np.isfinite(m[i]) & (samples[i] > 0)
+    c, mk = look["color"], look["marker"]
     ax.errorbar(x[ok], m[i][ok], yerr=e[i][ok] if np.isfinite(e[i][ok]).any() else None,
-                fmt="s", ms=2.5, color=shade, mfc=shade if filled else "white", mew=0.6,
+                fmt=mk, ms=2.8, color=c, mfc=c if filled else "white", mew=0.6, ls="none",
                 elinewidth=0.5, label=label)
 
 
@@ -49,12 +51,12 @@ def main():
         style.save(fig, a.out, style.source(a.numbers))
         return
     x, heights, ly, n = w["x"][0], w["heights"][0], inf["box"][1], w["samples"][0]
-    for h, shade in zip(GLASS, SHADES):
+    for k, h in enumerate(GLASS):
         i = pick(heights, ly, h)
         if i is not None:
-            lab = rf"$h={heights[i]:g}$"
-            squares(ax[0], x, *w["pxy"], i, True, shade, lab, n)
-            squares(ax[1], x, *w["vy"], i, True, shade, lab, n)
+            lab = rf"$h={heights[i]:g}a$"
+            points(ax[0], x, *w["pxy"], i, True, style.series(k), lab, n)
+            points(ax[1], x, *w["vy"], i, True, style.series(k), lab, n)
     par = runs.fit(nums, "parabola_fluid_spheres3d", "coeffs", "h")
     # the fluid window: the one measure.py fitted (nearest the detected layer's centre), else the
     # paper's h = 280 scaled
@@ -62,10 +64,10 @@ def main():
     xs = x
     if i is not None:
         xs = x[np.isfinite(w["vy"][0][i]) & (n[i] > 0)]
-        squares(ax[1], x, *w["vy"], i, False, "k", rf"$h={heights[i]:g}$ (fluid)", n)
+        points(ax[1], x, *w["vy"], i, False, FLUID_LOOK, rf"$h={heights[i]:g}a$ (fluid)", n)
     if par:
         xs = np.linspace(xs.min(), xs.max(), 200) if len(xs) else xs
-        ax[1].plot(xs, np.polyval(par["coeffs"][::-1], xs), "k-", lw=0.8, label="parabola fit")
+        ax[1].plot(xs, np.polyval(par["coeffs"][::-1], xs), **style.FIT, label="parabola fit")
     ax[0].axhline(0, color="0.6", lw=0.5, ls=":")
     h, lab = ax[1].get_legend_handles_labels()  # lines (the parabola) come first: move it last
     k = 1 if par else 0
