@@ -5,15 +5,17 @@
 Each sweep run is averaged over the slabs of its glass (numbers glass_y, else the slabs with phi
 within 0.02 of its maximum): stars dv = (dv_x^2 + dv_y^2 + dv_z^2)^(1/2), triangles dv = dv_y,
 against |v_y| (slab means of each, as measure.py fits them). Fitted lines
-log10 dv = intercept + slope log10 |v_y|; grey: slope 2/3.
+log10 dv = intercept + slope log10 |v_y|; grey: slope 2/3. The sieve p of each run labels its
+points, in order of |v_y| alternately above the star and below the triangle.
 """
 import numpy as np
 
 import runs
 import style
 
-SERIES = (("full", "*", r"$\delta v=(\delta v_x^2+\delta v_y^2+\delta v_z^2)^{1/2}$", 5, "-"),
-          ("y", "^", r"$\delta v=\delta v_y$", 3.5, "--"))
+SERIES = (("full", "*", r"$\delta v=(\delta v_x^2+\delta v_y^2+\delta v_z^2)^{1/2}$", 5, "-",
+           style.COLOURS[0]),
+          ("y", "^", r"$\delta v=\delta v_y$", 3.5, "--", style.COLOURS[1]))
 
 
 def glass_point(prof, y_range):
@@ -43,27 +45,32 @@ def main():
             sections.add(r"%g\times%g" % (inf["box"][0], inf["box"][2]))
     pts = np.array(pts, float).reshape(-1, 4)
     ok = np.all(np.isfinite(pts[:, 1:]), axis=1) & (pts[:, 1] > 0)
-    for col, (name, marker, lab, ms, ls) in enumerate(SERIES, start=2):
+    for col, (name, marker, lab, ms, ls, c) in enumerate(SERIES, start=2):
         good = ok & (pts[:, col] > 0)
-        ax.loglog(pts[good, 1], pts[good, col], marker, color="k", ms=ms, ls="none", label=lab)
+        ax.loglog(pts[good, 1], pts[good, col], marker, color=c, ms=ms, ls="none", label=lab)
         f = runs.fit(nums, f"slope_dv_vy_{name}", "slope", "intercept")
         if f and good.any():
             v = np.geomspace(pts[good, 1].min(), pts[good, 1].max(), 20)
-            ax.loglog(v, 10 ** f["intercept"] * v ** f["slope"], "k", ls=ls, lw=0.7,
+            ax.loglog(v, 10 ** f["intercept"] * v ** f["slope"], color=c, ls=ls, lw=0.7,
                       label=f"fit: slope ${style.pm(f['slope'], f.get('slope_err'))}$")
     if ok.any():
         x0, y0 = np.exp(np.mean(np.log(pts[ok, 1]))), np.exp(np.mean(np.log(pts[ok, 2])))
         span = np.log10(pts[ok, 1].max() / pts[ok, 1].min())
         style.guide(ax, 2 / 3, x0, 1.3 * y0, decades=span + 0.2, text="2/3")
-        for p, v, dv in pts[ok][:, :3]:
-            ax.annotate(f"{p:g}", (v, dv), xytext=(3, 2), textcoords="offset points", fontsize=5)
+        for k, (p, v, full, dvy) in enumerate(pts[ok][np.argsort(pts[ok][:, 1])]):
+            above = k % 2 == 0
+            ax.annotate(f"{p:g}", (v, full if above else dvy), xytext=(0, 5 if above else -5),
+                        textcoords="offset points", fontsize=style.SMALL, ha="center",
+                        va="bottom" if above else "top")
     else:
         style.note(ax, "no sweep runs with a glass", x=0.5, y=0.5, ha="center")
     ax.set_xlabel(r"$|v_y|$ ($\sqrt{ga}$)")
     ax.set_ylabel(r"$\delta v$ ($\sqrt{ga}$)")
     title = ("sweep runs " + ", ".join(f"${s}\\,a^2$" for s in sorted(sections)) +
              "; labels: sieve $p$") if sections else None
-    ax.legend(loc="best", title=title, title_fontsize=6)
+    if ok.any():  # room for the labels above the top star and the legend below the points
+        ax.set_ylim(pts[ok, 3].min() / 6, pts[ok, 2].max() * 1.6)
+    ax.legend(loc="lower right", title=title)
     style.plain_log_ticks(ax)
     style.save(fig, a.out, style.source(a.numbers))
 
