@@ -14,7 +14,6 @@ import runs
 import style
 
 RUN = "spheres2d_poly15"
-FIT = dict(color="tab:red", lw=0.8)
 
 
 def cutoff(nums, je, nj):
@@ -23,9 +22,9 @@ def cutoff(nums, je, nj):
                       ("impulse_tail_spheres2d", "xmin")):
         f = runs.fit(nums, name, key)
         if f:
-            return f[key], "stored cut-off nearest the exp. tail's start"
+            return f[key], "the stored cut-off nearest\nthe exp. tail's start"
     c = np.cumsum(nj)
-    return je[np.searchsorted(c, 0.5 * c[-1]) + 1], "median $|J|$, no fit"
+    return je[np.searchsorted(c, 0.5 * c[-1]) + 1], "the median $|J|$ (no fit)"
 
 
 def joint(ax, te, je, tj, jc):
@@ -46,7 +45,7 @@ def impulses(ax, je, nj, nums):
     """P(|J|) density, semi-log; inset log-log with the low-|J| upturn."""
     P, J = runs.density(nj, je) / nj.sum(), np.sqrt(je[:-1] * je[1:])
     ax.semilogy(J, P, "k.", ms=2)
-    ins = ax.inset_axes([0.55, 0.55, 0.42, 0.4])
+    ins = style.inset(ax, [0.55, 0.55, 0.42, 0.4])
     ins.loglog(J, P, "k.", ms=1)
     tail = runs.fit(nums, "impulse_tail_spheres2d", "scale")
     up = runs.fit(nums, "impulse_upturn_spheres2d", "beta", "xmax")
@@ -55,18 +54,17 @@ def impulses(ax, je, nj, nums):
         s = tail["scale"]
         x = np.linspace(lo, J[np.isfinite(P)].max(), 50)
         y = nj[je[:-1] >= lo].sum() / nj.sum() * np.exp(-(x - lo) / s) / s
-        ax.semilogy(x, y, **FIT, label=rf"$e^{{-|J|/{s:.3g}}}$, $|J|>{lo:.3g}$")
-        ins.loglog(x, y, **FIT)
+        ax.semilogy(x, y, **style.FIT, label=rf"$e^{{-|J|/{s:.3g}}}$, $|J|>{lo:.3g}$")
+        ins.loglog(x, y, **style.FIT)
         ax.legend(loc="lower left")
     if up:
         lo = up["xmin"] if runs.finite(up.get("xmin")) else je[np.nonzero(nj)[0][0]]
         sel = (je[:-1] >= lo) & (je[1:] <= up["xmax"])
         amp = runs.power_law_amplitude(nj[sel].sum() / nj.sum(), up["beta"], lo, up["xmax"])
         x = np.geomspace(lo, up["xmax"], 20)
-        ins.loglog(x, amp * x ** -up["beta"], **FIT)
+        ins.loglog(x, amp * x ** -up["beta"], **style.FIT)
         ins.text(0.05, 0.05, rf"$|J|^{{{-up['beta']:.2f}}}$", transform=ins.transAxes,
-                 fontsize=5, color=FIT["color"])
-    ins.tick_params(labelsize=5)
+                 fontsize=style.SMALL, color=style.FIT["color"])
     ax.set_xlim(0, je[np.nonzero(nj)[0][-1] + 1])
 
 
@@ -86,29 +84,32 @@ def above_cutoff(ax, te, je, tj, jc, nums, b_counts=None):
         if f:
             t = np.geomspace(f["lo"], f["hi"], 50)
             amp = runs.power_law_amplitude(f["n"], f["alpha"], f["lo"], f["hi"])
-            ax.loglog(t, amp * t ** -f["alpha"], **dict(FIT, ls=ls),
+            ax.loglog(t, amp * t ** -f["alpha"], **dict(style.FIT, ls=ls),
                       label=rf"{f.get('reading', '')} $\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$")
     if n.sum():
         median = tau[np.searchsorted(np.cumsum(n), 0.5 * n.sum())]
         full = np.isfinite(N)
         style.guide(ax, -1.5, median, 3 * N[full][np.argmin(np.abs(np.log(tau[full] / median)))],
-                    text="slope $-1.5$")
-    ax.legend(loc="lower left", fontsize=5)
+                    label="slope $-1.5$")
+    ax.legend(loc="lower left")
 
 
 def main():
     a = runs.arguments(__doc__)
     nums = runs.numbers(a.numbers)
-    fig = style.figure("full", 2.5)
-    ax = fig.subplots(1, 3, gridspec_kw=dict(wspace=0.5, left=0.07, right=0.99, bottom=0.17,
-                                             top=0.92))
+    fig = style.figure("full", 2.6)
+    ax = fig.subplots(1, 3, gridspec_kw=dict(wspace=0.5, left=0.07, right=0.99, bottom=0.16,
+                                             top=0.88))
     reg = runs.region(nums, "glass_region", RUN, "h100")
+    fig.text(0.5, 0.99, f"{style.run_name(RUN)}: the glass region at {style.region_name(reg)}",
+             ha="center", va="top")
     te, je = runs.edges(a.runs, RUN, "tau_log_edges"), runs.edges(a.runs, RUN, "impulse_edges")
     tj = runs.counts(a.runs, RUN, reg, "tau_impulse_counts")
     nj = runs.counts(a.runs, RUN, reg, "impulse_counts")
     if tj is None or not tj.sum() or not nj.sum():
         for x in ax:
-            style.note(x, f"no collisions in {RUN} {reg}", x=0.5, y=0.5, ha="center")
+            style.note(x, f"no collisions in {style.run_name(RUN, reg)}", x=0.5, y=0.5,
+                       ha="center")
     else:
         jc, origin = cutoff(nums, je, nj)
         joint(ax[0], te, je, tj, jc)
@@ -120,8 +121,7 @@ def main():
             k = int(np.argmin(np.abs(np.log(np.asarray(cut) / b["jc"]))))
             bc = runs.counts(a.runs, RUN, reg, "cutoff_tau_counts")[k]
         above_cutoff(ax[2], te, je, tj, jc, nums, bc)
-        style.note(ax[0], f"{RUN}, {reg}\n$J_c={jc:.3g}$ ({origin})", x=0.03, y=0.97,
-                   ha="left", va="top")
+        style.note(ax[0], f"$J_c={jc:.3g}$: {origin}", x=0.03, y=0.03, ha="left", va="bottom")
     for x, letter, xl, yl in zip(ax, "abc", (r"$\tau$ ($\sqrt{a/g}$)", r"$|J|$ ($M\sqrt{ga}$)",
                                              r"$\tau$ ($\sqrt{a/g}$)"),
                                  (r"$|J|$ ($M\sqrt{ga}$)", r"$P(|J|)$ ($1/M\sqrt{ga}$)",

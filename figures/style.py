@@ -145,12 +145,12 @@ def note(ax, text, x=0.97, y=0.04, ha="right", va="bottom", **kw):
             bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="0.7", lw=0.4), **kw)
 
 
-def guide(ax, slope, x0, y0, decades=None, text=None):
+def guide(ax, slope, x0, y0, decades=None, text=None, label=None):
     """Thick grey guide line y = y0 (x / x0)^slope over `decades` decades of x centred on x0
-    (default: at most 1.5, and 4 decades of y)."""
+    (default: at most 1.5, and 4 decades of y), with `text` beside it or `label` in the legend."""
     decades = decades or min(1.5, 4 / abs(slope))
     x = x0 * np.logspace(-decades / 2, decades / 2, 2)
-    ax.plot(x, y0 * (x / x0) ** slope, **GUIDE)
+    ax.plot(x, y0 * (x / x0) ** slope, **GUIDE, label=label)
     if text:  # on the upper side: left of the midpoint (slope > 0), right of the upper end
         up = slope > 0
         xt = x0 if up else x[0]
