@@ -18,11 +18,12 @@ import style
 SLAB = 2.0  # half-depth of the rendered slab, a
 
 
-def grains(ax, inf, snap):
-    """Circles of the true radius in x-y, grey level = depth z; the side walls in black."""
+def grains(ax, inf, snap, y=(-np.inf, np.inf)):
+    """Circles of the true radius in x-y of the grains reaching into y[0] < y < y[1], grey level
+    = depth z; the side walls in black."""
     lx, ly, lz = inf["box"]
     pos, r = snap["position"], snap["radius"]
-    keep = np.abs(pos[:, 2] - lz / 2) < SLAB
+    keep = (np.abs(pos[:, 2] - lz / 2) < SLAB) & (pos[:, 1] + r > y[0]) & (pos[:, 1] - r < y[1])
     ax.add_collection(EllipseCollection(
         2 * r[keep], 2 * r[keep], 0, units="xy", offsets=pos[keep, :2],
         offset_transform=ax.transData, array=pos[keep, 2], cmap="Greys",
@@ -50,8 +51,7 @@ def chute(ax, zoom, runs_dir, run):
         style.note(zoom, f"no snapshot of {run}", x=0.5, y=0.5, ha="center")
         return
     lx, ly, _ = inf["box"]
-    for x in (ax, zoom):
-        grains(x, inf, snap)
+    grains(ax, inf, snap)
     ax.plot([0, lx], [0, 0], color="0.3", lw=1.2, ls=(0, (1, 0.6)))
     ax.text(lx / 2, -0.01 * ly, "sieve", ha="center", va="top", fontsize=style.SMALL)
     ax.set(xlim=(-0.5, lx + 0.5), ylim=(-0.06 * ly, ly), aspect="equal", ylabel=r"$y$ ($a$)")
@@ -60,6 +60,7 @@ def chute(ax, zoom, runs_dir, run):
     w, h = zoom.get_position().size * zoom.figure.get_size_inches()
     height = (lx + 1) * h / w
     y0 = min(max(column_top(prof) - height / 2, 0), ly - height) if prof else ly - height
+    grains(zoom, inf, snap, (y0, y0 + height))
     zoom.set(xlim=(-0.5, lx + 0.5), ylim=(y0, y0 + height), aspect="equal")
     zoom.set_xticks([0, lx]), zoom.set_xlabel(r"$x$ ($a$)")
     zoom.yaxis.set_label_position("right"), zoom.yaxis.tick_right()
