@@ -95,7 +95,8 @@ def log_panel(ax, a, nums, poly, kind, slope, title):
         tau, N = np.sqrt(e[:-1] * e[1:]), runs.density(n, e)
         shift = 10.0 ** (2 * k - np.round(np.log10(n.sum())))  # ~ density x 100^k
         f = runs.fit(nums, f"alpha_{kind}_{geom}", "alpha", "xmin", "xmax", "n_tail")
-        lab = rf"{style.GEOMETRY[geom]}, {style.region_name(reg)}, $\times10^{{{np.log10(shift):.0f}}}$"
+        lab = (f"{style.GEOMETRY[geom]}, {style.region_name(reg)}, "
+               rf"$\times10^{{{np.log10(shift):.0f}}}$")
         if f:
             lab += "\n" + rf"$\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$"
         ax.loglog(tau, N * shift, color=style.COLOURS[c], ls=ls, label=lab)

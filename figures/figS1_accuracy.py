@@ -87,8 +87,8 @@ def shortcut_panel(ax, study, sh):
     for key, m in MARK.items():
         ax.plot([], [], m, mfc="none", color="k", label=SHORT[key])
     ax.axvline(1.0, color="0.6", lw=0.6, ls=":")
-    ax.set(xscale="symlog", xlabel="|bias| / seed spread at $T = %g$" % study["design"]["shortcut_T"],
-           ylabel="speed-up")
+    ax.set(xscale="symlog", ylabel="speed-up",
+           xlabel="|bias| / seed spread at $T = %g$" % study["design"]["shortcut_T"])
     ax.set_xlim(left=0)
 
 
