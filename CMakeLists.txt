@@ -23,7 +23,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)  # HL: dimension scales (H5DS)
 find_package(tomlplusplus REQUIRED)
 
 # The build's identity (git describe --dirty), refreshed at every build: sim/src/io/version.hpp.
@@ -38,7 +38,8 @@ add_library(chute_lib STATIC ${CHUTE_SOURCES})
 target_include_directories(chute_lib PUBLIC sim/src ${HDF5_INCLUDE_DIRS})
 target_include_directories(chute_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(chute_lib chute_stamp)
-target_link_libraries(chute_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
+target_link_libraries(chute_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
+                      ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 target_compile_definitions(chute_lib PUBLIC CHUTE_VERSION="${PROJECT_VERSION}"
                            ${HDF5_C_DEFINITIONS})
 

@@ -62,6 +62,17 @@ def sweep(runs_dir):
     return sorted((float(n.split("_p")[1]), n) for n in names)
 
 
+def layout_format(f):
+    """The layout version of an open run or reduced file (docs/output.md, "Layout versions"): its
+    root attribute `format`; files written before it existed tell theirs by what they hold: 3
+    with the sieve's waiting line (/run sieve_waiting_max), 2 with /run
+    overlapping_collisions, else 1."""
+    if "format" in f.attrs:
+        return int(f.attrs["format"])
+    run = f["run"].attrs if "run" in f else {}
+    return 3 if "sieve_waiting_max" in run else 2 if "overlapping_collisions" in run else 1
+
+
 def scene(path):
     """(resolved scene as a dict, dimension D) of one file."""
     with h5py.File(path, "r") as f:
@@ -71,12 +82,15 @@ def scene(path):
 
 
 def info(runs_dir, run):
-    """Scene, dimension, box size and number of seeds of a run; None when it has no file."""
+    """Scene, dimension, box size, layout version and number of seeds of a run; None when it
+    has no file."""
     files = seed_files(runs_dir, run)
     if not files:
         return None
     sc, d = scene(files[0])
-    return dict(scene=sc, D=d, box=sc["box"]["size"], seeds=len(files), files=files)
+    with h5py.File(files[0], "r") as f:
+        fmt = layout_format(f)
+    return dict(scene=sc, D=d, box=sc["box"]["size"], format=fmt, seeds=len(files), files=files)
 
 
 def mean_err(stack):

@@ -34,6 +34,17 @@ std::string value_of(hid_t type, hid_t space, Read&& read) {
     H5Dvlen_reclaim(type, space, H5P_DEFAULT, text.data());
     return out;
   }
+  if (H5Tget_class(type) == H5T_VLEN) {  // e.g. DIMENSION_LIST: the elements, not the pointers
+    std::vector<hvl_t> v(n);
+    if (read(type, v.data()) < 0) throw std::runtime_error("cannot read sequences");
+    const hid_t base = H5Tget_super(type);
+    const std::size_t size = H5Tget_size(base);
+    H5Tclose(base);
+    for (const hvl_t& x : v)
+      out += std::to_string(x.len) + ":" + std::string(static_cast<const char*>(x.p), x.len * size);
+    H5Dvlen_reclaim(type, space, H5P_DEFAULT, v.data());
+    return out;
+  }
   std::string bytes(static_cast<std::size_t>(n) * H5Tget_size(type), '\0');
   if (read(type, bytes.data()) < 0) throw std::runtime_error("cannot read values");
   return out + bytes;

@@ -177,7 +177,9 @@ TEST_F(H5WriterTest, SameDataGivesIdenticalBytes) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   write_sample(b);
   std::string bytes_a = file_bytes(a);
-  EXPECT_GT(bytes_a.size(), 70000u * 8u);
+  const std::vector<double> log = H5Reader(a).doubles("/log/collisions/t");  // compressed in a
+  ASSERT_EQ(log.size(), 70000u);
+  EXPECT_EQ(log.back(), 0.25 * 69999);
   EXPECT_TRUE(bytes_a == file_bytes(b));
 }
 

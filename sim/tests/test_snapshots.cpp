@@ -92,6 +92,13 @@ void snapshots_round_trip() {
         EXPECT_EQ(r[i * D + a], s.r[i][a]);
         EXPECT_EQ(v[i * D + a], s.v[i][a]);
       }
+    if (D == 2) {  // the sidecar's three-component velocity
+      const auto xyz = read_doubles(h5, g + "/velocity_xyz", &dims);
+      EXPECT_EQ(dims, (std::vector<hsize_t>{3, 3}));
+      for (int i = 0; i < 3; ++i)
+        EXPECT_EQ((std::vector<double>(xyz.begin() + 3 * i, xyz.begin() + 3 * i + 3)),
+                  (std::vector<double>{s.v[i][0], s.v[i][1], 0.0}));
+    }
     EXPECT_EQ(read_doubles(h5, g + "/radius"), s.radius);
     EXPECT_EQ(read_attr_double(h5, g, "t"), at[k]);
     EXPECT_EQ(read_attr_string(h5, g + "/position", "units"), "a");
@@ -106,15 +113,18 @@ void snapshots_round_trip() {
   const std::string x = text_of(xmf);
   SCOPED_TRACE(x);
   const std::string nd = "Dimensions=\"3 " + std::to_string(D) + "\"";
-  for (const char* name : {"position", "velocity", "radius"})
+  for (const char* name : {"position", D == 3 ? "velocity" : "velocity_xyz", "radius"})
     for (std::size_t k = 0; k < at.size(); ++k)
       EXPECT_EQ(occurrences(x, ">run.h5:/observers/snapshots/" + std::to_string(k) + "/" + name +
                                    "</DataItem>"),
                 1u)
           << name << " " << k;
   EXPECT_EQ(occurrences(x, "TopologyType=\"Polyvertex\" NumberOfElements=\"3\""), 2u);
-  EXPECT_EQ(occurrences(x, nd), 4u);
+  EXPECT_EQ(occurrences(x, nd), D == 3 ? 4u : 2u);            // positions (and 3D velocities)
+  EXPECT_EQ(occurrences(x, "Dimensions=\"3 3\""), D == 3 ? 4u : 2u);  // velocities
   EXPECT_EQ(occurrences(x, "Dimensions=\"3\""), 2u);
+  EXPECT_EQ(occurrences(x, "Dimensions=\"3 1\" NumberType=\"Int\""), 2u);  // connectivity
+  EXPECT_EQ(occurrences(x, ">run.h5:/observers/snapshots/nodes</DataItem>"), 2u);
   EXPECT_EQ(occurrences(x, D == 3 ? "GeometryType=\"XYZ\"" : "GeometryType=\"XY\""), 2u);
   EXPECT_EQ(occurrences(x, "CollectionType=\"Temporal\""), 1u);
   EXPECT_EQ(occurrences(x, "<Time Value=\"2\"/>"), 1u);

@@ -136,7 +136,12 @@ void write_progress(H5Writer& w, const Progress& p) {
 
 H5Reader open_checkpoint(const std::string& path, const Scene& s) {
   H5Reader r(path);
-  if (!r.has_attr("/", "format") || r.attr_string("/", "format") != kFormat)
+  bool ours = false;
+  try {  // an output's `format` is its integer layout version, not a string
+    ours = r.has_attr("/", "format") && r.attr_string("/", "format") == kFormat;
+  } catch (const InputError&) {
+  }
+  if (!ours)
     throw InputError(path + ": not a chute checkpoint (no root attribute format = '" +
                      std::string(kFormat) + "')");
   const std::string commit = r.has_attr("/", "git_commit") ? r.attr_string("/", "git_commit") : "";

@@ -3,6 +3,7 @@
 #include "io/h5_writer.hpp"
 
 #include <fcntl.h>
+#include <hdf5_hl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -59,6 +60,25 @@ std::vector<std::string> prefixes(const std::string& path) {
     pos = next + 1;
   }
   return out;
+}
+
+// Chunk shape of a dataset of shape dims with elements of `bytes`: whole trailing rows, as
+// many leading indices as fit in kChunkBytes (at least one per axis).
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& dims, hsize_t bytes) {
+  std::vector<hsize_t> chunk(dims);
+  for (std::size_t a = 0; a < chunk.size(); ++a) {
+    const hsize_t rest = std::accumulate(chunk.begin() + static_cast<std::ptrdiff_t>(a) + 1,
+                                         chunk.end(), bytes, std::multiplies<>());
+    if (chunk[a] * rest <= H5Writer::kChunkBytes) break;
+    chunk[a] = std::max<hsize_t>(1, H5Writer::kChunkBytes / rest);
+    if (chunk[a] > 1) break;
+  }
+  return chunk;
+}
+
+// Adds the shuffle and deflate filters to a chunked dataset creation list; false on failure.
+bool add_filters(hid_t dcpl) {
+  return H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, H5Writer::kDeflateLevel) >= 0;
 }
 
 H5Id vlen_string_type() {
@@ -147,8 +167,18 @@ void H5Writer::write_dataset(const std::string& path, const std::vector<T>& data
                           : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
              H5Sclose);
   if (!space.valid()) fail("cannot make dataspace for", path);
-  H5Id dset(H5Dcreate2(file_.get(), path.c_str(), detail::h5_file_type(data.data()), space.get(),
-                       H5P_DEFAULT, dcpl_.get(), H5P_DEFAULT),
+  const hid_t file_type = detail::h5_file_type(data.data());
+  const hsize_t bytes = H5Tget_size(file_type);
+  H5Id dcpl(H5Pcopy(dcpl_.get()), H5Pclose);
+  if (!dcpl.valid()) fail("cannot set up dataset", path);
+  if (count * bytes >= kFilterBytes) {
+    const std::vector<hsize_t> chunk = chunk_shape(dims, bytes);
+    if (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+        !add_filters(dcpl.get()))
+      fail("cannot set up compression for", path);
+  }
+  H5Id dset(H5Dcreate2(file_.get(), path.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
+                       H5P_DEFAULT),
             H5Dclose);
   if (!dset.valid()) fail("cannot create dataset", path);
   if (count > 0 && H5Dwrite(dset.get(), detail::h5_mem_type(data.data()), H5S_ALL, H5S_ALL,
@@ -173,6 +203,30 @@ void H5Writer::dataset(const std::string& path, const std::vector<std::uint64_t>
 void H5Writer::dataset(const std::string& path, const std::vector<std::int32_t>& data,
                        std::vector<hsize_t> dims, const std::string& units) {
   write_dataset(path, data, dims, units);
+}
+
+detail::H5Id H5Writer::open_dataset(const std::string& path) const {
+  H5Id d(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail("no dataset", path);
+  return d;
+}
+
+void H5Writer::scale(const std::string& path) {
+  require_open("scale", path);
+  const H5Id d = open_dataset(path);
+  const std::string name = path.substr(path.find_last_of('/') + 1);
+  if (H5DSset_scale(d.get(), name.c_str()) < 0) fail("cannot make a dimension scale of", path);
+}
+
+void H5Writer::attach_scales(const std::string& path, const std::vector<std::string>& scales) {
+  require_open("dimension scales of", path);
+  const H5Id d = open_dataset(path);
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    if (scales[k].empty()) continue;
+    const H5Id s = open_dataset(scales[k]);
+    if (H5DSattach_scale(d.get(), s.get(), static_cast<unsigned>(k)) < 0)
+      fail("cannot attach " + scales[k] + " to axis " + std::to_string(k) + " of", path);
+  }
 }
 
 void H5Writer::write_attr(const std::string& object_path, const std::string& name, hid_t file_type,
@@ -278,7 +332,7 @@ H5Appender<T>::H5Appender(H5Writer& writer, const std::string& path, std::size_t
   const T zero{};
   const hid_t mem = detail::h5_mem_type(&zero);
   if (!space.valid() || !dcpl.valid() || H5Pset_chunk(dcpl.get(), rank, chunk) < 0 ||
-      H5Pset_fill_value(dcpl.get(), mem, &zero) < 0 ||
+      !add_filters(dcpl.get()) || H5Pset_fill_value(dcpl.get(), mem, &zero) < 0 ||
       H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_ALLOC) < 0)
     writer.fail("cannot set up appendable dataset", path);
   dset_ = H5Id(H5Dcreate2(writer.file_.get(), path.c_str(), detail::h5_file_type(&zero),

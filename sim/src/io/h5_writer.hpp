@@ -1,6 +1,8 @@
 // H5Writer: writes one HDF5 file to "<path>.tmp" and renames it to <path> only on commit(), after
 // an fsync, so a crash leaves either the previous <path> or the new one, complete.
 // Contract: same calls give a bit-identical file (no time stamps, fixed format); errors throw.
+// Datasets of kFilterBytes or more, and every appended dataset, are chunked and compressed
+// (shuffle, then deflate at kDeflateLevel); smaller ones are contiguous.
 #pragma once
 #include <hdf5.h>
 
@@ -73,6 +75,10 @@ class H5Appender;
 
 class H5Writer {
  public:
+  static constexpr hsize_t kFilterBytes = 32768;  // smallest dataset written compressed
+  static constexpr hsize_t kChunkBytes = 262144;  // target chunk size (whole rows where they fit)
+  static constexpr unsigned kDeflateLevel = 4;
+
   explicit H5Writer(std::string final_path);
   ~H5Writer();
   H5Writer(const H5Writer&) = delete;
@@ -91,6 +97,12 @@ class H5Writer {
                std::vector<hsize_t> dims, const std::string& units);
   void dataset(const std::string& path, const std::vector<std::int32_t>& data,
                std::vector<hsize_t> dims, const std::string& units);
+
+  // Makes the existing dataset `path` a dimension scale (H5DSset_scale) named by its last path
+  // component, as netCDF-4 names a coordinate variable.
+  void scale(const std::string& path);
+  // Attaches the dimension scale scales[k] (a path; "" for none) to axis k of the dataset `path`.
+  void attach_scales(const std::string& path, const std::vector<std::string>& scales);
 
   // Sets (or replaces) an attribute on an existing group or dataset ("/" = root).
   void attr(const std::string& object_path, const std::string& name, double value);
@@ -119,6 +131,7 @@ class H5Writer {
   void write_attr(const std::string& object_path, const std::string& name, hid_t file_type,
                   hid_t mem_type, hid_t space, const void* buf);
   void ensure_parent(const std::string& path);
+  detail::H5Id open_dataset(const std::string& path) const;
   void require_open(const char* op, const std::string& path) const;
   [[noreturn]] void fail(const std::string& op, const std::string& path) const;
 

@@ -29,6 +29,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The layout version of the output (root attribute `format`; docs/output.md lists the versions).
+constexpr std::int64_t kOutputFormat = 4;
+
 const char* kFaceNames[6] = {"x_low", "x_high", "bottom", "top", "z_low", "z_high"};
 
 double seconds_since(Clock::time_point t0) {
@@ -131,6 +134,7 @@ void run_engine(const Scene& s, const RunOptions& o) {
   }
 
   H5Writer out(o.output);
+  out.attr("/", "format", kOutputFormat);
   out.attr("/", "chute_version", std::string(CHUTE_VERSION));
   out.attr("/", "git_commit", std::string(git_describe()));
   out.attr("/", "scene", s.resolved_toml);

@@ -42,8 +42,10 @@ CollisionTimes<D>::CollisionTimes(const CollisionTimesSpec& spec, const Window<D
   impulse_bins_ = LogBins(spec.impulse_min, spec.impulse_max, spec.per_decade);
   lin_bins_ = LinBins(spec.linear_max, spec.linear_bins);
   const int nt = tau_bins_.size(), nj = impulse_bins_.size();
-  const std::vector<std::string> reserved = {"tau_log_edges", "tau_lin_edges", "distance_edges",
-                                             "impulse_edges", "block_edges",   "cutoffs"};
+  const std::vector<std::string> reserved = {
+      "tau_log_edges",   "tau_lin_edges",    "distance_edges",  "impulse_edges",   "block_edges",
+      "cutoffs",         "tau_log_centres",  "distance_centres", "tau_lin_centres",
+      "impulse_centres", "block_centres"};
   for (const RegionSpec& r : spec.regions) {
     require(!r.name.empty() && r.name.find('/') == std::string::npos,
             "region name '" + r.name + "' must be non-empty and free of '/'");
@@ -195,11 +197,30 @@ void CollisionTimes<D>::face(const FaceHit& h) {
 namespace {
 
 using Dims = std::vector<hsize_t>;
+using Names = std::vector<std::string>;
+
+// Bin centres of `edges`: geometric means (logarithmic bins) or midpoints (linear bins).
+std::vector<double> centres(const std::vector<double>& edges, bool logarithmic) {
+  std::vector<double> c;
+  for (std::size_t k = 0; k + 1 < edges.size(); ++k)
+    c.push_back(logarithmic ? std::sqrt(edges[k] * edges[k + 1]) : 0.5 * (edges[k] + edges[k + 1]));
+  return c;
+}
+
+// A dataset with its `meaning` and the dimension scales of its axes (paths, "" for none).
+template <class T>
+void put(H5Writer& w, const std::string& path, const std::vector<T>& x, const Dims& dims,
+         const std::string& units, const std::string& meaning, const Names& scales) {
+  w.dataset(path, x, dims, units);
+  w.attr(path, "meaning", meaning);
+  w.attach_scales(path, scales);
+}
 
 // A table of log-bin rows (slot 0 underflow, last overflow) as <base>_counts (lead x n),
-// <base>_underflow and <base>_overflow (lead).
+// <base>_underflow and <base>_overflow (lead): `what` is counted, `lead` and `bins` name the
+// dimension scales of the leading axes and of the bins.
 void write_log(H5Writer& w, const std::string& g, const std::string& base, const CountTable& t,
-               Dims lead) {
+               Dims lead, Names scales, const std::string& bins, const std::string& what) {
   const int n = t.cols - 2;
   std::vector<std::int64_t> counts, under, over;
   for (int r = 0; r < t.rows; ++r) {
@@ -207,10 +228,21 @@ void write_log(H5Writer& w, const std::string& g, const std::string& base, const
     over.push_back(t.at(r, n + 1));
     for (int k = 1; k <= n; ++k) counts.push_back(t.at(r, k));
   }
-  w.dataset(g + "/" + base + "_underflow", under, lead, "count");
-  w.dataset(g + "/" + base + "_overflow", over, lead, "count");
+  put(w, g + "/" + base + "_underflow", under, lead, "count",
+      what + ", below the first edge (0 included)", scales);
+  put(w, g + "/" + base + "_overflow", over, lead, "count", what + ", at or above the last edge",
+      scales);
   lead.push_back(static_cast<hsize_t>(n));
-  w.dataset(g + "/" + base + "_counts", counts, lead, "count");
+  scales.push_back(bins);
+  put(w, g + "/" + base + "_counts", counts, lead, "count", what + ", per bin", scales);
+}
+
+// A dimension scale of the group: a coordinate along histogram axes.
+void put_scale(H5Writer& w, const std::string& path, const std::vector<double>& x,
+               const std::string& units, const std::string& meaning) {
+  w.dataset(path, x, {x.size()}, units);
+  w.attr(path, "meaning", meaning);
+  w.scale(path);
 }
 
 }  // namespace
@@ -218,16 +250,27 @@ void write_log(H5Writer& w, const std::string& g, const std::string& base, const
 template <int D>
 void CollisionTimes<D>::write(H5Writer& w, const std::string& group) const {
   w.group(group);
-  const std::vector<double> tau_edges = tau_bins_.edges();
-  w.dataset(group + "/tau_log_edges", tau_edges, {tau_edges.size()}, "sqrt(a/g)");
-  w.dataset(group + "/distance_edges", tau_edges, {tau_edges.size()}, "a");
-  const std::vector<double> lin_edges = lin_bins_.edges(), j_edges = impulse_bins_.edges();
-  w.dataset(group + "/tau_lin_edges", lin_edges, {lin_edges.size()}, "sqrt(a/g)");
-  w.dataset(group + "/impulse_edges", j_edges, {j_edges.size()}, "M sqrt(g a)");
+  const std::vector<double> tau_edges = tau_bins_.edges(), lin_edges = lin_bins_.edges(),
+                            j_edges = impulse_bins_.edges();
   std::vector<double> block_edges(blocks_ + 1);
   for (int b = 0; b <= blocks_; ++b) block_edges[b] = t0_ + T_ * b / blocks_;
-  w.dataset(group + "/block_edges", block_edges, {block_edges.size()}, "sqrt(a/g)");
-  w.dataset(group + "/cutoffs", cut_, {cut_.size()}, "M sqrt(g a)");
+  const std::string tl = group + "/tau_log_centres", dc = group + "/distance_centres",
+                    tn = group + "/tau_lin_centres", jc = group + "/impulse_centres",
+                    bc = group + "/block_centres", cc = group + "/cutoffs";
+  put_scale(w, group + "/tau_log_edges", tau_edges, "sqrt(a/g)", "edges of the logarithmic tau bins");
+  put_scale(w, group + "/distance_edges", tau_edges, "a", "edges of the distance bins");
+  put_scale(w, group + "/tau_lin_edges", lin_edges, "sqrt(a/g)", "edges of the linear tau bins");
+  put_scale(w, group + "/impulse_edges", j_edges, "M sqrt(g a)", "edges of the |J| bins");
+  put_scale(w, group + "/block_edges", block_edges, "sqrt(a/g)", "edges of the time blocks");
+  put_scale(w, cc, cut_, "M sqrt(g a)", "cut-offs J_c of reading B");
+  put_scale(w, tl, centres(tau_edges, true), "sqrt(a/g)",
+            "centres of the logarithmic tau bins (geometric means of the edges)");
+  put_scale(w, dc, centres(tau_edges, true), "a",
+            "centres of the distance bins (geometric means of the edges)");
+  put_scale(w, tn, centres(lin_edges, false), "sqrt(a/g)", "centres of the linear tau bins");
+  put_scale(w, jc, centres(j_edges, true), "M sqrt(g a)",
+            "centres of the |J| bins (geometric means of the edges)");
+  put_scale(w, bc, centres(block_edges, false), "sqrt(a/g)", "mid-times of the time blocks");
   w.attr(group, "per_decade", static_cast<std::int64_t>(spec_.per_decade));
   w.attr(group, "tau_min", spec_.tau_min);
   w.attr(group, "tau_max", spec_.tau_max);
@@ -244,18 +287,25 @@ void CollisionTimes<D>::write(H5Writer& w, const std::string& group) const {
   w.attr(group, "cutoff_rule", "reading B: intervals between consecutive events with |J| > J_c");
   const hsize_t B = blocks_, C = ncut_;
   const int nt = tau_bins_.bins(), nj = impulse_bins_.bins();
+  const std::string pair_tau = "intervals tau between a grain's consecutive pair collisions";
   for (const Region& q : regions_) {
     const std::string g = group + "/" + q.name;
     w.group(g);
     w.attr(g, "x", std::vector<double>{q.x0, q.x1});
     w.attr(g, "y", std::vector<double>{q.y0, q.y1});
-    write_log(w, g, "tau_log", q.tau_log, {B});
-    write_log(w, g, "distance", q.distance, {B});
-    write_log(w, g, "impulse", q.impulse, {B});
-    write_log(w, g, "wall_impulse", q.wall_impulse, {B});
-    write_log(w, g, "wall_tau", q.wall_tau, {B});
-    write_log(w, g, "cutoff_tau", q.cutoff_tau, {C, B});
-    write_log(w, g, "wall_cutoff_tau", q.wall_cutoff_tau, {C, B});
+    write_log(w, g, "tau_log", q.tau_log, {B}, {bc}, tl, pair_tau);
+    write_log(w, g, "distance", q.distance, {B}, {bc}, dc,
+              "distances between a grain's centres at consecutive pair collisions (minimum image)");
+    write_log(w, g, "impulse", q.impulse, {B}, {bc}, jc,
+              "pair collisions by |J|, midpoint of the two centres in the region");
+    write_log(w, g, "wall_impulse", q.wall_impulse, {B}, {bc}, jc,
+              "wall hits by |J| = |dp|, the grain's centre in the region");
+    write_log(w, g, "wall_tau", q.wall_tau, {B}, {bc}, tl,
+              "intervals tau between a grain's consecutive wall hits");
+    write_log(w, g, "cutoff_tau", q.cutoff_tau, {C, B}, {cc, bc}, tl,
+              "reading B: intervals tau between a grain's consecutive pair collisions with |J| > J_c");
+    write_log(w, g, "wall_cutoff_tau", q.wall_cutoff_tau, {C, B}, {cc, bc}, tl,
+              "intervals tau between a grain's consecutive wall hits with |J| > J_c");
     std::vector<std::int64_t> lin, lin_over, tj, tj_out;
     for (int b = 0; b < blocks_; ++b) {
       for (int k = 0; k < lin_bins_.bins(); ++k) lin.push_back(q.tau_lin.at(b, k));
@@ -271,11 +321,15 @@ void CollisionTimes<D>::write(H5Writer& w, const std::string& group) const {
         }
       tj_out.push_back(out);
     }
-    w.dataset(g + "/tau_lin_counts", lin, {B, static_cast<hsize_t>(lin_bins_.bins())}, "count");
-    w.dataset(g + "/tau_lin_overflow", lin_over, {B}, "count");
-    w.dataset(g + "/tau_impulse_counts", tj,
-              {B, static_cast<hsize_t>(nt), static_cast<hsize_t>(nj)}, "count");
-    w.dataset(g + "/tau_impulse_outside", tj_out, {B}, "count");
+    put(w, g + "/tau_lin_counts", lin, {B, static_cast<hsize_t>(lin_bins_.bins())}, "count",
+        pair_tau + ", linear bins", {bc, tn});
+    put(w, g + "/tau_lin_overflow", lin_over, {B}, "count", pair_tau + ", tau > linear_max", {bc});
+    const std::string pairs =
+        "pairs (tau, |J|): tau between a grain's consecutive pair collisions, |J| of the one ending it";
+    put(w, g + "/tau_impulse_counts", tj, {B, static_cast<hsize_t>(nt), static_cast<hsize_t>(nj)},
+        "count", pairs, {bc, tl, jc});
+    put(w, g + "/tau_impulse_outside", tj_out, {B}, "count", pairs + ", tau or |J| outside the bins",
+        {bc});
   }
 }
 

@@ -121,13 +121,26 @@ void Profiles<D>::write(H5Writer& w, const std::string& g) const {
   const ProfilesResult r = result();
   const hsize_t n = static_cast<hsize_t>(r.nslab), d = D;
   const std::string pu = D == 3 ? "M g / a^2" : "M g / a";
+  // Dimension scales: the slabs, then the components a (and b of the tensors), 0 x, 1 y, 2 z.
+  const std::vector<std::string> axes = {g + "/y", g + "/component_a", g + "/component_b"};
   auto put = [&](const std::string& name, const std::vector<double>& x, std::vector<hsize_t> dims,
                  const std::string& units, const std::string& meaning) {
+    const std::size_t rank = dims.size();
     w.dataset(g + "/" + name, x, std::move(dims), units);
     w.attr(g + "/" + name, "meaning", meaning);
+    w.attach_scales(g + "/" + name, std::vector<std::string>(axes.begin(), axes.begin() + rank));
   };
   w.group(g);
-  put("y", r.y, {n}, "a", "slab centres");
+  w.dataset(axes[0], r.y, {n}, "a");
+  w.attr(axes[0], "meaning", "slab centres");
+  w.scale(axes[0]);
+  const std::vector<std::int64_t> component = {0, 1, 2};
+  for (const char* ab : {"a", "b"}) {
+    const std::string path = g + "/component_" + ab;
+    w.dataset(path, std::vector<std::int64_t>(component.begin(), component.begin() + D), {d}, "1");
+    w.attr(path, "meaning", std::string("Cartesian component ") + ab + ": 0 x, 1 y, 2 z");
+    w.scale(path);
+  }
   put("phi", r.phi, {n}, "1", "packing fraction: exact grain volume inside the slab / slab volume");
   put("velocity", r.velocity, {n, d}, "sqrt(g a)", "u_a = <v_a>, weights m V_in/V");
   put("fluctuation", r.fluctuation, {n, d}, "g a", "variance <v_a^2> - <v_a>^2, weights m V_in/V");
@@ -140,6 +153,7 @@ void Profiles<D>::write(H5Writer& w, const std::string& g) const {
       "convenience: steady-state material derivative u_y du_y/dy, central differences of velocity[:,1]");
   w.dataset(g + "/samples", r.samples, {n}, "count");
   w.attr(g + "/samples", "meaning", "grain samples touching the slab (all sampling times)");
+  w.attach_scales(g + "/samples", {axes[0]});
   w.attr(g, "dy", dy_);
   w.attr(g, "every", every_);
   w.attr(g, "t0", t0_);

@@ -1,8 +1,10 @@
 // Snapshot output: HDF5 datasets under /observers/snapshots and the XDMF text pointing into them.
-// Contract: one group per snapshot k = 0, 1, ...; the XDMF names every dataset with its shape.
+// Contract: one group per snapshot k = 0, 1, ...; the XDMF names every dataset with its shape,
+// vectors with three components (2D velocities through velocity_xyz).
 #include "observers/snapshots.hpp"
 
 #include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,10 +42,12 @@ std::string xml_escaped(const std::string& s) {
   return out;
 }
 
-// An HDF5 DataItem of doubles: `dims` as "N" or "N D", `ref` as "file.h5:/path".
-void data_item(std::ostream& out, const std::string& dims, const std::string& ref) {
-  out << "          <DataItem Dimensions=\"" << dims
-      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << ref << "</DataItem>\n";
+// An HDF5 DataItem of 8-byte `type` ("Float", "Int"): `dims` as "N" or "N D", `ref` as
+// "file.h5:/path".
+void data_item(std::ostream& out, const std::string& dims, const char* type,
+               const std::string& ref) {
+  out << "          <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type
+      << "\" Precision=\"8\" Format=\"HDF\">" << ref << "</DataItem>\n";
 }
 
 }  // namespace
@@ -57,9 +61,22 @@ void write_snapshots(H5Writer& w, const std::string& group, const std::vector<Sn
     const std::string g = group + "/" + std::to_string(k);
     w.dataset(g + "/position", s.position, {n, static_cast<hsize_t>(D)}, "a");
     w.dataset(g + "/velocity", s.velocity, {n, static_cast<hsize_t>(D)}, "sqrt(g a)");
+    if (D == 2) {  // XDMF readers take vectors of three components
+      std::vector<double> xyz(3 * n, 0.0);
+      for (std::size_t i = 0; i < n; ++i)
+        for (int a = 0; a < 2; ++a) xyz[3 * i + a] = s.velocity[2 * i + a];
+      w.dataset(g + "/velocity_xyz", xyz, {n, 3}, "sqrt(g a)");
+      w.attr(g + "/velocity_xyz", "meaning", "velocity with a zero z component, for the XDMF sidecar");
+    }
     w.dataset(g + "/radius", s.radius, {n}, "a");
     w.attr(g, "t", s.t);
     times.push_back(s.t);
+  }
+  if (!taken.empty()) {
+    std::vector<std::int64_t> nodes(taken.front().radius.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = static_cast<std::int64_t>(i);
+    w.dataset(group + "/nodes", nodes, {nodes.size(), 1}, "1");
+    w.attr(group + "/nodes", "meaning", "grain indices, the Polyvertex connectivity of the XDMF sidecar");
   }
   w.dataset(group + "/times", times, {static_cast<hsize_t>(times.size())}, "sqrt(a/g)");
 }
@@ -86,20 +103,21 @@ std::string snapshots_xdmf(const std::string& h5_ref, const std::string& group,
   const std::string file = xml_escaped(h5_ref) + ":" + group + "/";
   for (std::size_t k = 0; k < taken.size(); ++k) {
     const std::string n = std::to_string(taken[k].radius.size());
-    const std::string nd = n + " " + std::to_string(D);
     const std::string at = file + std::to_string(k) + "/";
     out << "      <Grid Name=\"snapshot_" << k << "\" GridType=\"Uniform\">\n"
         << "        <Time Value=\"" << shortest(taken[k].t) << "\"/>\n"
         << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-        << "\" NodesPerElement=\"1\"/>\n"
+        << "\" NodesPerElement=\"1\">\n";
+    data_item(out, n + " 1", "Int", file + "nodes");
+    out << "        </Topology>\n"
         << "        <Geometry GeometryType=\"" << (D == 3 ? "XYZ" : "XY") << "\">\n";
-    data_item(out, nd, at + "position");
+    data_item(out, n + " " + std::to_string(D), "Float", at + "position");
     out << "        </Geometry>\n"
         << "        <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    data_item(out, n, at + "radius");
+    data_item(out, n, "Float", at + "radius");
     out << "        </Attribute>\n"
         << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
-    data_item(out, nd, at + "velocity");
+    data_item(out, n + " 3", "Float", at + (D == 3 ? "velocity" : "velocity_xyz"));
     out << "        </Attribute>\n      </Grid>\n";
   }
   out << "    </Grid>\n  </Domain>\n</Xdmf>\n";

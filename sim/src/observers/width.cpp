@@ -125,10 +125,16 @@ void WidthProfiles<D>::write(H5Writer& w, const std::string& g) const {
   const WidthResult r = result();
   const hsize_t nh = static_cast<hsize_t>(r.nh), nx = static_cast<hsize_t>(r.nx);
   const std::string pu = D == 3 ? "M g / a^2" : "M g / a", nu = D == 3 ? "a^-3" : "a^-2";
+  const std::vector<std::string> axes = {g + "/heights", g + "/x"};  // dimension scales of tables
   auto put = [&](const std::string& name, const std::vector<double>& x, std::vector<hsize_t> dims,
                  const std::string& units, const std::string& meaning) {
+    const bool axis = dims.size() == 1;
     w.dataset(g + "/" + name, x, std::move(dims), units);
     w.attr(g + "/" + name, "meaning", meaning);
+    if (axis)
+      w.scale(g + "/" + name);
+    else
+      w.attach_scales(g + "/" + name, axes);
   };
   w.group(g);
   put("x", r.x, {nx}, "a", "bin centres");
@@ -142,6 +148,7 @@ void WidthProfiles<D>::write(H5Writer& w, const std::string& g) const {
   put("pxy", r.pxy, {nh, nx}, pu, "pxy_kinetic + pxy_collisional");
   w.dataset(g + "/samples", r.samples, {nh, nx}, "count");
   w.attr(g + "/samples", "meaning", "grain samples in the bin (all sampling times)");
+  w.attach_scales(g + "/samples", axes);
   w.attr(g, "dx", dx_);
   w.attr(g, "half_height", half_);
   w.attr(g, "every", every_);
