@@ -120,7 +120,7 @@ void snapshots_round_trip() {
                 1u)
           << name << " " << k;
   EXPECT_EQ(occurrences(x, "TopologyType=\"Polyvertex\" NumberOfElements=\"3\""), 2u);
-  EXPECT_EQ(occurrences(x, nd), D == 3 ? 4u : 2u);            // positions (and 3D velocities)
+  EXPECT_EQ(occurrences(x, nd), D == 3 ? 4u : 2u);  // positions (and 3D velocities)
   EXPECT_EQ(occurrences(x, "Dimensions=\"3 3\""), D == 3 ? 4u : 2u);  // velocities
   EXPECT_EQ(occurrences(x, "Dimensions=\"3\""), 2u);
   EXPECT_EQ(occurrences(x, "Dimensions=\"3 1\" NumberType=\"Int\""), 2u);  // connectivity

@@ -43,9 +43,9 @@ CollisionTimes<D>::CollisionTimes(const CollisionTimesSpec& spec, const Window<D
   lin_bins_ = LinBins(spec.linear_max, spec.linear_bins);
   const int nt = tau_bins_.size(), nj = impulse_bins_.size();
   const std::vector<std::string> reserved = {
-      "tau_log_edges",   "tau_lin_edges",    "distance_edges",  "impulse_edges",   "block_edges",
-      "cutoffs",         "tau_log_centres",  "distance_centres", "tau_lin_centres",
-      "impulse_centres", "block_centres"};
+      "tau_log_edges",   "tau_lin_edges",   "distance_edges",  "impulse_edges",
+      "block_edges",     "cutoffs",         "tau_log_centres", "distance_centres",
+      "tau_lin_centres", "impulse_centres", "block_centres"};
   for (const RegionSpec& r : spec.regions) {
     require(!r.name.empty() && r.name.find('/') == std::string::npos,
             "region name '" + r.name + "' must be non-empty and free of '/'");
@@ -257,7 +257,8 @@ void CollisionTimes<D>::write(H5Writer& w, const std::string& group) const {
   const std::string tl = group + "/tau_log_centres", dc = group + "/distance_centres",
                     tn = group + "/tau_lin_centres", jc = group + "/impulse_centres",
                     bc = group + "/block_centres", cc = group + "/cutoffs";
-  put_scale(w, group + "/tau_log_edges", tau_edges, "sqrt(a/g)", "edges of the logarithmic tau bins");
+  put_scale(w, group + "/tau_log_edges", tau_edges, "sqrt(a/g)",
+            "edges of the logarithmic tau bins");
   put_scale(w, group + "/distance_edges", tau_edges, "a", "edges of the distance bins");
   put_scale(w, group + "/tau_lin_edges", lin_edges, "sqrt(a/g)", "edges of the linear tau bins");
   put_scale(w, group + "/impulse_edges", j_edges, "M sqrt(g a)", "edges of the |J| bins");
@@ -302,8 +303,9 @@ void CollisionTimes<D>::write(H5Writer& w, const std::string& group) const {
               "wall hits by |J| = |dp|, the grain's centre in the region");
     write_log(w, g, "wall_tau", q.wall_tau, {B}, {bc}, tl,
               "intervals tau between a grain's consecutive wall hits");
-    write_log(w, g, "cutoff_tau", q.cutoff_tau, {C, B}, {cc, bc}, tl,
-              "reading B: intervals tau between a grain's consecutive pair collisions with |J| > J_c");
+    write_log(
+        w, g, "cutoff_tau", q.cutoff_tau, {C, B}, {cc, bc}, tl,
+        "reading B: intervals tau between a grain's consecutive pair collisions with |J| > J_c");
     write_log(w, g, "wall_cutoff_tau", q.wall_cutoff_tau, {C, B}, {cc, bc}, tl,
               "intervals tau between a grain's consecutive wall hits with |J| > J_c");
     std::vector<std::int64_t> lin, lin_over, tj, tj_out;
@@ -325,11 +327,12 @@ void CollisionTimes<D>::write(H5Writer& w, const std::string& group) const {
         pair_tau + ", linear bins", {bc, tn});
     put(w, g + "/tau_lin_overflow", lin_over, {B}, "count", pair_tau + ", tau > linear_max", {bc});
     const std::string pairs =
-        "pairs (tau, |J|): tau between a grain's consecutive pair collisions, |J| of the one ending it";
+        "pairs (tau, |J|): tau between a grain's consecutive pair collisions, |J| of the one "
+        "ending it";
     put(w, g + "/tau_impulse_counts", tj, {B, static_cast<hsize_t>(nt), static_cast<hsize_t>(nj)},
         "count", pairs, {bc, tl, jc});
-    put(w, g + "/tau_impulse_outside", tj_out, {B}, "count", pairs + ", tau or |J| outside the bins",
-        {bc});
+    put(w, g + "/tau_impulse_outside", tj_out, {B}, "count",
+        pairs + ", tau or |J| outside the bins", {bc});
   }
 }
 

@@ -66,7 +66,8 @@ void write_snapshots(H5Writer& w, const std::string& group, const std::vector<Sn
       for (std::size_t i = 0; i < n; ++i)
         for (int a = 0; a < 2; ++a) xyz[3 * i + a] = s.velocity[2 * i + a];
       w.dataset(g + "/velocity_xyz", xyz, {n, 3}, "sqrt(g a)");
-      w.attr(g + "/velocity_xyz", "meaning", "velocity with a zero z component, for the XDMF sidecar");
+      w.attr(g + "/velocity_xyz", "meaning",
+             "velocity with a zero z component, for the XDMF sidecar");
     }
     w.dataset(g + "/radius", s.radius, {n}, "a");
     w.attr(g, "t", s.t);
@@ -76,7 +77,8 @@ void write_snapshots(H5Writer& w, const std::string& group, const std::vector<Sn
     std::vector<std::int64_t> nodes(taken.front().radius.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = static_cast<std::int64_t>(i);
     w.dataset(group + "/nodes", nodes, {nodes.size(), 1}, "1");
-    w.attr(group + "/nodes", "meaning", "grain indices, the Polyvertex connectivity of the XDMF sidecar");
+    w.attr(group + "/nodes", "meaning",
+           "grain indices, the Polyvertex connectivity of the XDMF sidecar");
   }
   w.dataset(group + "/times", times, {static_cast<hsize_t>(times.size())}, "sqrt(a/g)");
 }
