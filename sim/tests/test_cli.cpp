@@ -213,8 +213,8 @@ TEST_F(Cli, BrokenInvariantExitsThree) {
   }
 }
 
-// A closed chute (p = 1) settles into a pile whose grains, at rest on grains at rest, keep
-// colliding: simulated time slows to a crawl. With a window of 1 s (and 3e3 events per grain per
+// A closed chute (p = 1) without the rest rule (sleep_speed = 0) settles into a pile whose
+// grains, at rest on grains at rest, keep colliding: simulated time slows to a crawl. With a window of 1 s (and 3e3 events per grain per
 // time unit, 30 times a flowing chute's) the stall is named within seconds: exit 3, the message
 // says what happened and what may help, and a checkpoint is left from which --resume continues
 // the same scene (and stalls again).
@@ -223,7 +223,7 @@ TEST_F(Cli, StalledPileExitsThreeWithACheckpoint) {
     const std::string scene = copy_scene(chute_scene(d));
     const std::string sets =
         " --set walls.bottom.p=1.0 --set run.warmup=0 --set run.duration=10000"
-        " --set run.stall_window=1 --set run.stall_rate=3e3";
+        " --set run.stall_window=1 --set run.stall_rate=3e3 --set gravity.sleep_speed=0";
     const Result r = chute("run " + scene + " -o out.h5 --quiet" + sets);
     EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find("chute: broken invariant: stalled at t = "), std::string::npos) << r.err;

@@ -29,8 +29,9 @@ class Engine {
   enum Kind : std::uint8_t { kPair, kFace, kApex, kCube, kEnter };
   // resting_[i]: kInPlay, kOnFloor (held by the floor, no gravity), kWaiting (transmitted by the
   // sieve, out of the box in the waiting line: not listed, not moving; r is its entry spot and v
-  // the velocity it re-enters with).
-  enum Rest : std::uint8_t { kInPlay = 0, kOnFloor = 1, kWaiting = 2 };
+  // the velocity it re-enters with), kAsleep (the rest rule, core/engine_rest.hpp: v = 0, no
+  // gravity, no events of its own; an obstacle of infinite mass until an impact wakes it).
+  enum Rest : std::uint8_t { kInPlay = 0, kOnFloor = 1, kWaiting = 2, kAsleep = 3 };
   static constexpr double kRestHorizon = 1.0;  // look-ahead of a pair with one resting grain
   static constexpr double kCollapseRate = 1e7;  // events per grain per time unit: collapse
   struct Event {
@@ -74,6 +75,7 @@ class Engine {
   double scale_at(double t) const { return kGrowth ? scale0_ + w_.gamma * t : 1.0; }
   double pad_scale() const { return kGrowth ? scale_at(t_rebase_) : 1.0; }
   bool resting(int i) const { return kGravity && resting_[i] != kInPlay; }
+  bool asleep(int i) const { return kGravity && resting_[i] == kAsleep; }
   double acc_y(int i) const { return kGravity && resting_[i] == kInPlay ? -w_.g : 0.0; }
   // Grains in play or on the floor only: a waiting grain is in no list and never advanced (its r
   // and v are its entry spot and velocity); the loops over all grains skip it.
@@ -91,6 +93,12 @@ class Engine {
   void collide(int i, int j);
   void hit_face(int i, int f, bool apex);
   void exit_cube(int i);
+  void check_overlap(int i, int j, double overlap);
+  void meet_sleeper(int i, int k);
+  void fall_asleep(int i);
+  bool try_sleep(int i);
+  void wake(int k);
+  void book_to_faces(const Vec<D>& dp);
   void transmit(int i, const Face& F);
   bool enter(int i);
   void serve_line();
@@ -104,8 +112,9 @@ class Engine {
   void resync(bool wrap_first);
   void thermostat();
   void sort_by_cell();
-  // A resting grain is held up by the floor: it takes -m g per unit time (momentum along y).
-  void tally_rest(int i) {  // only for grains kOnFloor
+  // A resting grain is held up by the floor (kOnFloor) or, through the sleeping pile, by the bottom
+  // face (kAsleep): that face takes -m g per unit time (momentum along y).
+  void tally_rest(int i) {  // only for grains kOnFloor or kAsleep
     tally[2].momentum[1] -= mass_[i] * w_.g * (now_ - rest_since_[i]);
     rest_since_[i] = now_;
   }
@@ -142,10 +151,12 @@ class Engine {
   int n_waiting_ = 0;
   int sieve_ = 0;  // index of the sieve in w_.faces (set at construction)
   std::deque<std::int32_t> line_;  // the waiting line, first in first out (storage indices)
+  std::vector<std::int32_t> woken_;  // scratch of wake()
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace chute
 
 #include "core/engine_events.hpp"
+#include "core/engine_rest.hpp"
 #include "core/engine_setup.hpp"

@@ -9,6 +9,11 @@ namespace chute {
 template <int D, Mode M>
 void Engine<D, M>::predict(int i) {
   const Grain<D>& p = g_[i];
+  if (asleep(i)) {  // a sleeper waits: the grains that move find it
+    ev_[i] = Event{};
+    cal_.update(i, kNever);
+    return;
+  }
   const double ay = acc_y(i);
   Event e;
   double best = kNever;
@@ -36,7 +41,7 @@ void Engine<D, M>::predict(int i) {
     const Vec<D> dr = rk - p.r + nb_.offset(*it), dv = vk - p.v;
     const double S = p.R + g_[k].R;
     double t;
-    if (kGravity && resting_[i] != resting_[k]) {
+    if (kGravity && resting(i) != resting(k)) {
       Vec<D> acc = Vec<D>::Zero();
       acc[1] = resting_[i] ? -w_.g : w_.g;
       if (best > kRestHorizon) {  // look ahead a bounded time; predict again at its end
@@ -60,20 +65,28 @@ void Engine<D, M>::predict(int i) {
 }
 
 template <int D, Mode M>
-void Engine<D, M>::collide(int i, int j) {
-  advance_grain(i);
-  advance_grain(j);
-  Grain<D>&a = g_[i], &b = g_[j];
-  const Vec<D> dr = nb_.image(b.r - a.r);
-  const double dist = dr.norm(), s_now = scale_at(now_);
-  const double S = (a.R + b.R) * s_now;
-  const double overlap = S - dist;
+void Engine<D, M>::check_overlap(int i, int j, double overlap) {
   if (overlap > counters.max_overlap) counters.max_overlap = overlap;
   if (overlap > 0.0) ++counters.overlapping;
   if (overlap > w_.overlap_tolerance)
     throw InvariantError("grains " + std::to_string(id_[i]) + " and " + std::to_string(id_[j]) +
                          " overlap by " + std::to_string(overlap) + " a at t = " +
                          std::to_string(time()));
+}
+
+template <int D, Mode M>
+void Engine<D, M>::collide(int i, int j) {
+  if constexpr (kGravity) {
+    if (asleep(j)) return meet_sleeper(i, j);
+    if (asleep(i)) return meet_sleeper(j, i);
+  }
+  advance_grain(i);
+  advance_grain(j);
+  Grain<D>&a = g_[i], &b = g_[j];
+  const Vec<D> dr = nb_.image(b.r - a.r);
+  const double dist = dr.norm(), s_now = scale_at(now_);
+  const double S = (a.R + b.R) * s_now;
+  check_overlap(i, j, S - dist);
   const Vec<D> q = dr / dist;
   const double u = (a.v - b.v).dot(q);                       // approach speed v_n
   const double u_eff = u + (kGrowth ? w_.gamma * (a.R + b.R) : 0.0);
@@ -106,6 +119,10 @@ void Engine<D, M>::collide(int i, int j) {
     const Vec<D> rj = a.r + dr;
     const PairHit hit{time(), id_[i], id_[j], J, q.data(), a.r.data(), rj.data(), a.R * s_now, b.R * s_now};
     for (EventSink* s : pair_sinks_) s->pair(hit);
+  }
+  if constexpr (kGravity) {
+    try_sleep(i);
+    try_sleep(j);
   }
   predict(i);
   predict(j);
@@ -156,6 +173,7 @@ void Engine<D, M>::hit_face(int i, int f, bool apex) {
     const FaceHit hit{time(), id_[i], 2 * a + F.side, false, dp.data(), p.r.data()};
     for (EventSink* s : face_sinks_) s->face(hit);
   }
+  if constexpr (kGravity) try_sleep(i);
   predict(i);
 }
 

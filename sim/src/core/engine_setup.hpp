@@ -271,7 +271,8 @@ void Engine<D, M>::run_until(double t_abs) {
         if ((t_now - stuck_check_time_) * kCollapseRate * n_ < 0x400000)
           throw InvariantError("simulated time is not advancing at t = " + std::to_string(t_now) +
                                " (more than 1e7 events per grain per time unit: inelastic "
-                               "collapse): enable the TC model ([restitution] tc)");
+                               "collapse): switch on or raise the rest rule ([gravity] sleep_speed) or enable the TC "
+                               "model ([restitution] tc)");
         stuck_check_time_ = t_now;
       }
     }
@@ -280,7 +281,7 @@ void Engine<D, M>::run_until(double t_abs) {
   for (int k = 0; k < n_; ++k) {
     if (resting_[k] == kWaiting) continue;
     advance_grain(k);
-    if (kGravity && resting_[k] == kOnFloor) tally_rest(k);
+    if (resting(k)) tally_rest(k);  // kOnFloor or kAsleep: the floor carries them
   }
 }
 

@@ -24,6 +24,8 @@ struct World {
   Vec<D> inv_period = Vec<D>::Zero();   // 1/L on periodic axes, 0 elsewhere
   std::vector<Face> faces;              // the non-periodic faces
   double g = 0.0;                       // gravity along -y
+  double sleep_speed = 0.0;             // rest rule of grains on grains (0 = off)
+  double wake_speed = 0.0;              // approach speed that wakes a sleeping grain
   Restitution law;                      // grain-grain restitution
   double tc = 0.0;                      // TC model window (0 = off)
   double h = 0.4;                       // neighbour cube half-width
@@ -51,6 +53,9 @@ struct Counters {
   long long overlapping = 0;  // collisions of pairs found overlapping by round-off (collide now)
   long long entry_retries = 0;  // failed entry attempts from the sieve's waiting line
   long long waiting_max = 0;    // most grains ever waiting at once
+  long long sleeps = 0, wakes = 0;  // rest rule: grains put to sleep, sleepers woken
+  long long sleeper_hits = 0;   // collisions with a sleeping grain that did not wake it
+  long long landings = 0;       // sleeps of grains that met a sleeper at v_n <= sleep_speed
   double waiting_time = 0.0;    // sum of the waits of grains that have entered (grain x time)
   double waiting_mass_time = 0.0;  // the same weighted by mass (M x time): gravity's deficit / g
   double feed_momentum = 0.0;   // y-momentum the sieve's drop gave re-entering grains (M sqrt(g a))

@@ -20,6 +20,8 @@ World<D> build_world(const Scene& s) {
       for (int side = 0; side < 2; ++side) w.faces.push_back(make_face(s.walls[a][side], a, side));
   }
   w.g = s.has_gravity ? s.g : 0.0;
+  w.sleep_speed = s.has_gravity ? s.sleep_speed : 0.0;
+  w.wake_speed = s.wake_speed;
   w.law = Restitution::from(s.restitution);
   w.tc = s.restitution.tc.value_or(0.0);
   const double a_ref = s.grains ? s.grains->radius : 1.0;

@@ -23,7 +23,9 @@ constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
     {"rests", &Counters::rests},         {"apexes", &Counters::apexes},
     {"grazing", &Counters::grazing},     {"reentries", &Counters::reentries},
     {"overlapping", &Counters::overlapping}, {"entry_retries", &Counters::entry_retries},
-    {"waiting_max", &Counters::waiting_max},
+    {"waiting_max", &Counters::waiting_max}, {"sleeps", &Counters::sleeps},
+    {"wakes", &Counters::wakes},             {"sleeper_hits", &Counters::sleeper_hits},
+    {"landings", &Counters::landings},
     {"rebases", &Counters::rebases}};
 
 void write_counters(H5Writer& w, const std::string& g, const Counters& c) {

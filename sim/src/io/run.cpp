@@ -75,6 +75,10 @@ void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
   put("rebases", c.rebases);
   put("sieve_entry_retries", c.entry_retries);
   put("sieve_waiting_max", c.waiting_max);
+  put("sleeps", c.sleeps);
+  put("wakes", c.wakes);
+  put("sleeper_hits", c.sleeper_hits);
+  put("sleep_landings", c.landings);
   w.attr("/run", "max_overlap", c.max_overlap);
   w.attr("/run", "sieve_feed_momentum", c.feed_momentum - at_warmup.feed_momentum);
 }

@@ -121,6 +121,11 @@ void read_sections(SceneReader& top, Scene& s) {
   if (auto gravity = top.table("gravity")) {
     s.has_gravity = true;
     s.g = gravity->required_number("g", non_negative);
+    s.sleep_speed = gravity->number("sleep_speed", s.sleep_speed, non_negative);
+    s.wake_speed = gravity->number("wake_speed", s.wake_speed, non_negative);
+    if (s.wake_speed < s.sleep_speed)
+      gravity->fail("wake_speed", "must be at least sleep_speed (" + format_plain(s.sleep_speed) +
+                                      "): a grain must not wake at the speed it falls asleep at");
     gravity->finish();
   }
   if (auto law = top.table("restitution")) s.restitution = read_law(*law, true);

@@ -144,6 +144,11 @@ struct Scene {
   std::vector<double> box;              // size per axis, D entries
   double g = 0.0;                       // gravity along -y; 0 = absent section
   bool has_gravity = false;
+  // The rest rule of grains on grains (docs/model.md): a grain whose speed after a bounce off a
+  // sleeping grain below it (or the floor) is at most sleep_speed sleeps; an approach faster than
+  // wake_speed wakes a sleeper and the sleepers it holds up. sleep_speed = 0: no rule.
+  double sleep_speed = 1e-2;
+  double wake_speed = 0.2;
   RestitutionSpec restitution;
   // faces: [axis][0 = low, 1 = high]; axis 0 = x, 1 = y, 2 = z
   std::array<std::array<WallSpec, 2>, 3> walls{};

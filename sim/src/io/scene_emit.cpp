@@ -111,7 +111,9 @@ std::string to_toml(const Scene& s) {
       out << "\n[[grain]]\nposition = " << list(g.position) << "\nvelocity = " << list(g.velocity)
           << "\nradius = " << format_number(g.radius) << "\n";
   }
-  if (s.has_gravity) section(out, "gravity", {{"g", format_number(s.g)}});
+  if (s.has_gravity)
+    section(out, "gravity", {{"g", format_number(s.g)}, {"sleep_speed", format_number(s.sleep_speed)},
+                             {"wake_speed", format_number(s.wake_speed)}});
   section(out, "restitution", law_entries(s.restitution));
   wall(out, "x", s.walls[0][0]);
   if (s.walls[1][0].kind == WallKind::periodic) {

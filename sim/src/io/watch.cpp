@@ -24,9 +24,9 @@ std::optional<std::string> StallWatch::check(long long events, double t, int n) 
           "stalled at t = %.6g: simulated time advanced %.3g in the last %.0f s of wall clock "
           "(%.3g events per grain per time unit, above [run] stall_rate = %.3g; a flowing chute "
           "makes about 1e2). Grains at rest on grains at rest keep colliding (a settling pile in "
-          "inelastic collapse); only floors have a rest rule. The TC model ([restitution] tc) or "
-          "elastic_below may help; a checkpoint was written, and --resume continues this scene "
-          "from it",
+          "inelastic collapse): switch the rest rule on or raise it ([gravity] sleep_speed, "
+          "docs/model.md), or try the TC model ([restitution] tc); a checkpoint was written, and "
+          "--resume continues this scene from it",
           t, dt, wall, rate, rate_);
       stall = msg;
     }
