@@ -128,6 +128,7 @@ rule accuracy_generated:
     input:
         study=ancient("paper/data/accuracy.json"),
         script="figures/accuracy_tables.py",
+        binary=ancient("build/bin/chute"),  # the planner resolves scenes with `chute check`
         analysis=ANALYSIS,
     output:
         numbers="paper/generated/accuracy.tex",

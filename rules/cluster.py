@@ -41,7 +41,7 @@ def summary(scene):
     return dict(D=D, grains=int(scene["grains"]["count"]), width=float(box[0]),
                 height=float(box[1]), depth=float(box[2]) if D == 3 else 0.0,
                 p=float(bottom.get("p", 0.0)) if bottom.get("type") == "sieve" else 0.0,
-                polydispersity=float(scene["grains"].get("polydispersity", 0.15)),
+                polydispersity=float(scene["grains"].get("polydispersity", 0.0)),  # as chute
                 duration=float(scene["run"]["duration"]), warmup=float(scene["run"]["warmup"]))
 
 
