@@ -34,6 +34,7 @@ include: "rules/simulate.smk"
 include: "rules/figures.smk"
 include: "rules/data.smk"
 include: "rules/accuracy.smk"
+include: "rules/claims.smk"
 include: "rules/paper.smk"
 
 

@@ -46,6 +46,7 @@ rule paper:
         provenance="figures/provenance.py",
         accuracy=rules.accuracy_generated.output,
         accuracy_figure=rules.figure_accuracy.output.pdf,
+        claims=rules.claims_generated.output,
     output:
         "paper/main.pdf",
     log:
