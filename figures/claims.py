@@ -51,8 +51,8 @@ CLAIMS = {
     "restitution": dict(
         claim="N(tau) in the glass has the same power law for any restitution below 1, constant "
               "or velocity-dependent (Eq. 2)",
-        runs=[f"spheres2d_poly15 --set restitution.law=constant --set restitution.mu={mu}, "
-              f"{SEEDS}" for mu in (0.5, 0.7, 0.9)],
+        runs=[("spheres2d_poly15 --set restitution.law=constant --set restitution.mu=M for "
+               f"M = 0.5, 0.7, 0.9, {SEEDS}", 6)],
         rule="alpha over TAU_WINDOW in the glass region equal (shared rule) to the committed "
              "Eq. 2 runs for every mu"),
     "geometries": dict(
@@ -64,7 +64,7 @@ CLAIMS = {
         claim="7.5% polydispersity gives the power laws of 15%; 1% differs from monodisperse",
         experiment="(b) spheres3d_poly01 against spheres3d_mono (8a x 8a, 1 seed): alpha over "
                    "TAU_WINDOW in each glass region",
-        runs=[f"{g}_poly15 --set grains.polydispersity=0.075, {SEEDS}"
+        runs=[(f"{g}_poly15 --set grains.polydispersity=0.075, {SEEDS}", 2)
               for g in ("disks", "spheres2d")],
         rule="(a) alpha equal (shared rule) to the 15% runs; (b) supported if the two differ; "
              "if they do not and the monodisperse column did not crystallize (smallest bulk "
@@ -86,7 +86,7 @@ CLAIMS = {
         claim="monodisperse grains crystallize and give alpha = 4",
         experiment="disks_mono, spheres3d_mono (1 seed): the published crystal checks (alpha "
                    "over TAU_WINDOW and the KS-chosen tail), smallest bulk phi in 3D",
-        runs=[f"spheres2d_mono, {SEEDS}"],
+        runs=[(f"spheres2d_mono, {SEEDS}", 2)],
         rule="per geometry: in 3D, not resolved at this size if the column did not crystallize "
              "(smallest bulk phi <= CRYSTAL_PHI_3D); supported if both readings lie in the "
              f"published crystal tolerance {ALPHA_CRYSTAL['tolerance']}, contradicted if both "
@@ -126,7 +126,7 @@ CLAIMS = {
     "poly_reading": dict(
         claim="'15% polydispersity' is the half-width of a uniform radius distribution (our "
               "reading; std/mean = 0.087)",
-        runs=[f"{g}_poly15 --set grains.polydispersity=0.26, {SEEDS} (std/mean = 0.15)"
+        runs=[(f"{g}_poly15 --set grains.polydispersity=0.26, {SEEDS} (std/mean = 0.15)", 2)
               for g in ("disks", "spheres2d")],
         rule="the reading whose glass alpha over TAU_WINDOW and glass phi lie nearer the "
              "published values (in units of their tolerances)"),
@@ -356,8 +356,10 @@ def crystal(data, nums):
             v = UNRESOLVED
         else:
             v = SUPPORTED if all(inside) else CONTRADICTED if not any(inside) else UNRESOLVED
+        why = ("no crystal" if g == "spheres3d" and v == UNRESOLVED else
+               "readings disagree" if v == UNRESOLVED else v)
         parts.append(v)
-        texts.append(f"{g}: window {pm(*w)}, KS tail {pm(*k)}{extra} ({v})")
+        texts.append(f"{g}: window {pm(*w)}, KS tail {pm(*k)}{extra} ({why})")
     texts.append("spheres in 2D not yet run")
     return result(combine(parts), "; ".join(texts))
 
@@ -525,7 +527,8 @@ def wall_hits(data, nums):
     lo, hi = CUTOFF_WALL
     ok = lo <= cut["alpha"] <= hi
     text = (f"{region}: J_c = {stored[1]:.2g} (tail start {je[tail[0]]:.2g}, {how}); alpha "
-            f"cut {pm(cut['alpha'], cut['alpha_err'])}, uncut {pm(uncut['alpha'], uncut['alpha_err'])}"
+            f"cut {pm(cut['alpha'], cut['alpha_err'])}, uncut "
+            f"{pm(uncut['alpha'], uncut['alpha_err'])}"
             + (f"; KS tail of the cut intervals {pm(ks['alpha'], ks['alpha_err'])} from tau = "
                f"{ks['xmin']:.2g}" if ks else ""))
     return result(SUPPORTED if ok else CONTRADICTED, text, alpha_cut=cut["alpha"],
@@ -585,7 +588,7 @@ NOT_SUPPORTED = {
 def tex(s):
     """Plain text of this module as LaTeX text mode."""
     for a, b in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("#", r"\#"),
-                 ("_", r"\_"), ("^", r"\^{}"), ("~", r"\~{}"), ("+-", r"$\pm$"),
+                 ("_", r"\_"), ("--", "-{}-"), ("^", r"\^{}"), ("~", r"\~{}"), ("+-", r"$\pm$"),
                  ("<=", r"$\le$"), ("<", r"$<$"), (">", r"$>$"), ("|", r"$|$")):
         s = s.replace(a, b)
     return s
@@ -601,35 +604,38 @@ def run_minutes(data, run):
 
 
 def runs_text(data, c):
-    """The runs that would resolve a claim, each with the cost of its committed base run."""
+    """The runs that would resolve a claim (text, number of runs), each with its cost: the
+    number of runs x the wall-clock minutes of the committed run of its base scene."""
     out = []
-    for r in c.get("runs", []):
+    for r, n in c.get("runs", []):
         m = run_minutes(data, r.split()[0].rstrip(","))
-        cost = (f" (2 runs of about {m:.0f} min each, the committed base run's time)"
-                if math.isfinite(m) else "")
-        out.append(r + cost)
+        out.append(r + (f" ({n} x {m:.0f} min)" if math.isfinite(m) else
+                        f" ({n} runs; no committed run of the scene to time)"))
     return "runs: " + "; ".join(out) if out else ""
 
 
 def row(data, key, r):
     c = CLAIMS[key]
     exp = "; ".join(x for x in (c.get("experiment", ""), runs_text(data, c)) if x)
-    return (f"{tex(c['claim'])} & {tex(exp)} & {tex(c['rule'])} & {tex(r['result'] or '---')} & "
+    return (f"{tex(c['claim'])} & {tex(exp)} & {tex(r['result']) or '---'} & "
             f"{tex(r['verdict'])} \\\\")
 
 
 HEAD = r"""\begin{table*}
-\caption{Every claim of the letter as an experiment (\texttt{figures/claims.py}). The decision
-rule of each was committed before its value was computed; alpha over TAU\_WINDOW is the binned
-maximum-likelihood exponent over $\tau \in [0.01, 0.1]\sqrt{a/g}$; ``equal'' means
-$|\Delta| \le \max(3\sigma_\Delta, 0.12)$, $0.12$ being twice the letter's error on $\alpha$.
-Errors: one standard error from time blocks or seeds. Runs not yet made are \texttt{--set}
-overrides of the scenes of \texttt{sim/scenes/paper/} at the size of the committed runs.}
+\caption{Every claim of the letter as an experiment. The decision rule of each, in
+\texttt{figures/claims.py}, was committed before its value was computed; alpha over
+TAU\_WINDOW is the binned maximum-likelihood exponent over $\tau \in [0.01, 0.1]\sqrt{a/g}$;
+``equal'' means $|\Delta| \le \max(3\sigma_\Delta, 0.12)$, $0.12$ being twice the letter's
+error on $\alpha$. Errors: one standard error from time blocks or seeds. Runs not yet made are
+\texttt{--set} overrides of the scenes of \texttt{sim/scenes/paper/} at the size of the
+committed runs; their cost: runs $\times$ the wall-clock minutes of the committed run of that
+scene on this machine.}
 \label{tab:claims}
 \scriptsize
-\begin{tabular}{p{0.15\textwidth}p{0.25\textwidth}p{0.2\textwidth}p{0.24\textwidth}p{0.06\textwidth}}
+\setlength{\tabcolsep}{3pt}
+\begin{tabular}{p{0.16\textwidth}p{0.37\textwidth}p{0.34\textwidth}p{0.09\textwidth}}
 \toprule
-claim & experiment & decision rule & measured & verdict \\
+claim & experiment & measured & verdict \\
 \midrule
 """
 TAIL = "\\bottomrule\n\\end{tabular}\n\\end{table*}\n"

@@ -43,7 +43,7 @@ def test_every_claim_has_a_rule_and_an_experiment():
         if key in claims.MEASURED:
             assert c.get("experiment"), key
         else:
-            assert c.get("runs") and all("seed" in r for r in c["runs"]), key
+            assert c.get("runs") and all("seed" in r and n > 0 for r, n in c["runs"]), key
     for key, why in claims.NOT_SUPPORTED.items():
         assert key in claims.MEASURED and any(ch.isdigit() for ch in why), key
 
