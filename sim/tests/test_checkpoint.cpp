@@ -175,6 +175,34 @@ TEST_P(Checkpoint, SignalledRunCheckpointsAndResumesExactly) {
   EXPECT_GT(stopped, 0) << "every run finished before its signal";
 }
 
+// With no clock rebase in sight (rebase_every = 1e5), a SIGTERM still ends the run within the
+// grace of 10 s of wall clock: the engine is rebased at once, the checkpoint written, exit
+// status 4; the checkpoint resumes, later than where it stopped.
+TEST_P(Checkpoint, SignalWithNoRebaseInSightStopsWithinTheGrace) {
+  const std::vector<std::string> args = {"-o", "out.h5", "--set", "run.rebase_every=1e5",
+                                         "--set", "run.duration=1e6"};
+  double stopped_at = 0.0;
+  for (const bool resume : {false, true}) {
+    std::vector<std::string> a = args;
+    if (resume) a.push_back("--resume");
+    const pid_t pid = start(a);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    const auto t0 = std::chrono::steady_clock::now();
+    kill(pid, SIGTERM);
+    const Outcome r = finish(pid);
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_EQ(r.status, 4) << r.err;
+    EXPECT_LT(took, 15.0);
+    const std::size_t at = r.err.find("checkpoint at t = ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    const double t = std::stod(r.err.substr(at + 18));
+    EXPECT_GT(t, stopped_at);
+    stopped_at = t;
+    ASSERT_TRUE(fs::exists(path("out.h5.ckpt")));
+    EXPECT_FALSE(fs::exists(path("out.h5")));
+  }
+}
+
 // A kill between a checkpoint's .tmp and its rename leaves the previous checkpoint, which
 // resumes (the final file keeps the preparation time it records) to the uninterrupted file.
 // Checkpoints come at t = 1, 2, ..., 11, the warm-up ends at 4; k = 1: none yet, a fresh start.

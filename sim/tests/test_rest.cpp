@@ -102,8 +102,8 @@ TEST(Rest, ClosedChuteSettlesAndCompletes3D) { closed_chute_settles<3>(); }
 // Settle a wide closed chute (80a in 2D, 32a x 32a in 3D) for 300 time units (a few grains may
 // still slide on the frictionless floor), then drop one grain (radius 1) from 1a above the top of
 // the pile at mid-width: it lands at about sqrt(2 g) = 1.4 sqrt(g a), above wake_speed, and wakes
-// grains near where it lands: fewer than a fifth of the sleepers move at all (measured: 116 of
-// 1,200 in 2D, the farthest 20a away; 129 of 4,000 in 3D, the farthest 16a away), and after 100
+// grains near where it lands: fewer than a fifth of the sleepers move at all (measured: 91 of
+// 1,200 in 2D, the farthest 23a away; 155 of 4,000 in 3D, the farthest 14a away), and after 100
 // time units the sleepers are as many as before plus the dropped grain.
 template <int D>
 void dropped_grain_wakes_locally() {

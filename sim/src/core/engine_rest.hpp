@@ -2,9 +2,10 @@
 // otherwise collide ever more often (inelastic collapse). Under gravity, with
 // v_s = World::sleep_speed > 0 and v_w = World::wake_speed >= v_s:
 //   - a grain falls asleep (v = 0, no gravity, no events) when, after any collision or face hit,
-//     its speed is at most v_s and it touches a face (not a sieve with p < 1: there it keeps
-//     bouncing, and each hit passes it with probability 1 - p) or a sleeper (to within v_s^2 / g,
-//     twice the height a bounce at v_s rises): below v_s, contact holds a grain as friction would;
+//     its speed is at most v_s and it touches the floor (not a sieve with p < 1: there it keeps
+//     bouncing, and each hit passes it with probability 1 - p; not a side face, which would
+//     freeze a slow column against the walls) or a sleeper (to within v_s^2 / g, twice the height
+//     a bounce at v_s rises): below v_s, contact with the pile holds a grain as friction would;
 //     and when it meets a sleeper at an approach speed v_n <= v_s, whatever its tangential speed
 //     (a grain landing gently on the pile stays; it cannot slide on it, which would take ever
 //     more, ever smaller bounces);
@@ -74,8 +75,8 @@ bool Engine<D, M>::try_sleep(int i) {
   bool touch = false;
   for (std::uint8_t mask = near_[i]; mask && !touch; mask &= mask - 1) {
     const Face& F = w_.faces[__builtin_ctz(mask)];
-    if (F.kind == WallKind::sieve && F.p < 1.0) continue;  // an open sieve holds no sleeper
-    touch = (F.side == 0 ? p.r[F.axis] : w_.L[F.axis] - p.r[F.axis]) - p.R <= gap;
+    if (F.axis != 1 || F.side != 0 || (F.kind == WallKind::sieve && F.p < 1.0)) continue;
+    touch = p.r[1] - p.R <= gap;  // on the floor
   }
   for (const std::int32_t* it = nb_.begin(i); it != nb_.end(i) && !touch; ++it) {
     const int m = Neighbours<D>::partner(*it);

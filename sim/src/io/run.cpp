@@ -172,7 +172,14 @@ void run_engine(const Scene& s, const RunOptions& o) {
     w.commit();
   };
   catch_stop_signals();
-  engine.on_rebase([&] {  // a stop signal ends the run at the next rebase, so a resume is exact
+  // A stop signal ends the run at the next clock rebase, so that the resumed run is the
+  // uninterrupted one bit for bit; when no rebase comes within kStopGrace of wall clock (a large
+  // chute can take an hour between rebases; a cluster kills a job KillWait after its SIGTERM),
+  // the engine is rebased at once, and the resumed run differs from an uninterrupted one by
+  // round-off only.
+  constexpr double kStopGrace = 10.0;
+  std::optional<Clock::time_point> signalled;
+  engine.on_rebase([&] {
     if (stop_requested()) {
       save();
       throw Interrupted("stopped by a signal: checkpoint at t = " + std::to_string(engine.time()) +
@@ -183,6 +190,10 @@ void run_engine(const Scene& s, const RunOptions& o) {
   });
   StallWatch stall(s.run.stall_window, s.run.stall_rate);
   engine.on_tick([&] {  // a stall: checkpoint at the present, then end the run
+    if (stop_requested()) {
+      if (!signalled) signalled = Clock::now();
+      if (seconds_since(*signalled) > kStopGrace) engine.rebase_now();  // the hook above stops
+    }
     const auto stalled = stall.check(engine.counters.events, engine.time(), n);
     if (!stalled) return;
     engine.rebase_now();
