@@ -1,6 +1,6 @@
-// Scene parsing: valid scenes give the right values, --set overrides apply, resolved TOML round-trips,
-// and every malformed scene in sim/scenes/tests/bad/ is refused with its file, line and reason.
-// The [observe.*] sections: test_scene_observe.cpp.
+// Scene parsing: valid scenes give the right values, --set overrides apply, resolved TOML
+// round-trips, and every malformed scene in sim/scenes/tests/bad/ is refused with its file, line
+// and reason. The [observe.*] sections: test_scene_observe.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,7 +84,6 @@ radius = 1
 type = "periodic"
 )";
 
-
 void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.dimension, b.dimension);
   EXPECT_EQ(a.box, b.box);
@@ -152,8 +151,9 @@ TEST_F(SceneTest, Fig1ChuteSceneGivesItsValues) {
 }
 
 TEST_F(SceneTest, AbsentSectionsKeepDefaults) {
-  const Scene s = parse_scene(write("minimal.toml", "dimension = 2\n[box]\nsize = [10, 10]\n"
-                                                    "[grains]\ncount = 3\n"));
+  const Scene s = parse_scene(write("minimal.toml",
+                                    "dimension = 2\n[box]\nsize = [10, 10]\n"
+                                    "[grains]\ncount = 3\n"));
   const Scene defaults;
   EXPECT_FALSE(s.has_gravity);
   EXPECT_EQ(s.g, 0.0);
@@ -181,19 +181,23 @@ TEST_F(SceneTest, ExplicitGrainsAndPeriodicY) {
 
 TEST_F(SceneTest, SetOverridesApplyBeforeValidation) {
   const std::string path = write("fig1.toml", fig1_scene);
-  const Scene s = parse_scene(path, {"walls.bottom.p=0.5", "run.seed=3", "output.collision_log=false",
-                                     "walls.top={ type = \"lossy\", loss = 0.3 }",
-                                     "grains.form=one-sided", "checkpoint.every = 7"});
+  const Scene s =
+      parse_scene(path, {"walls.bottom.p=0.5", "run.seed=3", "output.collision_log=false",
+                         "walls.x={ type = \"lossy\", loss = 0.3 }", "grains.form=one-sided",
+                         "checkpoint.every = 7"});
   EXPECT_EQ(s.walls[1][0].p, 0.5);
   EXPECT_EQ(s.run.seed, 3u);
   EXPECT_FALSE(s.output.collision_log);
-  EXPECT_EQ(s.walls[1][1].kind, chute::WallKind::lossy);
-  EXPECT_EQ(s.walls[1][1].loss, 0.3);
+  for (int face : {0, 1}) {
+    EXPECT_EQ(s.walls[0][face].kind, chute::WallKind::lossy);
+    EXPECT_EQ(s.walls[0][face].loss, 0.3);
+  }
   EXPECT_EQ(s.grains->form, chute::Polydispersity::one_sided);
   EXPECT_EQ(s.checkpoint_every, 7.0);
 
-  const std::string plain = write("plain.toml", "dimension = 2\n[box]\nsize = [10, 10]\n"
-                                                "[grains]\ncount = 3\n");
+  const std::string plain = write("plain.toml",
+                                  "dimension = 2\n[box]\nsize = [10, 10]\n"
+                                  "[grains]\ncount = 3\n");
   const Scene quoted = parse_scene(plain, {"restitution.law=\"constant\"", "restitution.mu=0.8"});
   const Scene bare = parse_scene(plain, {"restitution.law=constant", "restitution.mu=0.8"});
   EXPECT_EQ(quoted.restitution.law, chute::LawKind::constant);
@@ -208,12 +212,16 @@ TEST_F(SceneTest, SetOverridesApplyBeforeValidation) {
 
 TEST_F(SceneTest, BadSetNamesSetAndKey) {
   const std::string path = write("fig1.toml", fig1_scene);
-  const auto starts = [](const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; };
-  EXPECT_TRUE(starts(error_of(path, {"walls.bottom.p=0..5"}), "--set: key 'walls.bottom.p': cannot read"));
+  const auto starts = [](const std::string& s, const std::string& head) {
+    return s.rfind(head, 0) == 0;
+  };
+  EXPECT_TRUE(
+      starts(error_of(path, {"walls.bottom.p=0..5"}), "--set: key 'walls.bottom.p': cannot read"));
   EXPECT_TRUE(starts(error_of(path, {"walls.bottom.p=1.5"}),
                      "--set: key 'walls.bottom.p': must be in [0, 1], got 1.5"));
   EXPECT_TRUE(starts(error_of(path, {"run.seed=1\ndimension=2"}), "--set: key 'run.seed'"));
-  EXPECT_TRUE(starts(error_of(path, {"walls.left.type=lossy"}), "--set: key 'walls.left': unknown key"));
+  EXPECT_TRUE(
+      starts(error_of(path, {"walls.left.type=lossy"}), "--set: key 'walls.left': unknown key"));
   EXPECT_TRUE(starts(error_of(path, {"noequals"}), "--set: 'noequals': expected key.path=value"));
   EXPECT_TRUE(starts(error_of(path, {"=3"}), "--set: '=3'"));
 }
@@ -248,8 +256,9 @@ TEST_F(SceneTest, MissingFileIsInputError) {
 }
 
 TEST_F(SceneTest, TouchingGrainsAndWallsAreAllowed) {
-  const std::string touching = "dimension = 3\n[box]\nsize = [4, 4, 2]\n"
-                               "[[grain]]\nposition = [1, 1, 1]\n[[grain]]\nposition = [3, 1, 1]\n";
+  const std::string touching =
+      "dimension = 3\n[box]\nsize = [4, 4, 2]\n"
+      "[[grain]]\nposition = [1, 1, 1]\n[[grain]]\nposition = [3, 1, 1]\n";
   EXPECT_EQ(parse_scene(write("touch.toml", touching)).grain_list.size(), 2u);
 }
 
@@ -271,7 +280,8 @@ TEST(SceneRadii, LargestRadiusAndMeanPower) {
   const double d = 0.3;
   EXPECT_NEAR(mean_radius_power(spec(Polydispersity::uniform, d), 2), 4.0 * (1 + d * d / 3), 1e-12);
   EXPECT_NEAR(mean_radius_power(spec(Polydispersity::uniform, d), 3), 8.0 * (1 + d * d), 1e-12);
-  EXPECT_NEAR(mean_radius_power(spec(Polydispersity::one_sided, d), 2), 4.0 * (1 - d + d * d / 3), 1e-12);
+  EXPECT_NEAR(mean_radius_power(spec(Polydispersity::one_sided, d), 2), 4.0 * (1 - d + d * d / 3),
+              1e-12);
   // Variance of a standard normal truncated at +-3: 1 - 6 phi(3) / (2 Phi(3) - 1).
   const double phi3 = std::exp(-4.5) / std::sqrt(2 * std::numbers::pi);
   const double truncated_variance = 1 - 6 * phi3 / std::erf(3 / std::sqrt(2.0));
@@ -302,4 +312,38 @@ TEST_F(SceneTest, MalformedScenesAreRefusedWithFileLineAndReason) {
     ++checked;
   }
   EXPECT_GE(checked, 25u);
+}
+
+// Values inside every key's range that the engine cannot represent or finish are refused at
+// check time, naming the key to change (a --set one or the scene's line) and why (the bounds of
+// REFERENCE.md; the corpus has one file each).
+TEST_F(SceneTest, UnrepresentableValuesAreRefused) {
+  const std::string paper =
+      (fs::path(CHUTE_SOURCE_DIR) / "sim/scenes/paper/disks_poly15.toml").string();
+  const auto refused = [&](const std::string& set, const std::string& what) {
+    const std::string message = error_of(paper, {set});
+    EXPECT_NE(message.find(what), std::string::npos) << set << ": " << message;
+  };
+  refused("grains.radius=1e-300", "key 'grains.radius': grain radii must lie in [1e-06, 1e+06]");
+  refused("grains.radius=1e-5", "key 'box.size': the box edge 400 spans more than 1e6");
+  refused("box.size=[1e308, 400.0]", "key 'box.size': the box edge 1e+308 spans more than 1e6");
+  refused("run.overlap_tolerance=1e-15", "key 'box.size': positions up to 400 are rounded to");
+  refused("box.size=[1e5, 1e5]", "more than 2^28");
+  refused("run.shell=1e-6", "key 'run.shell': must be >= 0.001");
+  refused("grains.temperature=1e7", "key 'grains.temperature': the thermal speed");
+  refused("gravity.g=1e4", "key 'gravity.g': a fall through the box");
+  refused("walls.bottom.drop=1e6", "key 'walls.bottom.drop': a fall through the box");
+  refused("run.rebase_every=1e-6", "key 'run.rebase_every'");
+  refused("run.duration=1e10", "key 'run.duration': warmup + duration = 10000001000 is beyond 1e9");
+  refused("grains.growth_rate=1e-300", "key 'grains.growth_rate': must be in [0.001, 1]");
+  for (const char* face : {"bottom", "top"})
+    refused(std::string("walls.") + face + "={ type = \"lossy\" }",
+            std::string("key 'walls.") + face + ".type': lossy is allowed only on side faces");
+  const std::string plain = write("plain.toml",
+                                  "dimension = 2\n[box]\nsize = [10, 10]\n"
+                                  "[grains]\ncount = 3\n");
+  EXPECT_NE(error_of(plain, {"walls.y.type=lossy"}).find("lossy is allowed only on side faces"),
+            std::string::npos);
+  EXPECT_NO_THROW(
+      parse_scene(plain, {"walls.x.type=lossy", "run.shell=1", "grains.growth_rate=1"}));
 }

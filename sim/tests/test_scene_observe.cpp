@@ -83,3 +83,28 @@ TEST_F(SceneTest, ObserveErrorsNameKeyAndReason) {
             std::string::npos)
       << error_of(plain);
 }
+
+// Every dataset name beside the region groups is refused as a region name, at check time with
+// the file, line and key (the observer writes them: collision_times.cpp); observers whose
+// samples or bins the engine cannot finish or hold are refused too.
+TEST_F(SceneTest, ObserveRefusesReservedNamesAndTooMuchWork) {
+  const std::string path = write("observe.toml", observe_scene);
+  for (std::string_view name : chute::reserved_region_names) {
+    const std::string message =
+        error_of(path, {"observe.collision_times.region=[{ name = \"" + std::string(name) +
+                        "\", x = [0, 1], y = [0, 1] }]"});
+    EXPECT_NE(message.find("key 'observe.collision_times.region[0].name': \"" + std::string(name) +
+                           "\" is reserved"),
+              std::string::npos)
+        << message;
+  }
+  const auto has = [&](const std::string& set, const std::string& what) {
+    const std::string message = error_of(path, {set});
+    EXPECT_NE(message.find(what), std::string::npos) << message;
+  };
+  has("observe.profiles.every=1e-300", "key 'observe.profiles.every': must be >= 0.01");
+  has("observe.width.every=1e-6", "key 'observe.width.every': must be >= 0.01");
+  has("observe.profiles.dy=1e-5", "key 'observe.profiles.dy': 4e+07 bins, more than 1e6");
+  has("observe.collision_times.per_decade=1000",
+      "key 'observe.collision_times.per_decade': the histograms would hold");
+}

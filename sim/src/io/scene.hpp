@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace chute {
@@ -99,6 +100,13 @@ struct WidthSpec {
 };
 
 // A region of the chute: x in [x[0], x[1]], y in [y[0], y[1]], all z.
+// Names of the datasets beside the region groups in /observers/collision_times: no region may
+// take one (the scene reader refuses it; the observer writes them).
+inline constexpr std::array<std::string_view, 11> reserved_region_names{
+    "tau_log_edges",   "tau_lin_edges",   "distance_edges",  "impulse_edges",
+    "block_edges",     "cutoffs",         "tau_log_centres", "distance_centres",
+    "tau_lin_centres", "impulse_centres", "block_centres"};
+
 struct RegionSpec {
   std::string name;
   std::vector<double> x, y;
@@ -172,6 +180,9 @@ std::string to_toml(const Scene& scene);
 
 // Largest radius the [grains] distribution draws: a(1 + delta), a, a(1 + 3 delta).
 double largest_radius(const GrainsSpec& grains);
+
+// Smallest radius it draws: a(1 - delta), a(1 - delta), a max(0.05, 1 - 3 delta).
+double smallest_radius(const GrainsSpec& grains);
 
 // Mean of r^D over the [grains] radius distribution (the packing check's grain volume).
 double mean_radius_power(const GrainsSpec& grains, int dimension);

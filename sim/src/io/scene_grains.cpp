@@ -16,9 +16,23 @@ using namespace scene_io;
 
 double largest_radius(const GrainsSpec& g) {
   switch (g.form) {
-    case Polydispersity::uniform: return g.radius * (1.0 + g.polydispersity);
-    case Polydispersity::one_sided: return g.radius;
-    case Polydispersity::gaussian: return g.radius * (1.0 + gaussian_cut * g.polydispersity);
+    case Polydispersity::uniform:
+      return g.radius * (1.0 + g.polydispersity);
+    case Polydispersity::one_sided:
+      return g.radius;
+    case Polydispersity::gaussian:
+      return g.radius * (1.0 + gaussian_cut * g.polydispersity);
+  }
+  return g.radius;
+}
+
+double smallest_radius(const GrainsSpec& g) {
+  switch (g.form) {
+    case Polydispersity::uniform:
+    case Polydispersity::one_sided:
+      return g.radius * (1.0 - g.polydispersity);
+    case Polydispersity::gaussian:
+      return g.radius * std::max(gaussian_min_radius, 1.0 - gaussian_cut * g.polydispersity);
   }
   return g.radius;
 }
@@ -38,7 +52,8 @@ double mean_radius_power(const GrainsSpec& g, int dimension) {
   for (int k = 0; k <= n; ++k) {
     const double u = lo + (hi - lo) * k / n;
     const double simpson = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-    const double weight = simpson * (g.form == Polydispersity::gaussian ? std::exp(-0.5 * u * u) : 1.0);
+    const double weight =
+        simpson * (g.form == Polydispersity::gaussian ? std::exp(-0.5 * u * u) : 1.0);
     moment += weight * std::pow(1.0 + sign * delta * u, dimension);
     mass += weight;
   }
@@ -47,11 +62,12 @@ double mean_radius_power(const GrainsSpec& g, int dimension) {
 
 namespace {
 
-constexpr std::int64_t max_count = 50'000'000;
+constexpr std::int64_t max_count = 50'000'000;  // below 2^26, the ids a neighbour list holds
+constexpr Range growth_rates{1e-3, 1.0};        // 1 / sqrt(a/g)
+constexpr double min_gap = 1e-3;                // a: room between a grain and two opposite faces
 // [state] is read before [run], so the slack is the default run.overlap_tolerance (in a)
 const double state_slack = RunSpec{}.overlap_tolerance;
 const char* const axis_names[] = {"x", "y", "z"};
-
 
 void read_distribution(SceneReader r, const SceneReader& top, Scene& s) {
   GrainsSpec g;
@@ -62,28 +78,35 @@ void read_distribution(SceneReader r, const SceneReader& top, Scene& s) {
   g.placement = std::string(placement_names[r.choice("placement", 0, placement_names)]);
   g.temperature = r.number("temperature", g.temperature, positive);
   g.growth_rate = r.number("growth_rate", g.growth_rate, positive);
+  if (!growth_rates.contains(g.growth_rate))
+    r.fail("growth_rate", growth_rates.text() + ", got " + format_plain(g.growth_rate) +
+                              ": the growth takes up to 0.7 / growth_rate time units, and grains "
+                              "growing faster than about their thermal speed jam");
   r.finish();
   const int D = s.dimension;
   const double diameter = 2.0 * largest_radius(g);
   for (int k = 0; k < D; ++k)
-    if (s.box[k] < diameter)
-      fail_at(top.raw().at_path("box.size").node(), top.file(), "box.size",
-              std::string("axis ") + axis_names[k] + " is " + format_plain(s.box[k]) +
-                  ", smaller than the largest grain diameter " + format_plain(diameter));
+    if (s.box[k] < diameter + min_gap * g.radius)
+      fail_at(
+          top.raw().at_path("box.size").node(), top.file(), "box.size",
+          std::string("axis ") + axis_names[k] + " is " + format_plain(s.box[k]) +
+              ", smaller than the largest grain diameter " + format_plain(diameter) +
+              " plus a gap of 0.001 a (a grain touching both faces would hit them without end)");
   const double volume = std::accumulate(s.box.begin(), s.box.end(), 1.0, std::multiplies<>());
   const double grain = (D == 3 ? 4.0 / 3.0 : 1.0) * std::numbers::pi * mean_radius_power(g, D);
   const double fraction = static_cast<double>(g.count) * grain / volume;
   const double limit = D == 3 ? 0.74 : 0.90;
   if (fraction > limit)
     r.fail("count", std::to_string(g.count) + " grains would fill a packing fraction " +
-                        format_brief(fraction) + " of the box; at most " + format_brief(limit) + " fit");
+                        format_brief(fraction) + " of the box; at most " + format_brief(limit) +
+                        " fit");
   s.grains = g;
 }
 
 // The pair (a, b), a < b in file order, with the smallest b whose disks or spheres overlap by
 // more than `slack`.
-std::optional<std::pair<std::size_t, std::size_t>> first_overlap(const std::vector<ExplicitGrain>& gs,
-                                                                 double slack = 0.0) {
+std::optional<std::pair<std::size_t, std::size_t>> first_overlap(
+    const std::vector<ExplicitGrain>& gs, double slack = 0.0) {
   std::vector<std::size_t> order(gs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(),
@@ -102,8 +125,8 @@ std::optional<std::pair<std::size_t, std::size_t>> first_overlap(const std::vect
       const double contact = gi.radius + gj.radius - slack;
       if (d2 >= contact * contact) continue;
       const auto pair = std::minmax(order[p], order[q]);
-      if (!best || std::make_pair(pair.second, pair.first) <
-                       std::make_pair(best->second, best->first))
+      if (!best ||
+          std::make_pair(pair.second, pair.first) < std::make_pair(best->second, best->first))
         best = pair;
     }
   }
@@ -162,8 +185,8 @@ void read_state(SceneReader r, Scene& s) {
     r.fail("file", std::string("cannot read the state: ") + e.what());
   }
   if (dimension != s.dimension)
-    r.fail("file", s.state_file + " holds a " + std::to_string(dimension) + "D state, the scene is " +
-                       std::to_string(s.dimension) + "D");
+    r.fail("file", s.state_file + " holds a " + std::to_string(dimension) +
+                       "D state, the scene is " + std::to_string(s.dimension) + "D");
   const std::size_t n = radius.size();
   if (n == 0 || dims != std::vector<hsize_t>{n, D} || vdims != dims ||
       (!waiting.empty() && waiting.size() != n))

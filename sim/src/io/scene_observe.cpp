@@ -2,6 +2,7 @@
 // Contract: read after [box] and [run]; values are checked against the box and the measured window.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 
 #include "io/scene_reader.hpp"
@@ -13,11 +14,6 @@ namespace {
 
 const std::vector<std::string_view> observer_names{"profiles", "width", "collision_times",
                                                    "snapshots"};
-
-// Names of the datasets beside the region groups in /observers/collision_times
-// (collision_times.cpp).
-const std::vector<std::string_view> reserved_region_names{
-    "tau_log_edges", "tau_lin_edges", "distance_edges", "impulse_edges", "block_edges", "cutoffs"};
 
 [[noreturn]] void fail_entry(const SceneReader& r, std::string_view key, std::size_t k,
                              const std::string& message) {
@@ -36,10 +32,31 @@ void ordered(const SceneReader& r, std::string_view lo_key, double lo, std::stri
                      " (its default), got " + format_plain(lo));
 }
 
-ProfilesSpec read_profiles(SceneReader r) {
+// Bounds of an observer's work and memory: samples of every grain, and histogram bins.
+constexpr double min_every = 1e-2;          // sqrt(a/g): at most 100 samples per time unit
+constexpr double max_bins = 1e6;            // slabs or width bins of one observer
+constexpr double max_counts = 134217728.0;  // 2^27 collision-time counts (1 GiB)
+
+// Refuses an `every` below min_every.
+void sampled(const SceneReader& r, double every) {
+  if (every < min_every)
+    r.fail("every", "must be >= 0.01, got " + format_plain(every) +
+                        ": each sample brings every grain to its time; more than 100 samples per "
+                        "time unit would cost more than the events of a flowing chute");
+}
+
+// Refuses more than max_bins bins, blaming `key`.
+void binned(const SceneReader& r, std::string_view key, double bins) {
+  if (bins > max_bins)
+    r.fail(key, format_brief(bins) + " bins, more than 1e6 (each kept per sample)");
+}
+
+ProfilesSpec read_profiles(SceneReader r, const Scene& s) {
   ProfilesSpec p;
   p.dy = r.number("dy", p.dy, positive);
   p.every = r.number("every", p.every, positive);
+  binned(r, "dy", std::ceil(s.box[1] / p.dy));
+  sampled(r, p.every);
   r.finish();
   return p;
 }
@@ -50,6 +67,8 @@ WidthSpec read_width(SceneReader r, const Scene& s) {
   w.half_height = r.number("half_height", w.half_height, positive);
   w.dx = r.number("dx", w.dx, positive);
   w.every = r.number("every", w.every, positive);
+  binned(r, "dx", std::ceil(s.box[0] / w.dx) * static_cast<double>(w.heights.size()));
+  sampled(r, w.every);
   r.finish();
   return w;
 }
@@ -112,6 +131,18 @@ CollisionTimesSpec read_collision_times(SceneReader r, const Scene& s) {
   c.blocks = static_cast<int>(r.integer("blocks", c.blocks, 1, 10'000));
   if (r.has("cutoffs")) c.cutoffs = r.list("cutoffs", positive, 0);
   c.regions = read_regions(r, s);
+  // Per region and block: tau, distance, wall-tau and 2 ncut cut-off rows of nt bins, two
+  // impulse rows of nj, the linear row and the (tau, |J|) table of nt nj.
+  const auto log_bins = [&](double lo, double hi) {
+    return std::max(1.0, std::ceil(c.per_decade * std::log10(hi / lo) - 1e-9)) + 2.0;
+  };
+  const double nt = log_bins(c.tau_min, c.tau_max), nj = log_bins(c.impulse_min, c.impulse_max);
+  const double counts = static_cast<double>(c.regions.size()) * c.blocks *
+                        (nt * nj + nt * (3.0 + 2.0 * c.cutoffs.size()) + 2.0 * nj + c.linear_bins);
+  if (counts > max_counts)
+    r.fail("per_decade", "the histograms would hold " + format_brief(counts) +
+                             " counts, more than 2^27 (1 GiB): fewer per_decade, blocks, "
+                             "regions or a narrower tau or |J| range");
   r.finish();
   return c;
 }
@@ -150,7 +181,7 @@ void scene_io::read_observe(SceneReader& top, Scene& s) {
       observe->fail(key.str(),
                     "unknown observer; the observers are \"profiles\", \"width\", "
                     "\"collision_times\", \"snapshots\"");
-  if (auto t = observe->table("profiles")) s.observe.profiles = read_profiles(*t);
+  if (auto t = observe->table("profiles")) s.observe.profiles = read_profiles(*t, s);
   if (auto t = observe->table("width")) s.observe.width = read_width(*t, s);
   if (auto t = observe->table("collision_times"))
     s.observe.collision_times = read_collision_times(*t, s);

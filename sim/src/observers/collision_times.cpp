@@ -42,14 +42,11 @@ CollisionTimes<D>::CollisionTimes(const CollisionTimesSpec& spec, const Window<D
   impulse_bins_ = LogBins(spec.impulse_min, spec.impulse_max, spec.per_decade);
   lin_bins_ = LinBins(spec.linear_max, spec.linear_bins);
   const int nt = tau_bins_.size(), nj = impulse_bins_.size();
-  const std::vector<std::string> reserved = {
-      "tau_log_edges",   "tau_lin_edges",   "distance_edges",  "impulse_edges",
-      "block_edges",     "cutoffs",         "tau_log_centres", "distance_centres",
-      "tau_lin_centres", "impulse_centres", "block_centres"};
   for (const RegionSpec& r : spec.regions) {
     require(!r.name.empty() && r.name.find('/') == std::string::npos,
             "region name '" + r.name + "' must be non-empty and free of '/'");
-    require(std::find(reserved.begin(), reserved.end(), r.name) == reserved.end(),
+    require(std::find(reserved_region_names.begin(), reserved_region_names.end(), r.name) ==
+                reserved_region_names.end(),
             "region name '" + r.name + "' is reserved");
     for (const Region& q : regions_) require(q.name != r.name, "duplicate region '" + r.name + "'");
     require(r.x.size() == 2 && r.y.size() == 2 && r.x[0] <= r.x[1] && r.y[0] <= r.y[1],
