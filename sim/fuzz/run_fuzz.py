@@ -5,8 +5,9 @@ Each case takes a scene of the corpus (sim/scenes/tests/*.toml and sim/scenes/pa
 shrinks it to a short run (no warm-up, `--duration` measured time, at most `--max-grains`
 grains), mutates one to three of its numeric keys (scaled by a random power of ten, or set to
 an edge such as 0, 1e-300 or 1e300), and asks `chute check`. A refused case (exit 2) is fine.
-An accepted one is run under a wall-clock limit; a finding is
-  hang     the limit was exceeded,
+An accepted one is run under a wall-clock limit, and once more under the longer `--confirm`
+limit (past the stall detector's window) if it exceeds it; a finding is
+  hang     the longer limit was exceeded too (a slow run that ends is printed as slow),
   crash    the run died of a signal,
   status   an exit status other than 0, 2 and 3,
   wrong    exit 3 for inelastic collapse (time not advancing) at t = 0.
@@ -145,13 +146,24 @@ def run_case(binary, scene_path, rng, args, work):
     if status != 0:
         what = finding(status, err, args.limit) or f"check status {status}"
         return what, f"{described}\n  {err.strip()}", False
-    out = pathlib.Path(work) / "out.h5"
-    status, err = chute(binary, ["run", str(scene_path), "-o", str(out), "--quiet", *setargs],
-                        args.limit)
+    run = ["run", str(scene_path), "-o", str(pathlib.Path(work) / "out.h5"), "--quiet", *setargs]
+    status, err = chute(binary, run, args.limit)
+    limit = args.limit
+    if status is None and args.confirm > args.limit:  # slow or stuck? run it again, longer
+        clear(work)
+        status, err = chute(binary, run, args.confirm)
+        limit = args.confirm
+        if status is not None:
+            print(f"slow (over {args.limit} s, done in {args.confirm} s with status {status}): "
+                  f"{described}", flush=True)
+    clear(work)
+    last = err.strip().splitlines()[-1] if err.strip() else ""
+    return finding(status, err, limit), f"{described}\n  {last}", True
+
+
+def clear(work):
     for f in pathlib.Path(work).iterdir():
         f.unlink()
-    last = err.strip().splitlines()[-1] if err.strip() else ""
-    return finding(status, err, args.limit), f"{described}\n  {last}", True
 
 
 def main(argv=None):
@@ -161,6 +173,8 @@ def main(argv=None):
     ap.add_argument("--time", type=float, default=300.0, help="wall-clock budget, seconds")
     ap.add_argument("--cases", type=int, default=0, help="stop after this many cases (0: none)")
     ap.add_argument("--limit", type=float, default=10.0, help="wall-clock limit of one run, s")
+    ap.add_argument("--confirm", type=float, default=90.0,
+                    help="a run over --limit is run again with this limit (s); still over: a hang")
     ap.add_argument("--duration", type=float, default=0.5, help="simulated time of one run")
     ap.add_argument("--max-grains", type=int, default=300)
     ap.add_argument("scenes", nargs="*", type=pathlib.Path, help="scenes (default: the corpus)")

@@ -222,8 +222,9 @@ void check_bounds(const SceneReader& top, const Scene& s) {
   if (s.run.shell < min_shell)
     fail_at(root.at_path("run.shell").node(), top.file(), "run.shell",
             "must be >= 0.001, got " + format_plain(s.run.shell) +
-                ": a grain leaves its neighbour box every shell / v and would make more such "
-                "events than the engine tells from an inelastic collapse");
+                ": a grain leaves its neighbour box every shell / v, and at speeds up to 100 a "
+                "smaller shell makes more such events than a run can tell from an inelastic "
+                "collapse");
   if (s.run.shell > max_shell)
     fail_at(root.at_path("run.shell").node(), top.file(), "run.shell",
             "must be <= 1, got " + format_plain(s.run.shell) +
