@@ -137,7 +137,10 @@ def run_case(binary, scene_path, rng, args, work):
         return None, f"{scene_path.name}: refused as it is", False
     sets, keys = list(base[0]), base[1]
     for key, value in rng.sample(keys, min(len(keys), rng.randint(1, 3))):
-        sets.append(f"{key}={text(mutate(rng, value))}")
+        new = mutate(rng, value)
+        if key == "grains.count":  # small grain counts: short runs
+            new = max(1, min(new, args.max_grains))
+        sets.append(f"{key}={text(new)}")
     setargs = [a for s in sets for a in ("--set", s)]
     described = f"{scene_path.relative_to(ROOT)} " + " ".join(f"--set '{s}'" for s in sets)
     status, err = chute(binary, ["check", str(scene_path), *setargs], args.limit)
@@ -154,8 +157,9 @@ def run_case(binary, scene_path, rng, args, work):
         status, err = chute(binary, run, args.confirm)
         limit = args.confirm
         if status is not None:
-            print(f"slow (over {args.limit} s, done in {args.confirm} s with status {status}): "
-                  f"{described}", flush=True)
+            last = err.strip().splitlines()[-1] if err.strip() else ""
+            print(f"slow (over {args.limit} s, done within {args.confirm} s, status {status}): "
+                  f"{described}\n  {last}", flush=True)
     clear(work)
     last = err.strip().splitlines()[-1] if err.strip() else ""
     return finding(status, err, limit), f"{described}\n  {last}", True
