@@ -56,6 +56,7 @@ def macros(study):
                     [r[key] for r in study["runs"] if r["name"] == f"{cost.MAIN}_T{T:g}"])
             m[f"rms@{key}@{T:g}"] = f"${sci(rms)}$"
             m[f"sd@{key}@{T:g}"] = f"${sci(sd)}$"
+            rows = [x for x in rows if x is not None]  # a run too short to fit has no value
             m[f"mean@{key}@{T:g}"] = f"{np.mean(rows):{FMT[key]}}"
     for c, e in cost.shortcuts(study, records).items():
         m[f"sh@{c}@speedup"] = f"{e['speedup']:.2f}"
@@ -105,7 +106,8 @@ def macros(study):
         m[f"ex@{key}@target"] = f"${sci(t['target'])}$"
         m[f"ex@{key}@length"] = f"${sci(t['length'])}$"
         m[f"ex@{key}@hours"] = f"{t['wall_seconds'] / 3600:.2g}"
-        m[f"ex@{key}@own"] = f"${sci(t['error_at_own_duration'])}$"
+        own = t["error_at_own_duration"]  # None where the error model does not hold
+        m[f"ex@{key}@own"] = "none (not modelled)" if own is None else f"${sci(own)}$"
     m["ex@own_hours"] = f"{p['wall_seconds_own'] / 3600:.1f}"
     return m
 

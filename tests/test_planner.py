@@ -75,14 +75,15 @@ def test_held_out_wall_time_is_predicted(study, point):
     assert 1 / WALL_FACTOR <= predicted / measured <= WALL_FACTOR, (predicted, measured)
 
 
-# Measured when the T = 150 runs were first compared with the error model fitted on T <= 50.
+# Measured when the T = 150 runs were compared with the error model fitted on T <= 50 (record of
+# 2026-12-17, the sieve's waiting line; the earlier record missed alpha and the wall share).
 ERROR_MISSES = {
-    "alpha": "predicted rms 0.185 against 0.090 measured (factor 2.06): the floor B = 0.17 comes "
-             "from T = 15 and 50 having alike rms errors (0.26, 0.25; one T = 50 seed gave 3.40), "
-             "while at T = 150 the four seeds lie within 0.14 of the reference",
-    "wall": "predicted rms 4.5e-4 against 1.8e-3 measured (factor 0.25): the walls' share changes "
-            "rarely and slowly; at T = 50 the four seeds agree to 3e-4, by T = 150 one has moved "
-            "to 0.8138 (reference 0.8169), so the error does not fall as 1/sqrt(T) at these lengths",
+    "alpha": "predicted rms 0.56 against 0.20 measured (factor 2.8): the floor B = 0.53 comes from "
+             "T = 15 and 50 having alike rms errors (0.76, 0.67), while at T = 150 the four seeds "
+             "lie close to the reference",
+    "phi": "predicted rms 3.2e-4 against 9.9e-4 measured (factor 0.32): the glass is still ageing; "
+           "the rms error falls from 3.5e-3 at T = 15 to 4.7e-4 at T = 50 and rises again to "
+           "9.9e-4 at T = 150, so it does not follow A/T + B^2 at these lengths",
 }
 
 
@@ -102,20 +103,22 @@ def plan(*args):
 
 
 def test_planner_plans_the_paper_scene():
-    r = plan(SCENE, "--target", "alpha=0.05", "--target", "phi=1e-3", "--json")
+    r = plan(SCENE, "--target", "alpha=0.05", "--target", "wall=1e-3", "--json")
     assert r.returncode == 0, r.stderr
     p = json.loads(r.stdout)
     written = tomllib.loads(pathlib.Path(SCENE).read_text())
     assert p["scene"]["grains"] == written["grains"]["count"] and p["scene"]["D"] == 2
-    for key in ("alpha", "phi"):
-        t = p["targets"][key]
-        assert t["length"] > 0 and t["wall_seconds"] > 0
-        assert set(t["shortcuts"]) == set(design.SHORTCUTS)
-    # a tighter target needs a longer run
-    tight = json.loads(plan(SCENE, "--target", "alpha=0.02", "--json").stdout)
-    assert tight["targets"]["alpha"]["length"] > p["targets"]["alpha"]["length"]
-    text = plan(SCENE, "--target", "alpha=0.05")
-    assert text.returncode == 0 and "needs T =" in text.stdout
+    for key in ("alpha", "wall"):
+        assert set(p["targets"][key]["shortcuts"]) == set(design.SHORTCUTS)
+    # a target above the fitted floor has a length and a cost; a tighter one needs a longer run
+    wall = p["targets"]["wall"]
+    assert 0 < wall["length"] < math.inf and wall["wall_seconds"] > 0
+    tight = json.loads(plan(SCENE, "--target", "wall=5e-4", "--json").stdout)
+    assert tight["targets"]["wall"]["length"] > wall["length"]
+    # a target below the floor has none (alpha's floor is 0.15 at this size in the record)
+    assert p["targets"]["alpha"]["length"] == math.inf
+    text = plan(SCENE, "--target", "wall=1e-3", "--target", "alpha=0.05")
+    assert text.returncode == 0 and "needs T =" in text.stdout and "floor" in text.stdout
 
 
 @pytest.mark.parametrize("args, message", [
@@ -149,11 +152,11 @@ def test_events_per_grain_of_other_chutes_come_from_the_committed_runs(study):
 
 
 def test_planner_gives_no_length_where_the_error_model_fails(study):
-    # the wall share's errors do not follow A/T + B^2 (tests above): measured values instead
-    p = json.loads(plan(SCENE, "--target", "wall=1e-3", "--json").stdout)
-    t = p["targets"]["wall"]
+    # the packing fraction's errors do not follow A/T + B^2 (tests above): measured values instead
+    p = json.loads(plan(SCENE, "--target", "phi=1e-3", "--json").stdout)
+    t = p["targets"]["phi"]
     assert t["fit_worst"] > 3 and t["length"] == math.inf and t["error_at_own_duration"] is None
-    assert any(n.startswith("wall: the error model") for n in p["notes"])
+    assert any(n.startswith("phi: the error model") for n in p["notes"])
 
 
 def test_planner_reads_the_resolved_scene(tmp_path):
