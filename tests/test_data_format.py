@@ -178,6 +178,20 @@ def test_netcdf_reader_sees_labelled_axes(run):
         assert profiles.dimensions["y"].size == 20
 
 
+def test_xarray_opens_labelled_axes(run):
+    import xarray as xr
+
+    with xr.open_dataset(run, engine="h5netcdf", group="observers/width",
+                         phony_dims="sort") as ds:
+        assert ds["vy"].dims == ("heights", "x")
+        np.testing.assert_array_equal(ds["heights"].values, ds["vy"]["heights"].values)
+    with xr.open_dataset(run, engine="h5netcdf", group="observers/collision_times/low",
+                         phony_dims="sort") as ds:
+        assert ds["tau_log_counts"].dims == ("block_centres", "tau_log_centres")
+        centres = ds["tau_log_counts"]["tau_log_centres"].values  # the axis, through the counts
+        assert len(centres) == ds["tau_log_counts"].shape[1] and np.all(np.diff(centres) > 0)
+
+
 @pytest.mark.skipif(importlib.util.find_spec("meshio") is None,
                     reason="meshio is not installed: the XDMF sidecar test needs python3-meshio "
                            "(envs/debian-packages.txt)")

@@ -46,8 +46,9 @@ inline std::string help(std::string_view command) {
          "  --resume              continue from the checkpoint OUT.h5.ckpt when it exists,\n"
          "                        start afresh when it does not\n"
          "  -h, --help            print this help\n\n" +
-         kReference + "Exit status: 0 done, 2 bad input, 3 broken invariant (a stall included), 4 stopped by\n"
-    "SIGTERM or SIGUSR1 after a checkpoint (run again with --resume), 1 other failure.\n";
+         kReference +
+         "Exit status: 0 done, 2 bad input, 3 broken invariant (a stall included), 4 stopped by\n"
+         "SIGTERM or SIGUSR1 after a checkpoint (run again with --resume), 1 other failure.\n";
 }
 
 }  // namespace chute::cli

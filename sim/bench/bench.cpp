@@ -65,9 +65,12 @@ Rate measure(Engine<3, M>& e, double seconds) {
 }
 
 void cube(int n, const std::vector<double>& phis, double seconds, double shell) {
-  std::printf("# (a) elastic monodisperse spheres, periodic cube, N = %d, single thread, "
-              "neighbour cube half-width %.2f a\n", n, shell);
-  std::printf("%6s %12s %14s %10s %10s\n", "phi", "prepare_s", "collisions/s", "events/s", "stale/ev");
+  std::printf(
+      "# (a) elastic monodisperse spheres, periodic cube, N = %d, single thread, "
+      "neighbour cube half-width %.2f a\n",
+      n, shell);
+  std::printf("%6s %12s %14s %10s %10s\n", "phi", "prepare_s", "collisions/s", "events/s",
+              "stale/ev");
   for (double phi : phis) {
     World<3> w;
     const auto t0 = std::chrono::steady_clock::now();
@@ -77,14 +80,16 @@ void cube(int n, const std::vector<double>& phis, double seconds, double shell) 
     Engine<3, Mode::free> e(w, s);
     measure(e, 2.0);  // equilibrate after growth
     const Rate r = measure(e, seconds);
-    std::printf("%6.2f %12.1f %14.4g %10.4g %10.3f\n", phi, prep, r.collisions_per_second, r.per_second,
-                r.stale_fraction);
+    std::printf("%6.2f %12.1f %14.4g %10.4g %10.3f\n", phi, prep, r.collisions_per_second,
+                r.per_second, r.stale_fraction);
     std::fflush(stdout);
   }
 }
 
 void scaling(const std::vector<int>& ns, double phi, double seconds) {
-  std::printf("# (c) cost per event against N, elastic periodic cube at phi = %.2f (random placement)\n", phi);
+  std::printf(
+      "# (c) cost per event against N, elastic periodic cube at phi = %.2f (random placement)\n",
+      phi);
   std::printf("%9s %12s %12s %14s\n", "N", "events/s", "ns/event", "peak_RSS_MB");
   for (int n : ns) {
     World<3> w;
@@ -126,10 +131,11 @@ void chute_scene(const std::string& path, double warmup, double seconds) {
   const double tsim0 = e.time();
   const Rate r = measure(e, seconds);
   const double per_hour = (e.time() - tsim0) / r.seconds * 3600.0;
-  std::printf("events/s %.4g\ncollisions/s %.4g\nstale/event %.3f\nsim_time_per_wall_hour %.4g\n"
-              "peak_RSS_MB %.1f\nbytes_per_grain %.0f\n",
-              r.per_second, r.collisions_per_second, r.stale_fraction, per_hour, peak_rss_mb(),
-              peak_rss_mb() * 1048576.0 / std::max<long long>(sc.grains ? sc.grains->count : 1, 1));
+  std::printf(
+      "events/s %.4g\ncollisions/s %.4g\nstale/event %.3f\nsim_time_per_wall_hour %.4g\n"
+      "peak_RSS_MB %.1f\nbytes_per_grain %.0f\n",
+      r.per_second, r.collisions_per_second, r.stale_fraction, per_hour, peak_rss_mb(),
+      peak_rss_mb() * 1048576.0 / std::max<long long>(sc.grains ? sc.grains->count : 1, 1));
 }
 
 // (f) soak: a scene's chute run for `events` events; every `every_s` wall seconds a line with the
@@ -140,8 +146,9 @@ void soak(const std::string& path, double events, double every_s) {
   Engine<3, Mode::gravity> e(w, initial_state<3>(sc, w));
   std::printf("# (f) soak %s: %lld grains, %.3g events\n", path.c_str(),
               static_cast<long long>(sc.grains ? sc.grains->count : 0), events);
-  std::printf("# wall_s events sim_time max_overlap events/s RSS_MB tc_elastic overlapping "
-              "floor_rests grazing apexes\n");
+  std::printf(
+      "# wall_s events sim_time max_overlap events/s RSS_MB tc_elastic overlapping "
+      "floor_rests grazing apexes\n");
   const auto t0 = std::chrono::steady_clock::now();
   double dt = 0.01, last_s = 0.0;
   long long last_events = 0;
@@ -149,8 +156,10 @@ void soak(const std::string& path, double events, double every_s) {
     const auto t1 = std::chrono::steady_clock::now();
     e.run_until(e.time() + dt);
     const double step = seconds_since(t1);
-    if (step < 0.2) dt *= 2.0;
-    else if (step > 2.0) dt *= 0.5;
+    if (step < 0.2)
+      dt *= 2.0;
+    else if (step > 2.0)
+      dt *= 0.5;
     const double s = seconds_since(t0);
     if (s - last_s >= every_s || e.counters.events >= events) {
       const Counters& c = e.counters;
@@ -181,7 +190,8 @@ void compare(const std::string& title, const std::vector<Variant>& variants, dou
   std::vector<double> mean(variants.size(), 0.0), se(variants.size(), 0.0);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     for (double x : r[v]) mean[v] += x / r[v].size();
-    for (double x : r[v]) se[v] += (x - mean[v]) * (x - mean[v]) / std::max<std::size_t>(r[v].size() - 1, 1);
+    for (double x : r[v])
+      se[v] += (x - mean[v]) * (x - mean[v]) / std::max<std::size_t>(r[v].size() - 1, 1);
     se[v] = std::sqrt(se[v] / r[v].size());
     std::printf("%-50s %10.4g +- %.2g  (%+.1f%% vs first)\n", variants[v].name.c_str(), mean[v],
                 se[v], 100.0 * (mean[v] / mean[0] - 1.0));
@@ -190,16 +200,18 @@ void compare(const std::string& title, const std::vector<Variant>& variants, dou
 
 void effects(const std::string& dir, double warmup, double duration, int repeats) {
   const std::string base = dir + "/inert_base.toml";
-  compare("optional effects present but inert, on " + base,
-          {{"base (all optional effects absent)", base, {}},
-           {"base again (noise floor)", base, {}},
-           {"+ gravity, g = 0", base, {"gravity.g=0"}},
-           {"+ lossy side walls, loss = 0", base, {"walls.x.type=lossy", "walls.x.loss=0"}},
-           {"+ sieve, p = 1", base, {"walls.bottom.type=sieve", "walls.bottom.p=1"}},
-           {"+ constant restitution, mu = 1", base, {"restitution.law=constant", "restitution.mu=1"}},
-           {"+ constant mu = 1 and TC, t_c = 1e-300", base,
-            {"restitution.law=constant", "restitution.mu=1", "restitution.tc=1e-300"}}},
-          warmup, duration, repeats);
+  compare(
+      "optional effects present but inert, on " + base,
+      {{"base (all optional effects absent)", base, {}},
+       {"base again (noise floor)", base, {}},
+       {"+ gravity, g = 0", base, {"gravity.g=0"}},
+       {"+ lossy side walls, loss = 0", base, {"walls.x.type=lossy", "walls.x.loss=0"}},
+       {"+ sieve, p = 1", base, {"walls.bottom.type=sieve", "walls.bottom.p=1"}},
+       {"+ constant restitution, mu = 1", base, {"restitution.law=constant", "restitution.mu=1"}},
+       {"+ constant mu = 1 and TC, t_c = 1e-300",
+        base,
+        {"restitution.law=constant", "restitution.mu=1", "restitution.tc=1e-300"}}},
+      warmup, duration, repeats);
   const std::string on = dir + "/chute_observers_on.toml", off = dir + "/chute_observers_off.toml";
   compare("observers on a small 3D chute",
           {{"chute, no observers", off, {}},
@@ -231,10 +243,12 @@ int main(int argc, char** argv) {
            argc > 4 ? std::atof(argv[4]) : 10.0, argc > 5 ? std::atof(argv[5]) : 0.4);
     } else if (what == "scaling") {
       std::vector<int> ns;
-      for (double x : doubles(argc > 2 ? argv[2] : "1000,10000,100000,1000000")) ns.push_back(static_cast<int>(x));
+      for (double x : doubles(argc > 2 ? argv[2] : "1000,10000,100000,1000000"))
+        ns.push_back(static_cast<int>(x));
       scaling(ns, 0.25, argc > 3 ? std::atof(argv[3]) : 5.0);
     } else if (what == "chute" && argc > 2) {
-      chute_scene(argv[2], argc > 3 ? std::atof(argv[3]) : 100.0, argc > 4 ? std::atof(argv[4]) : 20.0);
+      chute_scene(argv[2], argc > 3 ? std::atof(argv[3]) : 100.0,
+                  argc > 4 ? std::atof(argv[4]) : 20.0);
     } else if (what == "soak" && argc > 2) {
       soak(argv[2], argc > 3 ? std::atof(argv[3]) : 1e9, argc > 4 ? std::atof(argv[4]) : 60.0);
     } else if (what == "effects" && argc > 2) {  // argv[2]: the folder of the bench scenes

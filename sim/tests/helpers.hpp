@@ -18,7 +18,8 @@ World<D> box_world(const Vec<D>& L, std::vector<bool> periodic = {}) {
   w.L = L;
   periodic.resize(D, false);
   for (int a = 0; a < D; ++a) {
-    if (periodic[a]) w.inv_period[a] = 1.0 / L[a];
+    if (periodic[a])
+      w.inv_period[a] = 1.0 / L[a];
     else
       for (int side = 0; side < 2; ++side) {
         Face f;

@@ -179,8 +179,8 @@ TEST_P(Checkpoint, SignalledRunCheckpointsAndResumesExactly) {
 // grace of 10 s of wall clock: the engine is rebased at once, the checkpoint written, exit
 // status 4; the checkpoint resumes, later than where it stopped.
 TEST_P(Checkpoint, SignalWithNoRebaseInSightStopsWithinTheGrace) {
-  const std::vector<std::string> args = {"-o", "out.h5", "--set", "run.rebase_every=1e5",
-                                         "--set", "run.duration=1e6"};
+  const std::vector<std::string> args = {
+      "-o", "out.h5", "--set", "run.rebase_every=1e5", "--set", "run.duration=1e6"};
   double stopped_at = 0.0;
   for (const bool resume : {false, true}) {
     std::vector<std::string> a = args;
@@ -190,7 +190,8 @@ TEST_P(Checkpoint, SignalWithNoRebaseInSightStopsWithinTheGrace) {
     const auto t0 = std::chrono::steady_clock::now();
     kill(pid, SIGTERM);
     const Outcome r = finish(pid);
-    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_EQ(r.status, 4) << r.err;
     EXPECT_LT(took, 15.0);
     const std::size_t at = r.err.find("checkpoint at t = ");

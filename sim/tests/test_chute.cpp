@@ -23,11 +23,11 @@ struct ChuteRun {
   State<D> final_state;
   std::array<FaceTally, 6> tally{};
   Counters counters;
-  double mass = 0.0;              // M, total grain mass
-  double t0 = 0.0, t1 = 0.0;      // measured interval [t0, t1]
-  double py0 = 0.0, py1 = 0.0;    // total grain momentum along y at t0 and t1
-  double waiting_mass_time = 0.0; // integral of the waiting line's mass over [t0, t1]
-  int waiting_end = 0;            // grains waiting at t1
+  double mass = 0.0;               // M, total grain mass
+  double t0 = 0.0, t1 = 0.0;       // measured interval [t0, t1]
+  double py0 = 0.0, py1 = 0.0;     // total grain momentum along y at t0 and t1
+  double waiting_mass_time = 0.0;  // integral of the waiting line's mass over [t0, t1]
+  int waiting_end = 0;             // grains waiting at t1
   double feed = 0.0;              // y-momentum the sieve's drop gave re-entering grains in [t0, t1]
   double v0_max = 0.0;            // largest initial speed
   double seconds = 0.0;           // wall-clock seconds of the whole run
@@ -253,12 +253,8 @@ void resting_weight_tallied() {
   EXPECT_NEAR(face_momentum_y(e.tally), -g.s.mass[0] * w.g * T, 1e-9 * T);
 }
 
-TEST(Chute, RestingGrainWeightIsTallied2D) {
-  resting_weight_tallied<2>();
-}
-TEST(Chute, RestingGrainWeightIsTallied3D) {
-  resting_weight_tallied<3>();
-}
+TEST(Chute, RestingGrainWeightIsTallied2D) { resting_weight_tallied<2>(); }
+TEST(Chute, RestingGrainWeightIsTallied3D) { resting_weight_tallied<3>(); }
 
 }  // namespace
 }  // namespace chute

@@ -214,10 +214,10 @@ TEST_F(Cli, BrokenInvariantExitsThree) {
 }
 
 // A closed chute (p = 1) without the rest rule (sleep_speed = 0) settles into a pile whose
-// grains, at rest on grains at rest, keep colliding: simulated time slows to a crawl. With a window of 1 s (and 3e3 events per grain per
-// time unit, 30 times a flowing chute's) the stall is named within seconds: exit 3, the message
-// says what happened and what may help, and a checkpoint is left from which --resume continues
-// the same scene (and stalls again).
+// grains, at rest on grains at rest, keep colliding: simulated time slows to a crawl. With a window
+// of 1 s (and 3e3 events per grain per time unit, 30 times a flowing chute's) the stall is named
+// within seconds: exit 3, the message says what happened and what may help, and a checkpoint is
+// left from which --resume continues the same scene (and stalls again).
 TEST_F(Cli, StalledPileExitsThreeWithACheckpoint) {
   for (int d : {2, 3}) {
     const std::string scene = copy_scene(chute_scene(d));

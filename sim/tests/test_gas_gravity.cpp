@@ -33,12 +33,12 @@ Vec<D> momentum(const State<D>& s) {
 //
 // Hydrostatic equilibrium at uniform temperature: ln n(y) + beta mu_ex(n(y)) + m g y/kT = const
 // (local density approximation; the scale height kT/(m g) is 10-14 a here). In the dilute limit
-// beta mu_ex -> 2 B2 n -> 0 and n ~ exp(-m g y/kT); but at phi = 0.03 beta mu_ex = 0.24 (3D), so the
-// fit takes psi(y) = ln n(y) + beta mu_ex(phi_eff(y)) and compares its slope with -m g/kT (5%).
+// beta mu_ex -> 2 B2 n -> 0 and n ~ exp(-m g y/kT); but at phi = 0.03 beta mu_ex = 0.24 (3D), so
+// the fit takes psi(y) = ln n(y) + beta mu_ex(phi_eff(y)) and compares its slope with -m g/kT (5%).
 // The first-order term is exact when the centre density n is counted in the region the centres can
-// reach, A' = prod over the other axes of (L_a - 2a), and the excluded volume of a grain is averaged
-// over that region: beta mu_ex = n <|B_sigma(r) cap A'|>, |B_sigma| = 2 B2, which for d uniform in the
-// ball |d| < sigma is 2 B2 <(1 - |d_x|/s_x)(1 - |d_z|/s_z)> with s_a = L_a - 2a:
+// reach, A' = prod over the other axes of (L_a - 2a), and the excluded volume of a grain is
+// averaged over that region: beta mu_ex = n <|B_sigma(r) cap A'|>, |B_sigma| = 2 B2, which for d
+// uniform in the ball |d| < sigma is 2 B2 <(1 - |d_x|/s_x)(1 - |d_z|/s_z)> with s_a = L_a - 2a:
 //   3D <|d_x|> = 3 sigma/8, <|d_x||d_z|> = (3 sigma^2/5) <|u_x u_z|>_sphere = 2 sigma^2/(5 pi),
 //      factor = 1 - (3 sigma/8)(1/s_x + 1/s_z) + 2 sigma^2/(5 pi s_x s_z);
 //   2D <|d_x|> = 4 sigma/(3 pi), factor = 1 - 4 sigma/(3 pi s_x).
@@ -54,7 +54,8 @@ template <int D>
 double wall_factor(const Vec<D>& L) {
   if constexpr (D == 3) {
     const double sx = L[0] - 2.0, sz = L[2] - 2.0;
-    return 1.0 - 3.0 * kSigma / 8.0 * (1.0 / sx + 1.0 / sz) + 2.0 * kSigma * kSigma / (5.0 * kPi * sx * sz);
+    return 1.0 - 3.0 * kSigma / 8.0 * (1.0 / sx + 1.0 / sz) +
+           2.0 * kSigma * kSigma / (5.0 * kPi * sx * sz);
   } else {
     return 1.0 - 4.0 * kSigma / (3.0 * kPi * (L[0] - 2.0));
   }
@@ -63,7 +64,8 @@ double wall_factor(const Vec<D>& L) {
 struct Fit {
   double slope = 0.0, intercept = 0.0;
 };
-Fit weighted_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& w) {
+Fit weighted_line(const std::vector<double>& x, const std::vector<double>& y,
+                  const std::vector<double>& w) {
   double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
   for (std::size_t k = 0; k < x.size(); ++k) {
     sw += w[k];
@@ -79,7 +81,8 @@ Fit weighted_line(const std::vector<double>& x, const std::vector<double>& y, co
 }
 
 template <int D>
-void check_barometric(int n, const Vec<D>& L, double h, double warmup, double duration, double phi_max) {
+void check_barometric(int n, const Vec<D>& L, double h, double warmup, double duration,
+                      double phi_max) {
   World<D> w;
   w.L = L;
   w.g = 1.0;
@@ -161,18 +164,24 @@ void check_barometric(int n, const Vec<D>& L, double h, double warmup, double du
 
   std::printf("[D=%d] %d grains, box", D, n);
   for (int a = 0; a < D; ++a) std::printf(" %g", L[a]);
-  std::printf(", %lld collisions: max |dE/E| = %.3g (tol 1e-9); "
-              "face impulse / (N m g T + dP_y) - 1 = %.3g (tol 1e-9)\n",
-              e.counters.collisions, de, faces_y / weight - 1.0);
-  std::printf("  kT = %.4f: fitted slope of ln n + beta mu_ex = %.5f +- %.5f vs -m g/kT = %.5f (%+.2f%%, tol 5%%); "
-              "of ln n alone %.5f (%+.2f%%)\n",
-              kT, slope, err, expected, 100.0 * (slope / expected - 1.0), raw, 100.0 * (raw / expected - 1.0));
+  std::printf(
+      ", %lld collisions: max |dE/E| = %.3g (tol 1e-9); "
+      "face impulse / (N m g T + dP_y) - 1 = %.3g (tol 1e-9)\n",
+      e.counters.collisions, de, faces_y / weight - 1.0);
+  std::printf(
+      "  kT = %.4f: fitted slope of ln n + beta mu_ex = %.5f +- %.5f vs -m g/kT = %.5f (%+.2f%%, "
+      "tol 5%%); "
+      "of ln n alone %.5f (%+.2f%%)\n",
+      kT, slope, err, expected, 100.0 * (slope / expected - 1.0), raw,
+      100.0 * (raw / expected - 1.0));
   EXPECT_LT(de, 1e-9);
   EXPECT_NEAR(faces_y / weight, 1.0, 1e-9);
   EXPECT_NEAR(slope / expected, 1.0, 0.05);
 }
 
 TEST(GasGravity, Disks) { check_barometric<2>(150, Vec<2>(300.0, 60.0), 1.0, 200.0, 2000.0, 0.05); }
-TEST(GasGravity, Spheres) { check_barometric<3>(200, Vec<3>(20.0, 60.0, 20.0), 1.0, 200.0, 1500.0, 0.05); }
+TEST(GasGravity, Spheres) {
+  check_barometric<3>(200, Vec<3>(20.0, 60.0, 20.0), 1.0, 200.0, 1500.0, 0.05);
+}
 
 }  // namespace

@@ -23,14 +23,16 @@ Vec<D> vec(double x, double y, double z = 5.0) {
   return v;
 }
 
-// Eq. 1 along x: v1' = v1 - (1 + mu) m2/(m1 + m2) (v1 - v2), v2' = v2 + (1 + mu) m1/(m1 + m2) (v1 - v2).
+// Eq. 1 along x: v1' = v1 - (1 + mu) m2/(m1 + m2) (v1 - v2), v2' = v2 + (1 + mu) m1/(m1 + m2) (v1 -
+// v2).
 template <int D>
 void head_on(const Restitution& law) {
   World<D> w = box_world<D>(Vec<D>::Constant(20.0));
   w.law = law;
   const double m1 = 1.0, m2 = 3.375, v1 = 0.7, v2 = -0.4;
   Grains<D> g;
-  g.add(vec<D>(6.0, 10.0), vec<D>(v1, 0.0, 0.0), 1.0, m1).add(vec<D>(10.0, 10.0), vec<D>(v2, 0.0, 0.0), 1.5, m2);
+  g.add(vec<D>(6.0, 10.0), vec<D>(v1, 0.0, 0.0), 1.0, m1)
+      .add(vec<D>(10.0, 10.0), vec<D>(v2, 0.0, 0.0), 1.5, m2);
   Engine<D, Mode::free> e(w, g.s);
   e.run_until(3.0);
   ASSERT_EQ(e.counters.collisions, 1);
@@ -57,8 +59,8 @@ TEST(Hazards, HeadOnConstantAndVelocityDependent) {
   head_on<3>(vd);
 }
 
-// A ball dropped from rest at height h0 on a floor with constant mu: t* = t0 + (2 v0/g) mu/(1 - mu),
-// t0 = sqrt(2 h0/g), v0 = g t0. It must come to rest at t* (rest rule), never tunnel or hang.
+// A ball dropped from rest at height h0 on a floor with constant mu: t* = t0 + (2 v0/g) mu/(1 -
+// mu), t0 = sqrt(2 h0/g), v0 = g t0. It must come to rest at t* (rest rule), never tunnel or hang.
 template <int D>
 void dropped_ball() {
   World<D> w = box_world<D>(Vec<D>::Constant(10.0));
@@ -131,7 +133,8 @@ void touching_triples() {
   World<D> w = box_world<D>(Vec<D>::Constant(30.0));
   {
     Grains<D> g;
-    g.add(vec<D>(5.0, 10.0), vec<D>(1.0, 0.0, 0.0), 1.0).add(vec<D>(10.0, 10.0), Vec<D>::Zero(), 1.0)
+    g.add(vec<D>(5.0, 10.0), vec<D>(1.0, 0.0, 0.0), 1.0)
+        .add(vec<D>(10.0, 10.0), Vec<D>::Zero(), 1.0)
         .add(vec<D>(12.0, 10.0), Vec<D>::Zero(), 1.0);
     Engine<D, Mode::free> e(w, g.s);
     e.run_until(4.0);
@@ -142,7 +145,8 @@ void touching_triples() {
     EXPECT_NEAR(s.v[2][0], 1.0, 1e-15);
   }
   Grains<D> g;
-  g.add(vec<D>(6.0, 10.0), vec<D>(1.0, 0.0, 0.0), 1.0).add(vec<D>(10.0, 10.0), Vec<D>::Zero(), 1.0)
+  g.add(vec<D>(6.0, 10.0), vec<D>(1.0, 0.0, 0.0), 1.0)
+      .add(vec<D>(10.0, 10.0), Vec<D>::Zero(), 1.0)
       .add(vec<D>(14.0, 10.0), vec<D>(-1.0, 0.0, 0.0), 1.0);
   Engine<D, Mode::free> e(w, g.s), again(w, g.s);
   e.run_until(3.0);
@@ -209,9 +213,10 @@ void tc_model() {
   EXPECT_LE(e.counters.max_overlap, 1e-9);
   EXPECT_GE(s.r[1][1] - s.r[0][1], 2.0 - 1e-9);
   EXPECT_GE(s.r[0][1], 1.0);
-  std::printf("TC model (D=%d): without TC stopped at t = %.6f; with t_c = 1e-5: %lld collisions, "
-              "%lld made elastic, finished at t = %.1f\n",
-              D, bare.time(), e.counters.collisions, e.counters.tc_elastic, e.time());
+  std::printf(
+      "TC model (D=%d): without TC stopped at t = %.6f; with t_c = 1e-5: %lld collisions, "
+      "%lld made elastic, finished at t = %.1f\n",
+      D, bare.time(), e.counters.collisions, e.counters.tc_elastic, e.time());
 }
 
 TEST(Hazards, TcModelEndsInelasticCollapse2D) { tc_model<2>(); }

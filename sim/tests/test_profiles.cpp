@@ -1,5 +1,6 @@
-// Known answers for the profiles and width observers: lattice phi = pi/4, pi/6; caps int pi (R^2 - z^2) dz;
-// ideal gas P_aa = n kT; one pair hit f r_ij,a J_i,b / (V T); hydrostatics dP_yy/dy = -n m g (engine).
+// Known answers for the profiles and width observers: lattice phi = pi/4, pi/6; caps int pi (R^2 -
+// z^2) dz; ideal gas P_aa = n kT; one pair hit f r_ij,a J_i,b / (V T); hydrostatics dP_yy/dy = -n m
+// g (engine).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -34,13 +35,16 @@ double slab_volume(const World<D>& w, double dy) {
 }
 
 // Volume of a grain of radius R between heights z1 < z2 relative to its centre, from the
-// antiderivatives of the cross-section: pi (R^2 z - z^3/3) (3D), z sqrt(R^2 - z^2) + R^2 asin(z/R) (2D).
+// antiderivatives of the cross-section: pi (R^2 z - z^3/3) (3D), z sqrt(R^2 - z^2) + R^2 asin(z/R)
+// (2D).
 template <int D>
 double between(double z1, double z2, double R) {
   auto F = [R](double z) {
     z = std::clamp(z, -R, R);
-    if constexpr (D == 3) return kPi * (R * R * z - z * z * z / 3.0);
-    else return z * std::sqrt(R * R - z * z) + R * R * std::asin(z / R);
+    if constexpr (D == 3)
+      return kPi * (R * R * z - z * z * z / 3.0);
+    else
+      return z * std::sqrt(R * R - z * z) + R * R * std::asin(z / R);
   };
   return F(z2) - F(z1);
 }
@@ -68,8 +72,9 @@ void lattice(double dy, bool periodic_y, double y0) {
   const double exact = D == 3 ? kPi / 6.0 : kPi / 4.0;
   double worst = 0.0;
   for (int k = 0; k < r.nslab; ++k) worst = std::max(worst, std::abs(r.phi[k] - exact));
-  std::printf("[D=%d] lattice dy = %g, periodic y = %d, offset %g: %d slabs, max |phi - exact| = %.2e\n", D,
-              dy, periodic_y, y0, r.nslab, worst);
+  std::printf(
+      "[D=%d] lattice dy = %g, periodic y = %d, offset %g: %d slabs, max |phi - exact| = %.2e\n", D,
+      dy, periodic_y, y0, r.nslab, worst);
   EXPECT_LT(worst, 1e-12);
   for (int k = 0; k < r.nslab; ++k) {
     EXPECT_EQ(r.pressure_kinetic[(k * D + 1) * D + 1], 0.0);
@@ -90,8 +95,8 @@ TEST(ProfilesPacking, Lattice3D) {
   lattice<3>(6.0, true, 0.7);
 }
 
-// One grain (R = 1.5 at y = 5.3, v = (0.3, -2)) over slabs of 1 and a heavy one inside slab 4: caps in
-// slabs 3 .. 6, and mass-weighted velocities m w v / m w.
+// One grain (R = 1.5 at y = 5.3, v = (0.3, -2)) over slabs of 1 and a heavy one inside slab 4: caps
+// in slabs 3 .. 6, and mass-weighted velocities m w v / m w.
 template <int D>
 void caps() {
   Vec<D> L = Vec<D>::Constant(10.0);
@@ -125,14 +130,15 @@ void caps() {
   if constexpr (D == 3) {  // the cap above y = 6: h = 0.8, pi h^2 (3R - h)/3
     EXPECT_NEAR(res.phi[6] * V1, kPi * 0.64 * (4.5 - 0.8) / 3.0, 1e-12);
   }
-  std::printf("[D=%d] caps: phi of slabs 3..6 = %.6f %.6f %.6f %.6f (grain R = 1.5 at y = 5.3)\n", D,
-              res.phi[3], res.phi[4], res.phi[5], res.phi[6]);
+  std::printf("[D=%d] caps: phi of slabs 3..6 = %.6f %.6f %.6f %.6f (grain R = 1.5 at y = 5.3)\n",
+              D, res.phi[3], res.phi[4], res.phi[5], res.phi[6]);
 }
 TEST(ProfilesPacking, Caps2D) { caps<2>(); }
 TEST(ProfilesPacking, Caps3D) { caps<3>(); }
 
 // Ideal gas in a periodic box: small grains (R = 0.05, w ~ 1) at uniform positions, Maxwellian
-// velocities at kT = 1.7, a fresh state per sample; P_aa = n kT, SE(P_xy) = kT sqrt(n/(V_slab N_s)), kurtosis 3.
+// velocities at kT = 1.7, a fresh state per sample; P_aa = n kT, SE(P_xy) = kT sqrt(n/(V_slab
+// N_s)), kurtosis 3.
 template <int D>
 void ideal_gas(int n, int ns) {
   Vec<D> L = Vec<D>::Constant(10.0);
@@ -155,13 +161,17 @@ void ideal_gas(int n, int ns) {
   const double se = kT * std::sqrt(nd / (slab_volume(w, 2.0) * ns));
   double worst_diag = 0.0, worst_xy = 0.0, worst_kurt = 0.0;
   for (int k = 0; k < r.nslab; ++k) {
-    for (int a = 0; a < D; ++a) worst_diag = std::max(worst_diag, std::abs(r.pressure[k * D * D + a * D + a] / (nd * kT) - 1.0));
+    for (int a = 0; a < D; ++a)
+      worst_diag =
+          std::max(worst_diag, std::abs(r.pressure[k * D * D + a * D + a] / (nd * kT) - 1.0));
     worst_xy = std::max(worst_xy, std::abs(r.pressure[k * D * D + 1]) / se);
     worst_kurt = std::max(worst_kurt, std::abs(r.kurtosis_vy[k] / 3.0 - 1.0));
     EXPECT_EQ(r.pressure_collisional[k * D * D], 0.0);
   }
-  std::printf("[D=%d] ideal gas, %d grains x %d samples: max |P_aa/(n kT) - 1| = %.4f (tol 0.02), "
-              "max |P_xy|/SE = %.2f (tol 3), max |kurtosis/3 - 1| = %.4f\n", D, n, ns, worst_diag, worst_xy, worst_kurt);
+  std::printf(
+      "[D=%d] ideal gas, %d grains x %d samples: max |P_aa/(n kT) - 1| = %.4f (tol 0.02), "
+      "max |P_xy|/SE = %.2f (tol 3), max |kurtosis/3 - 1| = %.4f\n",
+      D, n, ns, worst_diag, worst_xy, worst_kurt);
   EXPECT_LT(worst_diag, 0.02);
   EXPECT_LT(worst_xy, 3.0);
   EXPECT_LT(worst_kurt, 0.05);
@@ -170,7 +180,8 @@ TEST(ProfilesIdealGas, Disks) { ideal_gas<2>(2500, 500); }
 TEST(ProfilesIdealGas, Spheres) { ideal_gas<3>(2500, 500); }
 
 // One pair hit: q = (0.6, 0.8), |r_ij| = 2, impulse 0.7: r_ij,a J_i,b = 1.4 q_a q_b, the segment
-// y = 3.5 .. 5.1 split 0.5 : 1 : 0.1 over slabs 3, 4, 5; a hit outside [t0, t0 + T] counts for nothing.
+// y = 3.5 .. 5.1 split 0.5 : 1 : 0.1 over slabs 3, 4, 5; a hit outside [t0, t0 + T] counts for
+// nothing.
 template <int D>
 void one_hit() {
   const World<D> w = box_world<D>(Vec<D>::Constant(10.0));
@@ -195,9 +206,11 @@ void one_hit() {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         const double f = k >= 3 && k <= 5 ? frac[k - 3] : 0.0;
-        EXPECT_NEAR(r.pressure_collisional[(k * D + a) * D + b] * V * T, f * 1.4 * q[a] * q[b], 1e-12);
+        EXPECT_NEAR(r.pressure_collisional[(k * D + a) * D + b] * V * T, f * 1.4 * q[a] * q[b],
+                    1e-12);
       }
-  // Width: midpoint y = 4.3 in the window around 4 only; x = 2.5 .. 3.7 split 0.5 : 0.7 over bins 2, 3.
+  // Width: midpoint y = 4.3 in the window around 4 only; x = 2.5 .. 3.7 split 0.5 : 0.7 over bins
+  // 2, 3.
   const WidthResult wr = wp.result();
   const double Vb = 2.0 * (D == 3 ? 10.0 : 1.0);
   for (int k = 0; k < wr.nx; ++k) {
@@ -205,9 +218,11 @@ void one_hit() {
     EXPECT_NEAR(wr.pxy_collisional[k] * Vb * T, f * 1.4 * 0.48, 1e-12) << "bin " << k;
     EXPECT_EQ(wr.pxy_collisional[wr.nx + k], 0.0);
   }
-  std::printf("[D=%d] one hit: P_yy,coll V T in slabs 3, 4, 5 = %.6f %.6f %.6f (expect 0.28 0.56 0.056)\n", D,
-              r.pressure_collisional[(3 * D + 1) * D + 1] * V * T, r.pressure_collisional[(4 * D + 1) * D + 1] * V * T,
-              r.pressure_collisional[(5 * D + 1) * D + 1] * V * T);
+  std::printf(
+      "[D=%d] one hit: P_yy,coll V T in slabs 3, 4, 5 = %.6f %.6f %.6f (expect 0.28 0.56 0.056)\n",
+      D, r.pressure_collisional[(3 * D + 1) * D + 1] * V * T,
+      r.pressure_collisional[(4 * D + 1) * D + 1] * V * T,
+      r.pressure_collisional[(5 * D + 1) * D + 1] * V * T);
 }
 TEST(ProfilesCollisional, OneHit2D) { one_hit<2>(); }
 TEST(ProfilesCollisional, OneHit3D) { one_hit<3>(); }
@@ -246,15 +261,21 @@ void hydrostatic(int n, const Vec<D>& L, double g, double warmup, double duratio
     kin += r.pressure_kinetic[(k * D + 1) * D + 1];
   }
   const double slope = (sw * syp - sy * sp) / (sw * syy - sy * sy), expected = -g * sn / sw;
-  std::printf("[D=%d] hydrostatics, %d grains, %lld collisions, %d bulk slabs: dP_yy/dy = %.5g vs -n m g = %.5g "
-              "(%+.2f%%, tol 10%%); collisional/kinetic P_yy = %.3f\n", D, n, e.counters.collisions,
-              static_cast<int>(sw), slope, expected, 100.0 * (slope / expected - 1.0), coll / kin);
+  std::printf(
+      "[D=%d] hydrostatics, %d grains, %lld collisions, %d bulk slabs: dP_yy/dy = %.5g vs -n m g = "
+      "%.5g "
+      "(%+.2f%%, tol 10%%); collisional/kinetic P_yy = %.3f\n",
+      D, n, e.counters.collisions, static_cast<int>(sw), slope, expected,
+      100.0 * (slope / expected - 1.0), coll / kin);
   EXPECT_NEAR(slope / expected, 1.0, 0.10);
 }
 TEST(ProfilesHydrostatic, Disks) { hydrostatic<2>(250, Vec<2>(100.0, 40.0), 0.05, 300.0, 3000.0); }
-TEST(ProfilesHydrostatic, Spheres) { hydrostatic<3>(200, Vec<3>(12.0, 40.0, 12.0), 0.05, 300.0, 2000.0); }
+TEST(ProfilesHydrostatic, Spheres) {
+  hydrostatic<3>(200, Vec<3>(12.0, 40.0, 12.0), 0.05, 300.0, 2000.0);
+}
 
-// Width observer on a hand-made state: centre-based windows |y - h| <= 2, mass-weighted v_y per bin.
+// Width observer on a hand-made state: centre-based windows |y - h| <= 2, mass-weighted v_y per
+// bin.
 template <int D>
 void width_state() {
   Vec<D> L = Vec<D>::Constant(10.0);
@@ -289,8 +310,10 @@ void width_state() {
     EXPECT_EQ(std::isnan(r.vy[r.nx + k]), k != 7 && k != 9) << k;
     EXPECT_NEAR(r.x[k], k + 0.5, 1e-12);
   }
-  std::printf("[D=%d] width: v_y(bin 2, h = 5) = %.6f (expect -7/3), dv_y^2 = %.6f (8/9), "
-              "v_y(bins 7, 9, h = 15) = %.3f %.3f\n", D, r.vy[2], r.fluctuation_vy[2], r.vy[r.nx + 7], r.vy[r.nx + 9]);
+  std::printf(
+      "[D=%d] width: v_y(bin 2, h = 5) = %.6f (expect -7/3), dv_y^2 = %.6f (8/9), "
+      "v_y(bins 7, 9, h = 15) = %.3f %.3f\n",
+      D, r.vy[2], r.fluctuation_vy[2], r.vy[r.nx + 7], r.vy[r.nx + 9]);
 }
 TEST(WidthProfiles, HandMadeState2D) { width_state<2>(); }
 TEST(WidthProfiles, HandMadeState3D) { width_state<3>(); }
@@ -306,7 +329,8 @@ TEST(ProfilesWrite, DatasetsAndUnits) {
     p.sample(t, g.s);
     x.sample(t, g.s);
   }
-  const auto dir = std::filesystem::temp_directory_path() / ("chute_profiles_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("chute_profiles_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string file = (dir / "obs.h5").string();
   H5Writer out(file);
@@ -322,10 +346,11 @@ TEST(ProfilesWrite, DatasetsAndUnits) {
   read_doubles(file, "/observers/width/pxy", &dims);
   EXPECT_EQ(dims, (std::vector<hsize_t>{1, 6}));
   EXPECT_EQ(read_attr_double(file, "/observers/width", "half_height"), 2.0);
-  for (const char* d : {"profiles/y", "profiles/phi", "profiles/velocity", "profiles/fluctuation",
-                        "profiles/kurtosis_vy", "profiles/pressure_kinetic", "profiles/pressure_collisional",
-                        "profiles/samples", "width/x", "width/heights", "width/vy", "width/fluctuation_vy",
-                        "width/number_density", "width/pxy_kinetic", "width/pxy_collisional", "width/samples"})
+  for (const char* d :
+       {"profiles/y", "profiles/phi", "profiles/velocity", "profiles/fluctuation",
+        "profiles/kurtosis_vy", "profiles/pressure_kinetic", "profiles/pressure_collisional",
+        "profiles/samples", "width/x", "width/heights", "width/vy", "width/fluctuation_vy",
+        "width/number_density", "width/pxy_kinetic", "width/pxy_collisional", "width/samples"})
     EXPECT_TRUE(has_attr(file, std::string("/observers/") + d, "units")) << d;
   std::filesystem::remove_all(dir);
 }

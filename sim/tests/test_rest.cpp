@@ -80,10 +80,11 @@ void closed_chute_settles() {
   }();
   const double bound = 0.5 * n * m_max * w.sleep_speed * w.sleep_speed;
   const double balance = faces_y(e) - (momentum_y(start) - momentum_y(end) - M * w.g * T);
-  std::printf("D = %d: %d grains, %lld events in %.0f time units, %ld asleep, kinetic energy %.3g "
-              "(bound %.3g), %lld sleeps, %lld wakes, weight balance off by %.3g of M g T\n",
-              D, n, e.counters.events, T, asleep, ke, bound, e.counters.sleeps, e.counters.wakes,
-              balance / (M * w.g * T));
+  std::printf(
+      "D = %d: %d grains, %lld events in %.0f time units, %ld asleep, kinetic energy %.3g "
+      "(bound %.3g), %lld sleeps, %lld wakes, weight balance off by %.3g of M g T\n",
+      D, n, e.counters.events, T, asleep, ke, bound, e.counters.sleeps, e.counters.wakes,
+      balance / (M * w.g * T));
   EXPECT_EQ(asleep, n);
   EXPECT_LE(ke, bound);
   EXPECT_GT(min_gap(end, w), -w.overlap_tolerance);
@@ -107,9 +108,10 @@ TEST(Rest, ClosedChuteSettlesAndCompletes3D) { closed_chute_settles<3>(); }
 // time units the sleepers are as many as before plus the dropped grain.
 template <int D>
 void dropped_grain_wakes_locally() {
-  const Scene sc = parse_scene(test::scene_path(chute_scene<D>()),
-                               {"walls.bottom.p=1.0", D == 2 ? "box.size=[80.0,80.0]" : "box.size=[32.0,60.0,32.0]",
-                                D == 2 ? "grains.count=1200" : "grains.count=4000"});
+  const Scene sc = parse_scene(
+      test::scene_path(chute_scene<D>()),
+      {"walls.bottom.p=1.0", D == 2 ? "box.size=[80.0,80.0]" : "box.size=[32.0,60.0,32.0]",
+       D == 2 ? "grains.count=1200" : "grains.count=4000"});
   const World<D> w = build_world<D>(sc);
   Engine<D, Mode::gravity> settle(w, initial_state<D>(sc, w));
   settle.run_until(300.0);
@@ -132,7 +134,8 @@ void dropped_grain_wakes_locally() {
   im.resting.push_back(0);
   std::vector<Vec<D>> before(n);
   std::vector<bool> slept(n);
-  for (int i = 0; i < n; ++i) before[im.id[i]] = im.r[i], slept[im.id[i]] = im.resting[i] == kAsleep;
+  for (int i = 0; i < n; ++i)
+    before[im.id[i]] = im.r[i], slept[im.id[i]] = im.resting[i] == kAsleep;
   Engine<D, Mode::gravity> e(w, im);
   e.run_until(e.time() + 100.0);
   const State<D> s = e.state();
@@ -148,8 +151,10 @@ void dropped_grain_wakes_locally() {
     for (int a = 0; a < D; ++a) d[a] -= w.L[a] * std::nearbyint(d[a] * w.inv_period[a]);
     farthest = std::max(farthest, d.norm());
   }
-  std::printf("D = %d: the dropped grain woke %lld, moved %d of %d grains, the farthest %.2fa "
-              "from it\n", D, e.counters.wakes - settle.counters.wakes, moved, n, farthest);
+  std::printf(
+      "D = %d: the dropped grain woke %lld, moved %d of %d grains, the farthest %.2fa "
+      "from it\n",
+      D, e.counters.wakes - settle.counters.wakes, moved, n, farthest);
   EXPECT_GT(e.counters.wakes, settle.counters.wakes);
   EXPECT_GT(moved, 0);
   EXPECT_LT(moved, n / 5);

@@ -1,7 +1,8 @@
 // The sieve's waiting line, D = 2 and 3: a transmitted grain re-enters at its own spot below the
 // lid with its velocity (or the drop's speed), or in a lower layer of the entry band, waits while
-// no spot is free and enters at the first retry after one clears; grains in the box plus grains waiting are N at every rebase; and at
-// the paper's chute sizes the reflected fraction of bottom arrivals is p.
+// no spot is free and enters at the first retry after one clears; grains in the box plus grains
+// waiting are N at every rebase; and at the paper's chute sizes the reflected fraction of bottom
+// arrivals is p.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -141,10 +142,11 @@ void paper_size_sieve(const std::string& scene, const std::vector<std::string>& 
   const FaceTally& b = e.tally[2];
   const double arrivals = static_cast<double>(b.hits + b.transmitted), p = w.faces[2].p;
   const double se = std::sqrt(p * (1.0 - p) / arrivals);
-  std::printf("%s: N = %d, %.0f arrivals, reflected fraction %.4f (%+.2f standard errors), "
-              "%d waiting at the end, at most %lld, %d rebases\n",
-              scene.c_str(), start.size(), arrivals, b.hits / arrivals, (b.hits / arrivals - p) / se,
-              e.waiting(), e.counters.waiting_max, rebases);
+  std::printf(
+      "%s: N = %d, %.0f arrivals, reflected fraction %.4f (%+.2f standard errors), "
+      "%d waiting at the end, at most %lld, %d rebases\n",
+      scene.c_str(), start.size(), arrivals, b.hits / arrivals, (b.hits / arrivals - p) / se,
+      e.waiting(), e.counters.waiting_max, rebases);
   ASSERT_GT(arrivals, 500.0);
   EXPECT_NEAR(b.hits / arrivals, p, 3.0 * se);
   EXPECT_GT(rebases, 0);

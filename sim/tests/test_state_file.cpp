@@ -46,12 +46,12 @@ class StateFile : public ::testing::TestWithParam<int>, protected test::Scratch 
   // An elastic box of the test chute's size, walls of the chute's kind of axis, no gravity.
   std::string elastic_box(const std::string& file, const std::string& extra = "") const {
     const bool three = GetParam() == 3;
-    return std::string("dimension = ") + (three ? "3" : "2") + "\n[box]\nsize = " +
-           (three ? "[8.0, 60.0, 8.0]" : "[20.0, 80.0]") + "\n" + extra + "[state]\nfile = \"" +
-           file + "\"\n" + (three ? "[walls.z]\ntype = \"periodic\"\n" : "") +
+    return std::string("dimension = ") + (three ? "3" : "2") +
+           "\n[box]\nsize = " + (three ? "[8.0, 60.0, 8.0]" : "[20.0, 80.0]") + "\n" + extra +
+           "[state]\nfile = \"" + file + "\"\n" +
+           (three ? "[walls.z]\ntype = \"periodic\"\n" : "") +
            "[run]\nwarmup = 0.0\nduration = 2.0\n";
   }
-
 };
 
 INSTANTIATE_TEST_SUITE_P(Dim, StateFile, ::testing::Values(2, 3),
@@ -123,7 +123,8 @@ TEST_P(StateFile, BadStateFilesExitTwoAndWriteNothing) {
   fs::copy_file(std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/tests/" + other + ".toml",
                 work_ / "other.toml");
   ASSERT_EQ(chute("run other.toml -o other.h5 --quiet --set run.warmup=0 --set run.duration=0.1"),
-            0) << err();
+            0)
+      << err();
   const std::string grains = "[grains]\ncount = 10\n";
   struct Case {
     std::string scene, message;

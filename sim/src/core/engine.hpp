@@ -32,7 +32,7 @@ class Engine {
   // the velocity it re-enters with), kAsleep (the rest rule, core/engine_rest.hpp: v = 0, no
   // gravity, no events of its own; an obstacle of infinite mass until an impact wakes it).
   enum Rest : std::uint8_t { kInPlay = 0, kOnFloor = 1, kWaiting = 2, kAsleep = 3 };
-  static constexpr double kRestHorizon = 1.0;  // look-ahead of a pair with one resting grain
+  static constexpr double kRestHorizon = 1.0;   // look-ahead of a pair with one resting grain
   static constexpr double kCollapseRate = 1e7;  // events per grain per time unit: collapse
   struct Event {
     std::int32_t partner = -1;  // grain (kPair) or face index into faces_ (kFace, kApex)
@@ -131,7 +131,6 @@ class Engine {
   double waiting_integral(bool by_mass = false) const;
 
  private:
-
   World<D> w_;
   int n_ = 0;
   std::vector<Grain<D>> g_;
@@ -149,8 +148,8 @@ class Engine {
   long long last_progress_events_ = 0;
   double stuck_check_time_ = -1.0;
   int n_waiting_ = 0;
-  int sieve_ = 0;  // index of the sieve in w_.faces (set at construction)
-  std::deque<std::int32_t> line_;  // the waiting line, first in first out (storage indices)
+  int sieve_ = 0;                    // index of the sieve in w_.faces (set at construction)
+  std::deque<std::int32_t> line_;    // the waiting line, first in first out (storage indices)
   std::vector<std::int32_t> woken_;  // scratch of wake()
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
 };

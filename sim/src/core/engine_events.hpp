@@ -26,8 +26,8 @@ void Engine<D, M>::predict(int i) {
     const int f = __builtin_ctz(mask);
     const Face& F = w_.faces[f];
     if (resting(i) && F.axis == 1 && F.side == 0) continue;
-    const Exit x = face_time(F.side, p.r[F.axis], p.v[F.axis], F.axis == 1 ? ay : 0.0,
-                             w_.L[F.axis], p.R * s_now, rho_dot);
+    const Exit x = face_time(F.side, p.r[F.axis], p.v[F.axis], F.axis == 1 ? ay : 0.0, w_.L[F.axis],
+                             p.R * s_now, rho_dot);
     if (x.t < best) {
       best = x.t;
       e.kind = x.apex ? kApex : kFace;
@@ -70,8 +70,8 @@ void Engine<D, M>::check_overlap(int i, int j, double overlap) {
   if (overlap > 0.0) ++counters.overlapping;
   if (overlap > w_.overlap_tolerance)
     throw InvariantError("grains " + std::to_string(id_[i]) + " and " + std::to_string(id_[j]) +
-                         " overlap by " + std::to_string(overlap) + " a at t = " +
-                         std::to_string(time()));
+                         " overlap by " + std::to_string(overlap) +
+                         " a at t = " + std::to_string(time()));
 }
 
 template <int D, Mode M>
@@ -88,7 +88,7 @@ void Engine<D, M>::collide(int i, int j) {
   const double S = (a.R + b.R) * s_now;
   check_overlap(i, j, S - dist);
   const Vec<D> q = dr / dist;
-  const double u = (a.v - b.v).dot(q);                       // approach speed v_n
+  const double u = (a.v - b.v).dot(q);  // approach speed v_n
   const double u_eff = u + (kGrowth ? w_.gamma * (a.R + b.R) : 0.0);
   double mu = kGrowth ? 1.0 : w_.law(u);
   if (w_.tc > 0.0 && (now_ - last_[i] < w_.tc || now_ - last_[j] < w_.tc)) {
@@ -98,7 +98,7 @@ void Engine<D, M>::collide(int i, int j) {
   double J = 0.0;
   if (u_eff > 0.0) {
     const double mi = mass_[i], mj = mass_[j];
-    J = (1.0 + mu) * mi * mj / (mi + mj) * u_eff;            // Eq. 1: |J|
+    J = (1.0 + mu) * mi * mj / (mi + mj) * u_eff;  // Eq. 1: |J|
     a.v -= (J / mi) * q;
     b.v += (J / mj) * q;
   } else {
@@ -117,7 +117,8 @@ void Engine<D, M>::collide(int i, int j) {
   ++counters.collisions;
   if (!pair_sinks_.empty()) {
     const Vec<D> rj = a.r + dr;
-    const PairHit hit{time(), id_[i], id_[j], J, q.data(), a.r.data(), rj.data(), a.R * s_now, b.R * s_now};
+    const PairHit hit{time(),     id_[i],    id_[j],      J,          q.data(),
+                      a.r.data(), rj.data(), a.R * s_now, b.R * s_now};
     for (EventSink* s : pair_sinks_) s->pair(hit);
   }
   if constexpr (kGravity) {
@@ -220,7 +221,8 @@ void Engine<D, M>::serve_line() {
 }
 
 // Storage indices change at every rebase (sort_by_cell): the line is rebuilt in the order the
-// grains joined it (time of transmission, then identity), which is also how a resumed engine finds it.
+// grains joined it (time of transmission, then identity), which is also how a resumed engine finds
+// it.
 template <int D, Mode M>
 void Engine<D, M>::order_line() {
   line_.clear();
@@ -249,7 +251,8 @@ bool Engine<D, M>::enter(int i) {
     if (attempt % 16 > 0)
       for (int a = 0; a < D; ++a) {
         if (a == 1) continue;
-        const double u = uniform(w_.seed, Stream::reentry, id_[i], (std::uint64_t{count_[i]} << 16) + 4 * attempt + a);
+        const double u = uniform(w_.seed, Stream::reentry, id_[i],
+                                 (std::uint64_t{count_[i]} << 16) + 4 * attempt + a);
         c[a] = w_.inv_period[a] != 0.0 ? u * w_.L[a] : rho + u * (w_.L[a] - 2.0 * rho);
       }
     bool free = true;

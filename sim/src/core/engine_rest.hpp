@@ -137,7 +137,8 @@ template <int D, Mode M>
 void Engine<D, M>::book_to_faces(const Vec<D>& dp) {
   tally[2].momentum[1] += dp[1];
   for (int a = 0; a < D; ++a)
-    if (a != 1 && w_.inv_period[a] == 0.0) tally[2 * a + (dp[a] > 0.0 ? 1 : 0)].momentum[a] += dp[a];
+    if (a != 1 && w_.inv_period[a] == 0.0)
+      tally[2 * a + (dp[a] > 0.0 ? 1 : 0)].momentum[a] += dp[a];
 }
 
 }  // namespace chute

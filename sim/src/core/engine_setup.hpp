@@ -213,7 +213,8 @@ State<D> Engine<D, M>::state() const {
       pos_at(i, s.r[id], s.v[id]);
     }
     for (int a = 0; a < D; ++a)
-      if (w_.inv_period[a] != 0.0) s.r[id][a] -= w_.L[a] * std::floor(s.r[id][a] * w_.inv_period[a]);
+      if (w_.inv_period[a] != 0.0)
+        s.r[id][a] -= w_.L[a] * std::floor(s.r[id][a] * w_.inv_period[a]);
     s.radius[id] = g_[i].R * sc;
     s.mass[id] = mass_[i];
     if (resting_[i] == kWaiting) s.waiting[id] = 1;
@@ -258,10 +259,18 @@ void Engine<D, M>::run_until(double t_abs) {
         }
         collide(i, e.partner);
         break;
-      case kFace: hit_face(i, e.partner, false); break;
-      case kApex: hit_face(i, e.partner, true); break;
-      case kCube: exit_cube(i); break;
-      case kEnter: serve_line(); break;
+      case kFace:
+        hit_face(i, e.partner, false);
+        break;
+      case kApex:
+        hit_face(i, e.partner, true);
+        break;
+      case kCube:
+        exit_cube(i);
+        break;
+      case kEnter:
+        serve_line();
+        break;
     }
     if ((++counters.events & 0xFFFF) == 0) {
       if (progress_every_ > 0.0) report_progress();
@@ -271,7 +280,8 @@ void Engine<D, M>::run_until(double t_abs) {
         if ((t_now - stuck_check_time_) * kCollapseRate * n_ < 0x400000)
           throw InvariantError("simulated time is not advancing at t = " + std::to_string(t_now) +
                                " (more than 1e7 events per grain per time unit: inelastic "
-                               "collapse): switch on or raise the rest rule ([gravity] sleep_speed) or enable the TC "
+                               "collapse): switch on or raise the rest rule ([gravity] "
+                               "sleep_speed) or enable the TC "
                                "model ([restitution] tc)");
         stuck_check_time_ = t_now;
       }

@@ -8,13 +8,14 @@ namespace chute {
 // The record the hot loop reads for every neighbour: one cache line in 3D.
 template <int D>
 struct alignas(64) Grain {
-  Vec<D> r, v;      // position and velocity at local time t
-  double t = 0.0;   // local time (grains are advanced lazily)
-  double R = 1.0;   // radius (times the growth scale during preparation)
+  Vec<D> r, v;     // position and velocity at local time t
+  double t = 0.0;  // local time (grains are advanced lazily)
+  double R = 1.0;  // radius (times the growth scale during preparation)
 };
 
 template <int D, bool kGravity>
-inline void position_at(const Grain<D>& p, bool resting, double g, double now, Vec<D>& r, Vec<D>& v) {
+inline void position_at(const Grain<D>& p, bool resting, double g, double now, Vec<D>& r,
+                        Vec<D>& v) {
   const double dt = now - p.t;
   r = p.r + p.v * dt;
   v = p.v;

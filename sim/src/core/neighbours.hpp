@@ -111,8 +111,8 @@ class Neighbours {
     for (int i = 0; i < n; ++i)
       if (cell_of_[i] >= 0)
         for_cells_around(r0_[i], [&](int j) {
-        if (j > i) link(i, j);
-      });
+          if (j > i) link(i, j);
+        });
   }
 
   // Call f(j) for every grain whose cube centre lies in the 3^D cells around point r.
@@ -128,8 +128,10 @@ class Neighbours {
       bool ok = true;
       for (int a = 0; a < D && ok; ++a) {
         int k = c[a] + o[a];
-        if (inv_period_[a] != 0.0) k = (k + n_[a]) % n_[a];
-        else if (k < 0 || k >= n_[a]) ok = false;
+        if (inv_period_[a] != 0.0)
+          k = (k + n_[a]) % n_[a];
+        else if (k < 0 || k >= n_[a])
+          ok = false;
         idx += k * stride_[a];
       }
       if (ok) {
@@ -153,8 +155,10 @@ class Neighbours {
   void unlink(int i) {
     const int c = cell_of_[i];
     if (c < 0) return;
-    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-    else head_[c] = next_[i];
+    if (prev_[i] >= 0)
+      next_[prev_[i]] = next_[i];
+    else
+      head_[c] = next_[i];
     if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
     cell_of_[i] = -1;
   }

@@ -21,7 +21,8 @@ inline double pair_time(const Vec<D>& dr, const Vec<D>& dv, double S, double s0,
 
 // A pair in which exactly one grain rests on the floor: relative acceleration acc, so
 // f(t) = |dr + dv t + acc t^2/2|^2 - S^2 is a quartic. Split [0, horizon] where f' changes sign
-// (f' is a cubic: its own monotone pieces come from f'' = 0) and bisect the first downward crossing.
+// (f' is a cubic: its own monotone pieces come from f'' = 0) and bisect the first downward
+// crossing.
 template <int D>
 inline double pair_time_accelerated(const Vec<D>& dr, const Vec<D>& dv, const Vec<D>& acc, double S,
                                     double horizon) {
@@ -54,7 +55,8 @@ inline double pair_time_accelerated(const Vec<D>& dr, const Vec<D>& dv, const Ve
   double pts[8] = {0.0};
   int np = 1;
   for (int k = 0; k + 1 < nc; ++k) {
-    if ((df(cuts[k]) < 0.0) != (df(cuts[k + 1]) < 0.0)) pts[np++] = bisect(df, cuts[k], cuts[k + 1]);
+    if ((df(cuts[k]) < 0.0) != (df(cuts[k + 1]) < 0.0))
+      pts[np++] = bisect(df, cuts[k], cuts[k + 1]);
   }
   pts[np++] = horizon;
   for (int k = 0; k + 1 < np; ++k) {
@@ -67,7 +69,8 @@ inline double pair_time_accelerated(const Vec<D>& dr, const Vec<D>& dv, const Ve
 
 // Face of axis a: plane at 0 (side 0) or L (side 1). x, v: the grain's coordinate and velocity
 // along a; acc its acceleration; rho its radius and rho_dot the growth of the radius.
-inline Exit face_time(int side, double x, double v, double acc, double L, double rho, double rho_dot) {
+inline Exit face_time(int side, double x, double v, double acc, double L, double rho,
+                      double rho_dot) {
   if (side == 0) return exit_time(0.5 * acc, v - rho_dot, x - rho);
   return exit_time(-0.5 * acc, -v - rho_dot, L - x - rho);
 }

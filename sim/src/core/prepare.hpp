@@ -17,8 +17,10 @@ namespace chute {
 inline double draw_radius(const GrainsSpec& g, std::uint64_t seed, int i) {
   const double a = g.radius, d = g.polydispersity;
   switch (g.form) {
-    case Polydispersity::uniform: return a * (1.0 + d * (2.0 * uniform(seed, Stream::radius, i, 0) - 1.0));
-    case Polydispersity::one_sided: return a * (1.0 - d * uniform(seed, Stream::radius, i, 0));
+    case Polydispersity::uniform:
+      return a * (1.0 + d * (2.0 * uniform(seed, Stream::radius, i, 0) - 1.0));
+    case Polydispersity::one_sided:
+      return a * (1.0 - d * uniform(seed, Stream::radius, i, 0));
     case Polydispersity::gaussian:
       for (std::uint64_t k = 0; k < 1000; ++k) {
         const double x = normal(seed, Stream::radius, i, k);
@@ -48,7 +50,8 @@ bool place_random(State<D>& st, const World<D>& w, double s0, std::uint64_t seed
   };
   auto cell_of = [&](const Vec<D>& r) {
     std::array<long long, D> c;
-    for (int a = 0; a < D; ++a) c[a] = std::min(nc[a] - 1, static_cast<long long>(r[a] / w.L[a] * nc[a]));
+    for (int a = 0; a < D; ++a)
+      c[a] = std::min(nc[a] - 1, static_cast<long long>(r[a] / w.L[a] * nc[a]));
     return c;
   };
   for (int i = 0; i < n; ++i) {
@@ -120,7 +123,8 @@ State<D> prepare_grains(const GrainsSpec& g, const World<D>& w, const std::strin
   Vec<D> p = Vec<D>::Zero();
   double m = 0.0;
   for (int i = 0; i < n; ++i) {
-    for (int a = 0; a < D; ++a) st.v[i][a] = normal(w.seed, Stream::velocity, i, a) * std::sqrt(g.temperature / st.mass[i]);
+    for (int a = 0; a < D; ++a)
+      st.v[i][a] = normal(w.seed, Stream::velocity, i, a) * std::sqrt(g.temperature / st.mass[i]);
     p += st.mass[i] * st.v[i];
     m += st.mass[i];
   }

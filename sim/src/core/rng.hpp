@@ -6,7 +6,13 @@
 
 namespace chute {
 
-enum class Stream : std::uint64_t { radius = 1, position = 2, velocity = 3, sieve = 4, reentry = 5 };
+enum class Stream : std::uint64_t {
+  radius = 1,
+  position = 2,
+  velocity = 3,
+  sieve = 4,
+  reentry = 5
+};
 
 inline std::uint64_t mix64(std::uint64_t x) {  // splitmix64 finaliser
   x += 0x9E3779B97F4A7C15ull;
@@ -15,7 +21,8 @@ inline std::uint64_t mix64(std::uint64_t x) {  // splitmix64 finaliser
   return x ^ (x >> 31);
 }
 
-inline std::uint64_t draw_bits(std::uint64_t seed, Stream s, std::uint64_t grain, std::uint64_t counter) {
+inline std::uint64_t draw_bits(std::uint64_t seed, Stream s, std::uint64_t grain,
+                               std::uint64_t counter) {
   std::uint64_t h = mix64(seed ^ mix64(static_cast<std::uint64_t>(s) * 0x632BE59BD9B4E019ull));
   h = mix64(h ^ grain);
   return mix64(h ^ (counter * 0xD1B54A32D192ED03ull));

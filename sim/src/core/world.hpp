@@ -21,21 +21,21 @@ enum class Mode { free, gravity, growth };
 template <int D>
 struct World {
   Vec<D> L = Vec<D>::Ones();
-  Vec<D> inv_period = Vec<D>::Zero();   // 1/L on periodic axes, 0 elsewhere
-  std::vector<Face> faces;              // the non-periodic faces
-  double g = 0.0;                       // gravity along -y
-  double sleep_speed = 0.0;             // rest rule of grains on grains (0 = off)
-  double wake_speed = 0.0;              // approach speed that wakes a sleeping grain
-  Restitution law;                      // grain-grain restitution
-  double tc = 0.0;                      // TC model window (0 = off)
-  double h = 0.4;                       // neighbour cube half-width
-  double gamma = 0.0;                   // growth rate of the radius scale (preparation only)
-  double scale = 1.0;                   // radius scale at t = 0 (preparation only)
-  double temperature = 1.0;             // thermostat during growth
+  Vec<D> inv_period = Vec<D>::Zero();  // 1/L on periodic axes, 0 elsewhere
+  std::vector<Face> faces;             // the non-periodic faces
+  double g = 0.0;                      // gravity along -y
+  double sleep_speed = 0.0;            // rest rule of grains on grains (0 = off)
+  double wake_speed = 0.0;             // approach speed that wakes a sleeping grain
+  Restitution law;                     // grain-grain restitution
+  double tc = 0.0;                     // TC model window (0 = off)
+  double h = 0.4;                      // neighbour cube half-width
+  double gamma = 0.0;                  // growth rate of the radius scale (preparation only)
+  double scale = 1.0;                  // radius scale at t = 0 (preparation only)
+  double temperature = 1.0;            // thermostat during growth
   std::uint64_t seed = 1;
   double rebase_every = 100.0;
   double overlap_tolerance = 1e-9;
-  double entry_retry = 0.05;            // sieve's waiting line: time between entry attempts
+  double entry_retry = 0.05;  // sieve's waiting line: time between entry attempts
 };
 
 template <int D>
@@ -50,15 +50,15 @@ struct State {
 struct Counters {
   long long events = 0, collisions = 0, face_hits = 0, cube_exits = 0, stale = 0;
   long long tc_elastic = 0, rests = 0, apexes = 0, grazing = 0, reentries = 0, rebases = 0;
-  long long overlapping = 0;  // collisions of pairs found overlapping by round-off (collide now)
+  long long overlapping = 0;    // collisions of pairs found overlapping by round-off (collide now)
   long long entry_retries = 0;  // failed entry attempts from the sieve's waiting line
   long long waiting_max = 0;    // most grains ever waiting at once
   long long sleeps = 0, wakes = 0;  // rest rule: grains put to sleep, sleepers woken
-  long long sleeper_hits = 0;   // collisions with a sleeping grain that did not wake it
-  long long landings = 0;       // sleeps of grains that met a sleeper at v_n <= sleep_speed
-  double waiting_time = 0.0;    // sum of the waits of grains that have entered (grain x time)
-  double waiting_mass_time = 0.0;  // the same weighted by mass (M x time): gravity's deficit / g
-  double feed_momentum = 0.0;   // y-momentum the sieve's drop gave re-entering grains (M sqrt(g a))
+  long long sleeper_hits = 0;       // collisions with a sleeping grain that did not wake it
+  long long landings = 0;           // sleeps of grains that met a sleeper at v_n <= sleep_speed
+  double waiting_time = 0.0;        // sum of the waits of grains that have entered (grain x time)
+  double waiting_mass_time = 0.0;   // the same weighted by mass (M x time): gravity's deficit / g
+  double feed_momentum = 0.0;  // y-momentum the sieve's drop gave re-entering grains (M sqrt(g a))
   double max_overlap = 0.0;
 };
 
@@ -84,8 +84,8 @@ struct FaceHit {
 // Receives events from the engine (the raw log, observers). Only sinks a scene names exist.
 struct EventSink {
   virtual ~EventSink() = default;
-  virtual void pair(const PairHit&) {}
-  virtual void face(const FaceHit&) {}
+  virtual void pair(const PairHit &) {}
+  virtual void face(const FaceHit &) {}
 };
 
 }  // namespace chute

@@ -1,5 +1,6 @@
 // Restitution mu(v_n) for the normal approach speed v_n > 0: elastic (1), constant mu, or the
-// paper's Eq. 2: mu = 1 - (1 - mu0) (v_n/v0)^0.7 for v_n < v0, mu0 above. Optional elastic threshold.
+// paper's Eq. 2: mu = 1 - (1 - mu0) (v_n/v0)^0.7 for v_n < v0, mu0 above. Optional elastic
+// threshold.
 #pragma once
 #include <cmath>
 
@@ -18,8 +19,10 @@ struct Restitution {
   double operator()(double vn) const {
     if (vn < elastic_below) return 1.0;
     switch (law) {
-      case LawKind::elastic: return 1.0;
-      case LawKind::constant: return mu_const;
+      case LawKind::elastic:
+        return 1.0;
+      case LawKind::constant:
+        return mu_const;
       case LawKind::velocity_dependent:
         return vn < v0 ? 1.0 - (1.0 - mu0) * std::pow(vn / v0, exponent) : mu0;
     }

@@ -15,7 +15,8 @@ World<D> build_world(const Scene& s) {
   World<D> w;
   for (int a = 0; a < D; ++a) {
     w.L[a] = s.box[a];
-    if (axis_periodic(s, a)) w.inv_period[a] = 1.0 / s.box[a];
+    if (axis_periodic(s, a))
+      w.inv_period[a] = 1.0 / s.box[a];
     else
       for (int side = 0; side < 2; ++side) w.faces.push_back(make_face(s.walls[a][side], a, side));
   }

@@ -17,14 +17,22 @@ namespace {
 const char* const kFormat = "chute checkpoint 1";
 
 constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
-    {"events", &Counters::events},       {"collisions", &Counters::collisions},
-    {"face_hits", &Counters::face_hits}, {"cube_exits", &Counters::cube_exits},
-    {"stale", &Counters::stale},         {"tc_elastic", &Counters::tc_elastic},
-    {"rests", &Counters::rests},         {"apexes", &Counters::apexes},
-    {"grazing", &Counters::grazing},     {"reentries", &Counters::reentries},
-    {"overlapping", &Counters::overlapping}, {"entry_retries", &Counters::entry_retries},
-    {"waiting_max", &Counters::waiting_max}, {"sleeps", &Counters::sleeps},
-    {"wakes", &Counters::wakes},             {"sleeper_hits", &Counters::sleeper_hits},
+    {"events", &Counters::events},
+    {"collisions", &Counters::collisions},
+    {"face_hits", &Counters::face_hits},
+    {"cube_exits", &Counters::cube_exits},
+    {"stale", &Counters::stale},
+    {"tc_elastic", &Counters::tc_elastic},
+    {"rests", &Counters::rests},
+    {"apexes", &Counters::apexes},
+    {"grazing", &Counters::grazing},
+    {"reentries", &Counters::reentries},
+    {"overlapping", &Counters::overlapping},
+    {"entry_retries", &Counters::entry_retries},
+    {"waiting_max", &Counters::waiting_max},
+    {"sleeps", &Counters::sleeps},
+    {"wakes", &Counters::wakes},
+    {"sleeper_hits", &Counters::sleeper_hits},
     {"landings", &Counters::landings},
     {"rebases", &Counters::rebases}};
 
@@ -212,7 +220,8 @@ Progress read_progress(const H5Reader& r) {
   p.waiting_mass_at_warmup = r.attr_double("/progress", "waiting_mass_at_warmup");
   p.waiting_t = r.doubles("/progress/waiting_t");
   p.waiting_n = r.doubles("/progress/waiting_n");
-  if (p.waiting_n.size() != p.waiting_t.size()) corrupt(r, "'/progress/waiting_*' differ in length");
+  if (p.waiting_n.size() != p.waiting_t.size())
+    corrupt(r, "'/progress/waiting_*' differ in length");
   if (p.next_sample < 0 || p.log_rows < 0) corrupt(r, "'/progress' out of range");
   return p;
 }

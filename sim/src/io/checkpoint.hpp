@@ -22,7 +22,7 @@ struct Progress {
   double prepare_seconds = 0.0, wall_seconds = 0.0, measured_seconds = 0.0;  // wall clock so far
   double waiting_at_warmup = 0.0;  // the waiting line's time integrals (count, mass) at the end
   double waiting_mass_at_warmup = 0.0;  // of the warm-up
-  std::vector<double> waiting_t;   // sampling times and the grains waiting then (measuring)
+  std::vector<double> waiting_t;        // sampling times and the grains waiting then (measuring)
   std::vector<double> waiting_n;
 };
 

@@ -58,8 +58,9 @@ void check_type(hid_t type, Kind kind, const std::string& file, const std::strin
   H5T_class_t cls = H5Tget_class(type);
   bool is_unsigned = H5Tget_sign(type) == H5T_SGN_NONE;
   bool ok = kind == Kind::floating ? cls == H5T_FLOAT
-            : kind == Kind::unsigned_int ? cls == H5T_INTEGER && is_unsigned
-            : cls == H5T_INTEGER && !(is_unsigned && H5Tget_size(type) >= 8);
+            : kind == Kind::unsigned_int
+                ? cls == H5T_INTEGER && is_unsigned
+                : cls == H5T_INTEGER && !(is_unsigned && H5Tget_size(type) >= 8);
   const char* wanted = kind == Kind::floating     ? "floating point"
                        : kind == Kind::signed_int ? "signed 64-bit integer"
                                                   : "unsigned integer";

@@ -89,8 +89,8 @@ class H5Writer {
 
   // Writes a dataset of shape dims (product must equal data.size(); {} = scalar) with a string
   // attribute `units` ("1" dimensionless, "count" for counts); parents are created as needed.
-  void dataset(const std::string& path, const std::vector<double>& data,
-               std::vector<hsize_t> dims, const std::string& units);
+  void dataset(const std::string& path, const std::vector<double>& data, std::vector<hsize_t> dims,
+               const std::string& units);
   void dataset(const std::string& path, const std::vector<std::int64_t>& data,
                std::vector<hsize_t> dims, const std::string& units);
   void dataset(const std::string& path, const std::vector<std::uint64_t>& data,

@@ -58,7 +58,9 @@ void write_state(H5Writer& w, const State<D>& s) {
 }
 
 void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
-  auto put = [&](const char* name, long long v) { w.attr("/run", name, static_cast<std::int64_t>(v)); };
+  auto put = [&](const char* name, long long v) {
+    w.attr("/run", name, static_cast<std::int64_t>(v));
+  };
   put("events", c.events);
   put("collisions", c.collisions);
   put("measured_events", c.events - at_warmup.events);
@@ -237,7 +239,8 @@ void run_engine(const Scene& s, const RunOptions& o) {
   out.attr("/run", "duration", s.run.duration);
   out.attr("/run", "sieve_waiting_mean",
            (engine.waiting_integral() - p.waiting_at_warmup) / std::max(s.run.duration, 1e-300));
-  out.attr("/run", "sieve_waiting_mass_time", engine.waiting_integral(true) - p.waiting_mass_at_warmup);
+  out.attr("/run", "sieve_waiting_mass_time",
+           engine.waiting_integral(true) - p.waiting_mass_at_warmup);
   out.attr("/run", "sieve_waiting_end", static_cast<std::int64_t>(engine.waiting()));
   if (world_has_sieve(world)) {
     const hsize_t k = p.waiting_t.size();

@@ -9,7 +9,7 @@
 namespace chute {
 
 struct RunOptions {
-  std::string output;   // OUT.h5
+  std::string output;  // OUT.h5
   bool quiet = false;
   bool resume = false;  // continue from OUT.h5.ckpt when it exists
 };

@@ -21,12 +21,12 @@ enum class LawKind { elastic, constant, velocity_dependent };
 // mu(v_n): elastic (1), constant (mu), or paper Eq. 2 (mu0, v0, exponent 0.7).
 struct RestitutionSpec {
   LawKind law = LawKind::elastic;
-  double mu = 1.0;                      // constant law
-  double mu0 = 0.9;                     // velocity-dependent law, Eq. 2
-  double v0 = 1.4142135623730951;       // sqrt(2 g a)
+  double mu = 1.0;                 // constant law
+  double mu0 = 0.9;                // velocity-dependent law, Eq. 2
+  double v0 = 1.4142135623730951;  // sqrt(2 g a)
   double exponent = 0.7;
-  std::optional<double> tc;             // TC model (Luding & McNamara): off when absent
-  double elastic_below = 0.0;           // elastic threshold velocity (0 = off)
+  std::optional<double> tc;    // TC model (Luding & McNamara): off when absent
+  double elastic_below = 0.0;  // elastic threshold velocity (0 = off)
   bool operator==(const RestitutionSpec&) const = default;
 };
 
@@ -36,50 +36,50 @@ enum class WallKind { reflecting, lossy, periodic, sieve };
 // lossy: tangential-vertical velocity scaled by (1 - loss); sieve: reflect with probability p.
 struct WallSpec {
   WallKind kind = WallKind::reflecting;
-  double loss = 0.1;                    // lossy: fraction of v_y removed at each hit
-  double p = 0.1;                       // sieve: reflection probability
-  double drop = 0.0;                    // sieve: a transmitted grain re-enters as if it had
-                                        // fallen this far above the lid (a)
-  double entry_depth = 0.0;             // sieve: re-entry spots reach this far below the lid (a)
+  double loss = 0.1;         // lossy: fraction of v_y removed at each hit
+  double p = 0.1;            // sieve: reflection probability
+  double drop = 0.0;         // sieve: a transmitted grain re-enters as if it had
+                             // fallen this far above the lid (a)
+  double entry_depth = 0.0;  // sieve: re-entry spots reach this far below the lid (a)
   std::optional<RestitutionSpec> restitution;  // normal restitution; elastic when absent
-  double rest_speed = 1e-9;             // floor rest rule: below this outgoing speed, rest
+  double rest_speed = 1e-9;                    // floor rest rule: below this outgoing speed, rest
   bool operator==(const WallSpec&) const = default;
 };
 
 // Radii: uniform a(1 + delta u), u in [-1, 1]; one-sided a(1 - delta u), u in [0, 1];
 // gaussian a(1 + delta z), z normal, redrawn outside |z| <= 3 or below r = 0.05 a.
 enum class Polydispersity { uniform, one_sided, gaussian };
-inline constexpr double gaussian_cut = 3.0;       // gaussian radii: |z| <= 3 std
+inline constexpr double gaussian_cut = 3.0;          // gaussian radii: |z| <= 3 std
 inline constexpr double gaussian_min_radius = 0.05;  // gaussian radii: r >= 0.05 a
 
 struct GrainsSpec {
   std::int64_t count = 0;
   double radius = 1.0;
-  double polydispersity = 0.0;          // delta
+  double polydispersity = 0.0;  // delta
   Polydispersity form = Polydispersity::uniform;
-  std::string placement = "grow";       // "grow" (Lubachevsky-Stillinger) or "random"
-  double temperature = 1.0;             // initial kT per grain (velocities from the seed)
-  double growth_rate = 0.01;            // LS: d(radius scale)/dt during preparation
+  std::string placement = "grow";  // "grow" (Lubachevsky-Stillinger) or "random"
+  double temperature = 1.0;        // initial kT per grain (velocities from the seed)
+  double growth_rate = 0.01;       // LS: d(radius scale)/dt during preparation
   bool operator==(const GrainsSpec&) const = default;
 };
 
 struct ExplicitGrain {
   std::vector<double> position, velocity;
   double radius = 1.0;
-  int line = 0;                         // source line, for messages
-  bool waiting = false;                 // [state]: in the sieve's waiting line (at its entry spot)
+  int line = 0;          // source line, for messages
+  bool waiting = false;  // [state]: in the sieve's waiting line (at its entry spot)
 };
 
 struct RunSpec {
   double warmup = 0.0;
   double duration = 0.0;
   std::uint64_t seed = 1;
-  double rebase_every = 100.0;          // clock rebase / full resync interval
-  double shell = 0.4;                   // neighbour box half-width, in units of a
-  double progress_every = 5.0;          // wall seconds between progress lines
-  double overlap_tolerance = 1e-9;      // invariant check (units of a), exit 3 beyond it
-  double stall_rate = 3e4;              // stall: events per grain per time unit, over
-  double stall_window = 60.0;           // this many wall-clock seconds: exit 3
+  double rebase_every = 100.0;      // clock rebase / full resync interval
+  double shell = 0.4;               // neighbour box half-width, in units of a
+  double progress_every = 5.0;      // wall seconds between progress lines
+  double overlap_tolerance = 1e-9;  // invariant check (units of a), exit 3 beyond it
+  double stall_rate = 3e4;          // stall: events per grain per time unit, over
+  double stall_window = 60.0;       // this many wall-clock seconds: exit 3
   bool operator==(const RunSpec&) const = default;
 };
 
@@ -116,19 +116,19 @@ struct RegionSpec {
 // [observe.collision_times]: per-grain intervals between collisions, impulses, (tau, |J|) pairs.
 struct CollisionTimesSpec {
   std::vector<RegionSpec> regions;
-  double tau_min = 1e-8, tau_max = 1e4;   // log bins
+  double tau_min = 1e-8, tau_max = 1e4;  // log bins
   int per_decade = 20;
-  double linear_max = 20.0;               // linear bins on [0, linear_max]
+  double linear_max = 20.0;  // linear bins on [0, linear_max]
   int linear_bins = 200;
   double impulse_min = 1e-8, impulse_max = 1e2;
-  int blocks = 10;                        // histograms kept per block of time
-  std::vector<double> cutoffs;            // reading B: intervals between collisions above J_c
+  int blocks = 10;              // histograms kept per block of time
+  std::vector<double> cutoffs;  // reading B: intervals between collisions above J_c
   bool operator==(const CollisionTimesSpec&) const = default;
 };
 
 // [observe.snapshots]: positions, radii and velocities at these times (with an XDMF sidecar).
 struct SnapshotsSpec {
-  std::vector<double> times;              // absolute times in (warmup, warmup + duration]
+  std::vector<double> times;  // absolute times in (warmup, warmup + duration]
   bool operator==(const SnapshotsSpec&) const = default;
 };
 
@@ -146,11 +146,11 @@ struct OutputSpec {
 };
 
 struct Scene {
-  std::string file;                     // path it came from
-  std::string name;                     // file stem
+  std::string file;  // path it came from
+  std::string name;  // file stem
   int dimension = 3;
-  std::vector<double> box;              // size per axis, D entries
-  double g = 0.0;                       // gravity along -y; 0 = absent section
+  std::vector<double> box;  // size per axis, D entries
+  double g = 0.0;           // gravity along -y; 0 = absent section
   bool has_gravity = false;
   // The rest rule of grains on grains (docs/model.md): a grain whose speed after a bounce off a
   // sleeping grain below it (or the floor) is at most sleep_speed sleeps; an approach faster than
@@ -162,12 +162,12 @@ struct Scene {
   std::array<std::array<WallSpec, 2>, 3> walls{};
   std::optional<GrainsSpec> grains;
   std::vector<ExplicitGrain> grain_list;  // [[grain]] tables, or the grains of [state] file
-  std::string state_file;               // [state] file: /state of an earlier output (empty: none)
+  std::string state_file;                 // [state] file: /state of an earlier output (empty: none)
   RunSpec run;
   OutputSpec output;
   ObserveSpec observe;
   std::optional<double> checkpoint_every;
-  std::string resolved_toml;            // the resolved scene, re-emitted for HDF5 and `check`
+  std::string resolved_toml;  // the resolved scene, re-emitted for HDF5 and `check`
 };
 
 // Parse and validate; `sets` are "key.path=value" overrides applied before validation.

@@ -112,8 +112,10 @@ std::string to_toml(const Scene& s) {
           << "\nradius = " << format_number(g.radius) << "\n";
   }
   if (s.has_gravity)
-    section(out, "gravity", {{"g", format_number(s.g)}, {"sleep_speed", format_number(s.sleep_speed)},
-                             {"wake_speed", format_number(s.wake_speed)}});
+    section(out, "gravity",
+            {{"g", format_number(s.g)},
+             {"sleep_speed", format_number(s.sleep_speed)},
+             {"wake_speed", format_number(s.wake_speed)}});
   section(out, "restitution", law_entries(s.restitution));
   wall(out, "x", s.walls[0][0]);
   if (s.walls[1][0].kind == WallKind::periodic) {
@@ -135,7 +137,8 @@ std::string to_toml(const Scene& s) {
            {"stall_rate", format_number(r.stall_rate)},
            {"stall_window", format_number(r.stall_window)}});
   section(out, "output", {{"collision_log", s.output.collision_log ? "true" : "false"}});
-  if (s.checkpoint_every) section(out, "checkpoint", {{"every", format_number(*s.checkpoint_every)}});
+  if (s.checkpoint_every)
+    section(out, "checkpoint", {{"every", format_number(*s.checkpoint_every)}});
   observe(out, s.observe);
   return out.str();
 }

@@ -1,5 +1,6 @@
 // --set key.path=value: one TOML value put into the scene table before validation.
-// Contract: the value is TOML (a bare word is a string); intermediate tables are created; errors name --set.
+// Contract: the value is TOML (a bare word is a string); intermediate tables are created; errors
+// name --set.
 #include <algorithm>
 #include <cctype>
 
@@ -41,7 +42,8 @@ toml::table parse_value(const std::string& key, const std::string& value) {
     return toml::parse(key + " = " + value, set_source);
   } catch (const toml::parse_error& e) {
     if (bare_word(value)) return toml::parse(key + " = \"" + value + "\"", set_source);
-    refuse(key, "cannot read '" + value + "' as a TOML value (" + std::string(e.description()) + ")");
+    refuse(key,
+           "cannot read '" + value + "' as a TOML value (" + std::string(e.description()) + ")");
   }
 }
 

@@ -26,28 +26,29 @@ void Profiles<D>::sample(double, const State<D>& s) {
     if (!s.in_box(i)) continue;  // waiting above the lid
     const double y = s.r[i][1], R = s.radius[i], V = grain_volume<D>(R), m = s.mass[i];
     const Vec<D>& v = s.v[i];
-    bins::for_each_overlap(y - R, y + R, dy_, nslab_, Ly_, periodic_, [&](int k, double a, double b) {
-      const double vol = bins::volume_below<D>(b - y, R) - bins::volume_below<D>(a - y, R);
-      if (!(vol > 0.0)) return;
-      SlabMoments<D>& M = m_[k];
-      if (!M.shifted) {
-        for (int c = 0; c < D; ++c) M.shift[c] = v[c];
-        M.shifted = true;
-      }
-      const double mw = m * vol / V;
-      double c[D];
-      for (int e = 0; e < D; ++e) c[e] = v[e] - M.shift[e];
-      M.w += mw;
-      M.vol += vol;
-      for (int e = 0; e < D; ++e) {
-        M.m1[e] += mw * c[e];
-        for (int f = 0; f < D; ++f) M.m2[e][f] += mw * c[e] * c[f];
-      }
-      const double cy2 = c[1] * c[1];
-      M.m3y += mw * cy2 * c[1];
-      M.m4y += mw * cy2 * cy2;
-      ++M.count;
-    });
+    bins::for_each_overlap(
+        y - R, y + R, dy_, nslab_, Ly_, periodic_, [&](int k, double a, double b) {
+          const double vol = bins::volume_below<D>(b - y, R) - bins::volume_below<D>(a - y, R);
+          if (!(vol > 0.0)) return;
+          SlabMoments<D>& M = m_[k];
+          if (!M.shifted) {
+            for (int c = 0; c < D; ++c) M.shift[c] = v[c];
+            M.shifted = true;
+          }
+          const double mw = m * vol / V;
+          double c[D];
+          for (int e = 0; e < D; ++e) c[e] = v[e] - M.shift[e];
+          M.w += mw;
+          M.vol += vol;
+          for (int e = 0; e < D; ++e) {
+            M.m1[e] += mw * c[e];
+            for (int f = 0; f < D; ++f) M.m2[e][f] += mw * c[e] * c[f];
+          }
+          const double cy2 = c[1] * c[1];
+          M.m3y += mw * cy2 * c[1];
+          M.m4y += mw * cy2 * cy2;
+          ++M.count;
+        });
   }
 }
 
@@ -100,7 +101,8 @@ ProfilesResult Profiles<D>::result() const {
           r.pressure_kinetic[k * DD + a * D + b] = (M.m2[a][b] - M.m1[a] * d[b]) / (V * ns);
       }
       const double e2 = M.m2[1][1] / M.w, e3 = M.m3y / M.w, e4 = M.m4y / M.w, u = d[1];
-      const double mu2 = e2 - u * u, mu4 = e4 - 4.0 * u * e3 + 6.0 * u * u * e2 - 3.0 * u * u * u * u;
+      const double mu2 = e2 - u * u,
+                   mu4 = e4 - 4.0 * u * e3 + 6.0 * u * u * e2 - 3.0 * u * u * u * u;
       if (mu2 > 0.0) r.kurtosis_vy[k] = mu4 / (mu2 * mu2);
     }
     for (int e = 0; e < DD; ++e) {
@@ -111,7 +113,8 @@ ProfilesResult Profiles<D>::result() const {
   for (int k = 0; k < n && n > 1; ++k) {  // central differences, one-sided at the ends
     const int lo = std::max(k - 1, 0), hi = std::min(k + 1, n - 1);
     const double u = r.velocity[k * D + 1];
-    r.acceleration_y[k] = u * (r.velocity[hi * D + 1] - r.velocity[lo * D + 1]) / (r.y[hi] - r.y[lo]);
+    r.acceleration_y[k] =
+        u * (r.velocity[hi * D + 1] - r.velocity[lo * D + 1]) / (r.y[hi] - r.y[lo]);
   }
   return r;
 }
@@ -145,12 +148,14 @@ void Profiles<D>::write(H5Writer& w, const std::string& g) const {
   put("velocity", r.velocity, {n, d}, "sqrt(g a)", "u_a = <v_a>, weights m V_in/V");
   put("fluctuation", r.fluctuation, {n, d}, "g a", "variance <v_a^2> - <v_a>^2, weights m V_in/V");
   put("kurtosis_vy", r.kurtosis_vy, {n}, "1", "<c_y^4>/<c_y^2>^2, c = v - u");
-  put("pressure_kinetic", r.pressure_kinetic, {n, d, d}, pu, "sum m w c_a c_b / (V_slab N_samples)");
+  put("pressure_kinetic", r.pressure_kinetic, {n, d, d}, pu,
+      "sum m w c_a c_b / (V_slab N_samples)");
   put("pressure_collisional", r.pressure_collisional, {n, d, d}, pu,
       "sum_coll f r_ij,a J_i,b / (V_slab T), f the segment fraction in the slab");
   put("pressure", r.pressure, {n, d, d}, pu, "pressure_kinetic + pressure_collisional");
   put("acceleration_y", r.acceleration_y, {n}, "g",
-      "convenience: steady-state material derivative u_y du_y/dy, central differences of velocity[:,1]");
+      "convenience: steady-state material derivative u_y du_y/dy, central differences of "
+      "velocity[:,1]");
   w.dataset(g + "/samples", r.samples, {n}, "count");
   w.attr(g + "/samples", "meaning", "grain samples touching the slab (all sampling times)");
   w.attach_scales(g + "/samples", {axes[0]});

@@ -1,5 +1,6 @@
-// Slab profiles along y: phi = sum V_in/V_slab, u = <v>, dv_a^2 = <v_a^2> - <v_a>^2 (weights m V_in/V),
-// P_ab = sum m w c_a c_b/(V_slab N_s) + sum_coll f r_ij,a J_i,b/(V_slab T), a_y = u_y du_y/dy.
+// Slab profiles along y: phi = sum V_in/V_slab, u = <v>, dv_a^2 = <v_a^2> - <v_a>^2 (weights m
+// V_in/V), P_ab = sum m w c_a c_b/(V_slab N_s) + sum_coll f r_ij,a J_i,b/(V_slab T), a_y = u_y
+// du_y/dy.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,8 @@ namespace bins {
 // Calls f(k, a, b) for every bin k that [lo, hi] overlaps, [a, b] the overlap in the interval's
 // own coordinates. Bins have edges k * width (the last one ends at L); a periodic axis wraps.
 template <class F>
-void for_each_overlap(double lo, double hi, double width, int nbins, double L, bool periodic, F&& f) {
+void for_each_overlap(double lo, double hi, double width, int nbins, double L, bool periodic,
+                      F&& f) {
   if (!periodic) {
     lo = std::max(lo, 0.0);
     hi = std::min(hi, L);
@@ -71,7 +73,8 @@ void split_segment(double x0, double x1, double width, int nbins, double L, bool
     f(bin_of(0.5 * (lo + hi), width, nbins, L, periodic), 1.0);
     return;
   }
-  for_each_overlap(lo, hi, width, nbins, L, periodic, [&](int k, double a, double b) { f(k, (b - a) / len); });
+  for_each_overlap(lo, hi, width, nbins, L, periodic,
+                   [&](int k, double a, double b) { f(k, (b - a) / len); });
 }
 
 }  // namespace bins
@@ -79,12 +82,12 @@ void split_segment(double x0, double x1, double width, int nbins, double L, bool
 // Raw weighted moments per slab, about a shift s (the first velocity seen there) against round-off.
 template <int D>
 struct SlabMoments {
-  double w = 0.0, vol = 0.0;       // sum m w, sum V_in
+  double w = 0.0, vol = 0.0;         // sum m w, sum V_in
   double m1[D] = {}, m2[D][D] = {};  // sum m w c_a, sum m w c_a c_b, c = v - s
-  double m3y = 0.0, m4y = 0.0;     // sum m w c_y^3, c_y^4
+  double m3y = 0.0, m4y = 0.0;       // sum m w c_y^3, c_y^4
   double shift[D] = {};
   bool shifted = false;
-  std::int64_t count = 0;          // grain samples that touched the slab
+  std::int64_t count = 0;  // grain samples that touched the slab
 };
 
 // Visits the doubles of a slab's sums in a fixed order (M const or not): checkpoint packing.

@@ -18,7 +18,9 @@ std::vector<std::unique_ptr<Observer<D>>> make_observers(const Scene& s, const W
   return out;
 }
 
-template std::vector<std::unique_ptr<Observer<2>>> make_observers<2>(const Scene&, const Window<2>&);
-template std::vector<std::unique_ptr<Observer<3>>> make_observers<3>(const Scene&, const Window<3>&);
+template std::vector<std::unique_ptr<Observer<2>>> make_observers<2>(const Scene&,
+                                                                     const Window<2>&);
+template std::vector<std::unique_ptr<Observer<3>>> make_observers<3>(const Scene&,
+                                                                     const Window<3>&);
 
 }  // namespace chute

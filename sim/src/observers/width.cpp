@@ -1,5 +1,6 @@
-// Bin sums per height window: u_y = s_y + m_y/w, dv_y^2 = m_yy/w - (m_y/w)^2, n = count/(V_bin N_s);
-// V_bin = dx_k (window height inside the box) (depth in 3D); collisions by segment midpoint in y.
+// Bin sums per height window: u_y = s_y + m_y/w, dv_y^2 = m_yy/w - (m_y/w)^2, n = count/(V_bin
+// N_s); V_bin = dx_k (window height inside the box) (depth in 3D); collisions by segment midpoint
+// in y.
 #include "observers/width.hpp"
 
 #include <cmath>
@@ -9,8 +10,14 @@ namespace chute {
 
 template <int D>
 WidthProfiles<D>::WidthProfiles(const WidthSpec& spec, const Window<D>& w)
-    : heights_(spec.heights), half_(spec.half_height), dx_(spec.dx), every_(spec.every), t0_(w.t0),
-      T_(w.T), Lx_(w.world.L[0]), Ly_(w.world.L[1]) {
+    : heights_(spec.heights),
+      half_(spec.half_height),
+      dx_(spec.dx),
+      every_(spec.every),
+      t0_(w.t0),
+      T_(w.T),
+      Lx_(w.world.L[0]),
+      Ly_(w.world.L[1]) {
   if (!(dx_ > 0.0) || !(half_ > 0.0) || !(every_ > 0.0))
     throw InputError("observe.width: dx, half_height and every must be positive");
   if (heights_.empty()) throw InputError("observe.width: heights must not be empty");
@@ -89,7 +96,8 @@ WidthResult WidthProfiles<D>::result() const {
   r.nx = nx_;
   r.n_samples = n_samples_;
   r.heights = heights_;
-  for (int k = 0; k < nx_; ++k) r.x.push_back(0.5 * (k * dx_ + (k + 1 == nx_ ? Lx_ : (k + 1) * dx_)));
+  for (int k = 0; k < nx_; ++k)
+    r.x.push_back(0.5 * (k * dx_ + (k + 1 == nx_ ? Lx_ : (k + 1) * dx_)));
   const std::size_t n = b_.size();
   r.vy.assign(n, nan);
   r.fluctuation_vy.assign(n, nan);
@@ -144,7 +152,8 @@ void WidthProfiles<D>::write(H5Writer& w, const std::string& g) const {
   put("number_density", r.number_density, {nh, nx}, nu, "grain centres per bin volume");
   put("pxy_kinetic", r.pxy_kinetic, {nh, nx}, pu, "sum m c_x c_y / (V_bin N_samples)");
   put("pxy_collisional", r.pxy_collisional, {nh, nx}, pu,
-      "sum_coll f r_ij,x J_i,y / (V_bin T), segment midpoint in the window, f its x fraction in the bin");
+      "sum_coll f r_ij,x J_i,y / (V_bin T), segment midpoint in the window, f its x fraction in "
+      "the bin");
   put("pxy", r.pxy, {nh, nx}, pu, "pxy_kinetic + pxy_collisional");
   w.dataset(g + "/samples", r.samples, {nh, nx}, "count");
   w.attr(g + "/samples", "meaning", "grain samples in the bin (all sampling times)");

@@ -1,5 +1,6 @@
-// Profiles across x in windows |y - h| <= half_height (grain centres, mass weights): v_y, dv_y^2, n,
-// P_xy = sum m c_x c_y/(V_bin N_s) + sum_coll f r_ij,x J_i,y/(V_bin T), f the segment fraction in x.
+// Profiles across x in windows |y - h| <= half_height (grain centres, mass weights): v_y, dv_y^2,
+// n, P_xy = sum m c_x c_y/(V_bin N_s) + sum_coll f r_ij,x J_i,y/(V_bin T), f the segment fraction
+// in x.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -13,7 +14,8 @@ namespace chute {
 struct WidthResult {
   int nh = 0, nx = 0;
   std::int64_t n_samples = 0;
-  std::vector<double> x, heights, vy, fluctuation_vy, number_density, pxy_kinetic, pxy_collisional, pxy;
+  std::vector<double> x, heights, vy, fluctuation_vy, number_density, pxy_kinetic, pxy_collisional,
+      pxy;
   std::vector<std::int64_t> samples;
 };
 
