@@ -54,9 +54,10 @@ stage build cmake --build build -j2
 stage ctest ctest --test-dir build --output-on-failure -j2
 stage asan-conf cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHUTE_SANITIZE=ON
 stage asan-build cmake --build build-asan -j2 --target chute chute_tests
-# The long physics runs (gas statistics, long chutes) are left to the plain build.
+# The long physics runs (gas statistics, long chutes, the dropped grain) and the wall-clock grace
+# of a stop signal are left to the plain build.
 stage asan-test env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  build-asan/bin/chute_tests --gtest_brief=1 '--gtest_filter=-Gas*:ObserverGas*:Chute.Long*:Sieve.*PaperSize*:Rest.DroppedGrain*'
+  build-asan/bin/chute_tests --gtest_brief=1 '--gtest_filter=-Gas*:ObserverGas*:Chute.Long*:Sieve.*PaperSize*:Rest.DroppedGrain*:*SignalWithNoRebaseInSight*'
 
 # The smoke-scale workflow end to end (runs, figures, paper/main.pdf); then the DAG must be
 # complete (a dry run finds nothing to do) and pytest checks its outputs with the rest.

@@ -109,6 +109,7 @@ bool world_has_sieve(const World<D>& w) {
 template <int D, Mode M>
 void run_engine(const Scene& s, const RunOptions& o) {
   const auto wall0 = Clock::now();
+  catch_stop_signals();  // before preparation: a signal then is honoured once the run starts
   const World<D> world = build_world<D>(s);
   const int n = static_cast<int>(s.grains ? s.grains->count : std::ssize(s.grain_list));
   const std::string ckpt = checkpoint_path(o.output);
@@ -173,7 +174,6 @@ void run_engine(const Scene& s, const RunOptions& o) {
     test_kill_before_rename(++written);
     w.commit();
   };
-  catch_stop_signals();
   // A stop signal ends the run at the next clock rebase, so that the resumed run is the
   // uninterrupted one bit for bit; when no rebase comes within kStopGrace of wall clock (a large
   // chute can take an hour between rebases; a cluster kills a job KillWait after its SIGTERM),
