@@ -83,6 +83,14 @@ double kinetic(const State<D>& s) {
   return k;
 }
 
+// Total momentum along y, sum of m v_y.
+template <int D>
+double momentum_y(const State<D>& s) {
+  double p = 0.0;
+  for (int i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i][1];
+  return p;
+}
+
 inline std::string scene_path(const std::string& name) {
   return std::string(CHUTE_SOURCE_DIR) + "/sim/scenes/" + name;
 }

@@ -37,13 +37,6 @@ struct ChuteRun {
 };
 
 template <int D>
-double momentum_y(const State<D>& s) {
-  double p = 0.0;
-  for (int i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i][1];
-  return p;
-}
-
-template <int D>
 ChuteRun<D> run_chute(const std::string& scene, const std::vector<std::string>& sets) {
   ChuteRun<D> r;
   r.scene = parse_scene(test::scene_path(scene), sets);
@@ -58,14 +51,14 @@ ChuteRun<D> run_chute(const std::string& scene, const std::vector<std::string>& 
     e.tally = {};
     const long long events0 = e.counters.events;
     r.t0 = e.time();
-    r.py0 = momentum_y<D>(e.state());
+    r.py0 = test::momentum_y<D>(e.state());
     const double w0 = e.waiting_integral(true), feed0 = e.counters.feed_momentum;
     const auto wall1 = std::chrono::steady_clock::now();
     e.run_until(r.scene.run.warmup + r.scene.run.duration);
     r.measured_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall1).count();
     r.t1 = e.time();
-    r.py1 = momentum_y<D>(e.state());
+    r.py1 = test::momentum_y<D>(e.state());
     r.waiting_mass_time = e.waiting_integral(true) - w0;
     r.waiting_end = e.waiting();
     r.feed = e.counters.feed_momentum - feed0;

@@ -24,13 +24,6 @@ const char* chute_scene() {
 }
 
 template <int D>
-double momentum_y(const State<D>& s) {
-  double p = 0.0;
-  for (int i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i][1];
-  return p;
-}
-
-template <int D>
 double faces_y(const Engine<D, Mode::gravity>& e) {
   double p = 0.0;
   for (const FaceTally& t : e.tally) p += t.momentum[1];
@@ -79,7 +72,8 @@ void closed_chute_settles() {
     return s;
   }();
   const double bound = 0.5 * n * m_max * w.sleep_speed * w.sleep_speed;
-  const double balance = faces_y(e) - (momentum_y(start) - momentum_y(end) - M * w.g * T);
+  const double balance =
+      faces_y(e) - (test::momentum_y(start) - test::momentum_y(end) - M * w.g * T);
   std::printf(
       "D = %d: %d grains, %lld events in %.0f time units, %ld asleep, kinetic energy %.3g "
       "(bound %.3g), %lld sleeps, %lld wakes, weight balance off by %.3g of M g T\n",
