@@ -101,6 +101,38 @@ variants:
   p03:
     runs: [disks_poly15, spheres2d_poly15]
     set: [walls.bottom.p=0.3]
+  # The experiments of the target `claims` (figures/claims.py; run at the long scale): each
+  # differs from a committed run of paper/data/ in the settings named.
+  claim_mu05:
+    runs: [spheres2d_poly15]
+    set: ['restitution={ law = "constant", mu = 0.5 }']
+  claim_mu07:
+    runs: [spheres2d_poly15]
+    set: ['restitution={ law = "constant", mu = 0.7 }']
+  claim_mu09:
+    runs: [spheres2d_poly15]
+    set: ['restitution={ law = "constant", mu = 0.9 }']
+  claim_poly075:
+    runs: [disks_poly15, spheres2d_poly15]
+    set: [grains.polydispersity=0.075]
+  # radii uniform in a(1 +- 0.26): a std/mean of 15%
+  claim_poly26:
+    runs: [disks_poly15]
+    set: [grains.polydispersity=0.26]
+  # the size study: the 3D chute at widths 8a, 24a, 32a beside the committed 16a
+  claim_width08:
+    runs: [spheres3d_poly15]
+    settings: {width3d: 8.0}
+  claim_width24:
+    runs: [spheres3d_poly15]
+    settings: {width3d: 24.0, seeds3d: [1], duration3d: 120.0}
+  claim_width32:
+    runs: [spheres3d_poly15]
+    settings: {width3d: 32.0, seeds3d: [1], duration3d: 60.0}
+
+# The variants `snakemake --cores 2 claims` runs at the long scale (reduced into paper/data/claims/).
+claims: [claim_mu05, claim_mu07, claim_mu09, claim_poly075, claim_poly26, claim_width08,
+         claim_width24, claim_width32]
 
 # Cluster resources of the simulation runs (rule `run`). runtime (minutes, per attempt; a retry
 # asks for `attempt` times as much) = margin x the planner's prediction (figures/analysis/cost.py,

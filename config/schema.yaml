@@ -73,7 +73,8 @@ properties:
       not: {enum: [scenes, runs, reduced, logs, benchmarks, numbers, figures, committed]}
     additionalProperties:
       type: object
-      required: [runs, set]
+      required: [runs]
+      anyOf: [{required: [set]}, {required: [settings]}]
       properties:
         runs:
           type: array
@@ -84,7 +85,19 @@ properties:
           type: array
           items: {type: string, pattern: "^[A-Za-z0-9_-]+(\\.[A-Za-z0-9_-]+)*=.+$"}
           minItems: 1
+        # the scale's settings the variant's runs replace (sizes, lengths, seeds)
+        settings:
+          type: object
+          properties: *settings
+          additionalProperties: false
+          minProperties: 1
       additionalProperties: false
+  # the variants the target `claims` runs at the long scale (figures/claims.py)
+  claims:
+    type: array
+    default: []
+    items: {type: string}
+    uniqueItems: true
   cluster:
     type: object
     default: {}

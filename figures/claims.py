@@ -46,6 +46,22 @@ GEOMETRIES = ("disks", "spheres2d", "spheres3d")
 SUPPORTED, CONTRADICTED = "supported", "contradicted"
 UNRESOLVED, NOT_RUN = "not resolved at this size", "not yet run"
 SEEDS = "seeds 1, 2"
+# Bond order from a run's final state. 2D (disks; spheres in 2D projected on x-y): psi_6 =
+# |<exp(6 i theta_ij)>_j| over neighbours |r_ij| < NEIGHBOUR (R_i + R_j); ordered if psi_6 > 0.7.
+# 3D: q_6m(i) over the same neighbours; a bond i-j is solid if the normalised q_6(i).q_6(j)* >
+# 0.7; a grain is ordered with at least 8 solid bonds (ten Wolde, Ruiz-Montero and Frenkel).
+ORDER = dict(neighbour=1.3, psi6=0.7, bond=0.7, solid_bonds=8)
+ORDER_HALF = 5.0           # a: half-side of the square (cube) about a region's centre
+ORDERED, DISORDERED = 0.5, 0.2  # ordered fraction of a region: ordered above, disordered below
+# The size study (figures/size_study.py): the 3D chute of spheres3d_poly15 at widths 8a, 16a
+# (committed), 24a and 32a. Each number q is fitted as q(W) = q_inf + c / W (weighted least
+# squares; a width with one seed takes the largest seed error of that number at any width); the
+# table gives q at each width, the fit at 32a with its error, and per deviation: "reproduced at
+# 32a" if the 32a value lies in the published tolerance, else "shrinks" if c moves q toward the
+# tolerance as W grows with |c| > 2 err_c, "grows" if away with |c| > 2 err_c, else "flat".
+SIZE_NUMBERS = ("freefall_accel", "wall_weight", "wall_weight_local", "phi_glass_poly15",
+                "alpha_window_spheres3d", "alpha_glass_spheres3d", "fluid_layer")
+SIZE_WIDTHS = (8.0, 16.0, 24.0, 32.0)
 
 CLAIMS = {
     "restitution": dict(
@@ -82,6 +98,16 @@ CLAIMS = {
                    "[3, 30] times its own mean (the fixed tau window has no distance analogue)",
         rule="in each geometry the two exponents equal (shared rule); supported if all three "
              "pass; KS-chosen tails recorded beside"),
+    "order": dict(
+        claim="where the grains crystallized N(tau) has alpha = 4; a glass is disordered",
+        experiment="the final state of every run with collision-time regions: bond order per "
+                   "grain (ORDER), the ordered fraction of the grains within ORDER_HALF of each "
+                   "region's centre, and alpha over TAU_WINDOW in the ordered regions (ordered "
+                   "fraction > 0.5) and in the disordered ones (< 0.2) of the same run",
+        rule="per run: supported if its ordered regions' alpha lie in the published crystal "
+             "tolerance and differ (shared rule) from its disordered regions', contradicted if "
+             "they lie outside it, not resolved where a run has no ordered or no disordered "
+             "region; the ordered fraction of the glass of each reported glass recorded beside"),
     "crystal": dict(
         claim="monodisperse grains crystallize and give alpha = 4",
         experiment="disks_mono, spheres3d_mono (1 seed): the published crystal checks (alpha "

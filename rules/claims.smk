@@ -1,11 +1,43 @@
 # Every claim of the letter as an experiment (figures/claims.py): its decision rule, the value
 # measured on the committed long runs (paper/data/, through ancient() as in rules/data.smk) or
 # the runs that would test it, and the verdict, as paper/generated/claims_table.tex. The
-# published checks it reuses come from measure_committed's numbers. A local rule (Snakefile).
+# published checks it reuses come from measure_committed's numbers.
+#
+# `snakemake --cores 2 claims` makes the experiments: the variants listed under `claims` in
+# config/config.yaml, at the long scale, reduced into paper/data/claims/<variant>/ (committed; as
+# with rules/data.smk no rule has them as output, so nothing re-makes them by itself).
+
+CLAIM_RUNS = scales.claim_runs(LONG)
 
 
 localrules:
+    claims,
+    reduce_claims,
     claims_generated,
+
+
+rule claims:
+    input:
+        f"results/{LONG}/claims.done",
+
+
+rule reduce_claims:
+    input:
+        runs=[f"results/{LONG}/{v}/runs/{r}_s{s}.h5" for v, r, s in CLAIM_RUNS],
+        script="figures/reduce.py",
+    output:
+        touch(f"results/{LONG}/claims.done"),
+    log:
+        f"results/{LONG}/logs/claims.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "(for f in {input.runs}; do v=$(basename $(dirname $(dirname $f))); "
+        "mkdir -p paper/data/claims/$v && "
+        "{params.py} {input.script} $f paper/data/claims/$v/$(basename $f) || exit 1; done) "
+        "> {log} 2>&1"
 
 
 rule claims_generated:

@@ -27,6 +27,7 @@ def load(path=CONFIG):
 _config = load()
 SCALES = _config["scales"]
 VARIANTS = _config.get("variants", {})
+CLAIMS = list(_config.get("claims", []))  # the variants of the target `claims`
 
 
 def use(config):
@@ -35,6 +36,10 @@ def use(config):
     SCALES.update(config["scales"])
     VARIANTS.clear()
     VARIANTS.update(config.get("variants", {}))
+    CLAIMS[:] = config.get("claims", [])
+    unknown = [v for v in CLAIMS if v not in VARIANTS]
+    if unknown:
+        raise ValueError(f"claims: {', '.join(unknown)} not in variants (config/config.yaml)")
 
 
 # Runs other than the sweep, by the figures that read them. A run named here is a scene of
@@ -48,16 +53,18 @@ def is_3d_chute(run):
     return run.startswith("spheres3d") or run.startswith("sweep")
 
 
-def param(run, scale, key):
-    """A setting of the scale, or the run's own value where the scale's `runs` gives one."""
+def param(run, scale, key, variant=None):
+    """A setting of the scale: the variant's `settings` where it gives one, else the run's own
+    value where the scale's `runs` gives one, else the scale's."""
     s = SCALES[scale]
-    return s.get("runs", {}).get(run, {}).get(key, s[key])
+    own = VARIANTS[variant].get("settings", {}) if variant else {}
+    return own.get(key, s.get("runs", {}).get(run, {}).get(key, s[key]))
 
 
-def seeds(run, scale):
+def seeds(run, scale, variant=None):
     if run.startswith("sweep"):
         return [1]
-    return param(run, scale, "seeds3d" if is_3d_chute(run) else "seeds")
+    return param(run, scale, "seeds3d" if is_3d_chute(run) else "seeds", variant)
 
 
 def scene_source(run):
@@ -97,20 +104,21 @@ FIGURE_RUNS = {
 
 def settings(run, scale, seed, variant=None):
     """Everything a run's scene takes from the configuration (the scene rule's params): box,
-    lengths, seed, checkpoint interval, and the variant's `--set` overrides."""
+    lengths, seed, checkpoint interval (the variant's `settings` replacing the scale's), and the
+    variant's `--set` overrides."""
     kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "2d")
     suffix = "_sweep" if kind == "sweep" else kind
-    out = dict(kind=kind, width=param(run, scale, "width" + suffix), height=param(run, scale, "height"),
-               warmup=param(run, scale, "warmup" + suffix),
-               duration=param(run, scale, "duration" + suffix), seed=int(seed),
-               checkpoint=param(run, scale, "checkpoint") if "checkpoint" in SCALES[scale] else None,
-               set=[])
-    if variant:
-        v = VARIANTS[variant]
-        if run not in v["runs"]:
-            raise ValueError(f"variant {variant} has no run {run} (its runs: {', '.join(v['runs'])})")
-        out["set"] = list(v["set"])
-    return out
+    if variant and run not in VARIANTS[variant]["runs"]:
+        raise ValueError(f"variant {variant} has no run {run} (its runs: "
+                         f"{', '.join(VARIANTS[variant]['runs'])})")
+    def get(key):
+        return param(run, scale, key, variant)
+    has_checkpoint = "checkpoint" in SCALES[scale] or "checkpoint" in (
+        VARIANTS[variant].get("settings", {}) if variant else {})
+    return dict(kind=kind, width=get("width" + suffix), height=get("height"),
+                warmup=get("warmup" + suffix), duration=get("duration" + suffix), seed=int(seed),
+                checkpoint=get("checkpoint") if has_checkpoint else None,
+                set=list(VARIANTS[variant].get("set", [])) if variant else [])
 
 
 def tree_parts(tree):
@@ -131,7 +139,13 @@ def variant_files(scale, variant):
         raise ValueError("target variant: give --config variant=NAME, one of "
                          f"{', '.join(VARIANTS) or '(none)'} (config/config.yaml: variants)")
     return [f"results/{scale}/{variant}/reduced/{r}_s{s}.h5"
-            for r in present(scale, VARIANTS[variant]["runs"]) for s in seeds(r, scale)]
+            for r in present(scale, VARIANTS[variant]["runs"]) for s in seeds(r, scale, variant)]
+
+
+def claim_runs(scale):
+    """(variant, run, seed) of every run of the target `claims` at a scale."""
+    return [(v, r, s) for v in CLAIMS for r in present(scale, VARIANTS[v]["runs"])
+            for s in seeds(r, scale, v)]
 
 
 def run_files(scale, fig, where="reduced"):

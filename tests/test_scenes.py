@@ -53,3 +53,44 @@ def test_written_scene_reads_back_as_built(tmp_path, scale, run, seed):
     read, built = tomllib.loads(path.read_text()), scenes.build(run, scale, seed)
     assert json.dumps(read, sort_keys=True) == json.dumps(built, sort_keys=True)
     assert path.read_text().startswith(f"# {run} at the {scale} scale")
+
+
+CLAIM_CASES = [("long", v, run, seed) for v, run, seed in scales.claim_runs("long")]
+
+
+@pytest.mark.parametrize("scale,variant,run,seed", CLAIM_CASES,
+                         ids=[f"{v}-{r}-s{s}" for _, v, r, s in CLAIM_CASES])
+def test_claim_variant_scene_applies_its_settings_and_overrides(tmp_path, scale, variant, run,
+                                                                seed):
+    # a variant's `settings` replace the scale's (size study: width, length, seeds), its `set`
+    # lines land in the scene, and the result is a valid scene whose count follows the volume
+    v = scales.VARIANTS[variant]
+    s = scales.settings(run, scale, seed, variant)
+    for key, value in v.get("settings", {}).items():
+        if key.startswith("width"):
+            assert s["width"] == value
+        elif key.startswith("duration"):
+            assert s["duration"] == value
+    assert seed in scales.seeds(run, scale, variant)
+    path = tmp_path / "scene.toml"
+    scenes.main(["scenes.py", run, scale, str(seed), str(path), json.dumps(s)])
+    scene = tomllib.loads(path.read_text())
+    base = scenes.build(run, scale, seed)
+    width = s["width"]
+    assert scene["box"]["size"][0] == width
+    ratio = (width / base["box"]["size"][0]) ** (2 if run.startswith("spheres3d") else 1)
+    assert scene["grains"]["count"] == pytest.approx(base["grains"]["count"] * ratio, abs=1)
+    for line in v.get("set", []):
+        key, _, _ = line.partition("=")
+        d = scene
+        for k in key.split("."):
+            assert k in d, line
+            d = d[k]
+    if not os.path.exists(CHUTE):
+        pytest.skip("build/bin/chute not built")
+    done = subprocess.run([CHUTE, "check", str(path)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+
+
+def test_claims_name_only_known_variants():
+    assert scales.CLAIMS and all(v in scales.VARIANTS for v in scales.CLAIMS)
