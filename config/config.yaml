@@ -102,23 +102,30 @@ variants:
     runs: [disks_poly15, spheres2d_poly15]
     set: [walls.bottom.p=0.3]
   # The experiments of the target `claims` (figures/claims.py; run at the long scale): each
-  # differs from a committed run of paper/data/ in the settings named.
+  # differs from a committed run of paper/data/ in the settings named. The 2D experiments measure
+  # 750 time units after the warm-up, half the committed runs' 1500 (their cost here), so their
+  # errors are larger.
   claim_mu05:
     runs: [spheres2d_poly15]
     set: ['restitution={ law = "constant", mu = 0.5 }']
+    settings: {duration2d: 750.0}
   claim_mu07:
     runs: [spheres2d_poly15]
     set: ['restitution={ law = "constant", mu = 0.7 }']
+    settings: {duration2d: 750.0}
   claim_mu09:
     runs: [spheres2d_poly15]
     set: ['restitution={ law = "constant", mu = 0.9 }']
+    settings: {duration2d: 750.0}
   claim_poly075:
     runs: [disks_poly15, spheres2d_poly15]
     set: [grains.polydispersity=0.075]
+    settings: {duration2d: 750.0}
   # radii uniform in a(1 +- 0.26): a std/mean of 15%
   claim_poly26:
     runs: [disks_poly15]
     set: [grains.polydispersity=0.26]
+    settings: {duration2d: 750.0}
   # the size study: the 3D chute at widths 8a, 24a, 32a beside the committed 16a
   claim_width08:
     runs: [spheres3d_poly15]

@@ -4,71 +4,37 @@ test it, a decision rule fixed before the value was computed, the measured resul
     /usr/bin/python3 figures/claims.py --out paper/generated [--committed results/committed/numbers]
 
 writes claims_table.tex. Claims the committed long runs (paper/data/) can answer are measured
-there with the measurement functions of checks_collisions.py / checks_profiles.py (and the
-published checks of measure.py, read from --committed or measured again); the others name the
-runs that would test them, as `--set` overrides of a scene of sim/scenes/paper/ with seeds.
-
-Verdicts: supported, contradicted, not resolved at this size (the committed runs cannot decide:
-e.g. the column did not reach the state the claim is about), not yet run.
-Shared rules:
-  equal(a, b):  |a - b| <= max(SIGMAS * sqrt(err_a^2 + err_b^2), RESOLUTION)
-  differ(a, b): |a - b| >  max(SIGMAS * sqrt(err_a^2 + err_b^2), RESOLUTION)
-RESOLUTION = 0.12 is twice the paper's error bar on alpha (2.81 +- 0.06): two exponents the
-paper could not tell apart count as equal even when our errors are smaller.
-A claim of several parts: contradicted if a part is, else not resolved if a part is, else
-supported if a part is (the parts not yet run named), else not yet run.
+there (figures/claims_committed.py, with the published checks of measure.py, read from
+--committed or measured again); the claims that need runs of their own are measured on the
+experiments of `snakemake --cores 2 claims` in paper/data/claims/<variant>/
+(figures/claims_experiments.py; the variants are in config/config.yaml). The shared decision
+rules and thresholds are in figures/claims_rules.py.
 """
 import argparse
-import math
+import json
 import os
 import sys
 
 import h5py
-import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
 import runs  # noqa: E402
-from analysis import running  # noqa: E402
-from published import ALPHA_CRYSTAL, TAU_WINDOW  # noqa: E402
-
-SIGMAS = 3.0
-RESOLUTION = 0.12
-ISOTROPIC = (0.8, 1.25)   # A = dv_y^2 / mean(dv_x^2, dv_z^2) within 25% of 1: "nearly isotropic"
-MAXWELL_KURTOSIS = 3.0    # <c^4>/<c^2>^2 of a Gaussian component
-KURTOSIS_RESOLUTION = 0.3  # |K - 3| above a tenth of 3: "not Maxwellian"
-CRYSTAL_PHI_3D = 0.64     # published phi_bulk_poly01: a 3D column above random close packing
-CUTOFF_WALL = (1.4, 1.6)  # published alpha_cutoff tolerance on the experiment's 1.5
-RELATIVE = (3.0, 30.0)    # window [3, 30] <x> of a histogram, in units of its own mean
-GEOMETRIES = ("disks", "spheres2d", "spheres3d")
-SUPPORTED, CONTRADICTED = "supported", "contradicted"
-UNRESOLVED, NOT_RUN = "not resolved at this size", "not yet run"
-SEEDS = "seeds 1, 2"
-# Bond order from a run's final state. 2D (disks; spheres in 2D projected on x-y): psi_6 =
-# |<exp(6 i theta_ij)>_j| over neighbours |r_ij| < NEIGHBOUR (R_i + R_j); ordered if psi_6 > 0.7.
-# 3D: q_6m(i) over the same neighbours; a bond i-j is solid if the normalised q_6(i).q_6(j)* >
-# 0.7; a grain is ordered with at least 8 solid bonds (ten Wolde, Ruiz-Montero and Frenkel).
-ORDER = dict(neighbour=1.3, psi6=0.7, bond=0.7, solid_bonds=8)
-ORDER_HALF = 5.0           # a: half-side of the square (cube) about a region's centre
-ORDERED, DISORDERED = 0.5, 0.2  # ordered fraction of a region: ordered above, disordered below
-# The size study (figures/size_study.py): the 3D chute of spheres3d_poly15 at widths 8a, 16a
-# (committed), 24a and 32a. Each number q is fitted as q(W) = q_inf + c / W (weighted least
-# squares; a width with one seed takes the largest seed error of that number at any width); the
-# table gives q at each width, the fit at 32a with its error, and per deviation: "reproduced at
-# 32a" if the 32a value lies in the published tolerance, else "shrinks" if c moves q toward the
-# tolerance as W grows with |c| > 2 err_c, "grows" if away with |c| > 2 err_c, else "flat".
-SIZE_NUMBERS = ("freefall_accel", "wall_weight", "wall_weight_local", "phi_glass_poly15",
-                "alpha_window_spheres3d", "alpha_glass_spheres3d", "fluid_layer")
-SIZE_WIDTHS = (8.0, 16.0, 24.0, 32.0)
+sys.path.insert(0, os.path.join(HERE, "..", "rules"))
+import scales  # noqa: E402  (the claim variants of config/config.yaml)
+from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CUTOFF_WALL, ISOTROPIC,  # noqa: E402,F401
+                          NOT_RUN, SEEDS, SUPPORTED, UNRESOLVED, combine, equal, result)
+from claims_committed import COMMITTED  # noqa: E402
+from claims_experiments import EXPERIMENTS  # noqa: E402
 
 CLAIMS = {
     "restitution": dict(
         claim="N(tau) in the glass has the same power law for any restitution below 1, constant "
               "or velocity-dependent (Eq. 2)",
-        runs=[("spheres2d_poly15 --set restitution.law=constant --set restitution.mu=M for "
-               f"M = 0.5, 0.7, 0.9, {SEEDS}", 6)],
+        experiment="spheres2d_poly15 with a constant mu = 0.5, 0.7, 0.9 (restitution.law = "
+                   f"constant), {SEEDS}, against the committed Eq. 2 runs: alpha over "
+                   "TAU_WINDOW in the region nearest the middle of each run's glass",
+        variants=["claim_mu05", "claim_mu07", "claim_mu09"],
         rule="alpha over TAU_WINDOW in the glass region equal (shared rule) to the committed "
              "Eq. 2 runs for every mu"),
     "geometries": dict(
@@ -78,10 +44,10 @@ CLAIMS = {
         rule="every pair of geometries equal (shared rule); KS-chosen tails recorded beside"),
     "polydispersity": dict(
         claim="7.5% polydispersity gives the power laws of 15%; 1% differs from monodisperse",
-        experiment="(b) spheres3d_poly01 against spheres3d_mono (8a x 8a, 1 seed): alpha over "
-                   "TAU_WINDOW in each glass region",
-        runs=[(f"{g}_poly15 --set grains.polydispersity=0.075, {SEEDS}", 2)
-              for g in ("disks", "spheres2d")],
+        experiment="(a) disks_poly15 and spheres2d_poly15 with grains.polydispersity = 0.075, "
+                   f"{SEEDS}, against the committed 15% runs; (b) spheres3d_poly01 against "
+                   "spheres3d_mono (8a x 8a, 1 seed): alpha over TAU_WINDOW in each glass region",
+        variants=["claim_poly075"],
         rule="(a) alpha equal (shared rule) to the 15% runs; (b) supported if the two differ; "
              "if they do not and the monodisperse column did not crystallize (smallest bulk "
              "phi <= CRYSTAL_PHI_3D), not resolved at this size; else contradicted"),
@@ -152,10 +118,16 @@ CLAIMS = {
     "poly_reading": dict(
         claim="'15% polydispersity' is the half-width of a uniform radius distribution (our "
               "reading; std/mean = 0.087)",
-        runs=[(f"{g}_poly15 --set grains.polydispersity=0.26, {SEEDS} (std/mean = 0.15)", 2)
-              for g in ("disks", "spheres2d")],
-        rule="the reading whose glass alpha over TAU_WINDOW and glass phi lie nearer the "
-             "published values (in units of their tolerances)"),
+        experiment="disks_poly15 with grains.polydispersity = 0.26 (std/mean = 0.15), "
+                   f"{SEEDS}, against the committed runs (half-width 0.15); spheres in 2D not "
+                   "run (cost); the one-sided reading (no radius above a) is not a distribution "
+                   "the simulator offers",
+        variants=["claim_poly26"],
+        rule="the reading whose disks glass alpha over TAU_WINDOW lies nearer the published "
+             "2.81, in units of the published tolerance's half-width (the letter gives no 2D "
+             "phi); not resolved if the two alphas are equal (shared rule); glass phi, column "
+             "top and ordered fraction recorded beside (rule amended before the runs "
+             "finished: phi dropped, spheres in 2D dropped)"),
     "wall_hits": dict(
         claim="the wall-hit intervals, the analogue of the experiment's transducer, give "
               "alpha = 1.5 above an impulse cut-off",
@@ -167,24 +139,6 @@ CLAIMS = {
              f"{CUTOFF_WALL} (the published 1.5 tolerance), else contradicted; the uncut "
              "intervals and the KS-chosen tails recorded beside"),
 }
-
-
-def threshold(ea, eb):
-    """The shared rule's bound on |a - b|."""
-    s = math.sqrt(ea ** 2 + eb ** 2) if all(map(math.isfinite, (ea, eb))) else 0.0
-    return max(SIGMAS * s, RESOLUTION)
-
-
-def equal(a, ea, b, eb):
-    return abs(a - b) <= threshold(ea, eb)
-
-
-def combine(parts):
-    """The verdict of a claim of several parts (module docstring)."""
-    for v in (CONTRADICTED, UNRESOLVED, SUPPORTED):
-        if v in parts:
-            return v
-    return NOT_RUN
 
 
 # --- the published checks on paper/data (measure.py), read from numbers.json or measured ---
@@ -207,363 +161,7 @@ def committed_numbers(data, numbers_dir=None, figs=("fig1", "fig4", "fig5")):
     return out
 
 
-def check(nums, key):
-    """(value, err) of a published check, NaN where not measured."""
-    c = nums["checks"].get(key) or {}
-    v, e = c.get("value"), c.get("err")
-    return (float(v) if v is not None else math.nan), (float(e) if e is not None else math.nan)
-
-
-def pm(v, e, digits=2):
-    """'v +- e' (e omitted when not finite)."""
-    if not math.isfinite(v):
-        return "not measured"
-    return f"{v:.{digits}f} +- {e:.{digits}f}" if math.isfinite(e) else f"{v:.{digits}f}"
-
-
-def result(verdict, text, **values):
-    return dict(verdict=verdict, result=text, **values)
-
-
-# --- claims answered from the committed runs ---
-
-def geometries(data, nums):
-    """Claim 'geometries': the three window exponents, every pair equal."""
-    a = {g: check(nums, f"alpha_window_{g}") for g in GEOMETRIES}
-    ks = {g: check(nums, f"alpha_glass_{g}") for g in GEOMETRIES}
-    if not all(math.isfinite(v) for v, _ in a.values()):
-        return result(NOT_RUN, "not measured")
-    pairs = [(g, h) for i, g in enumerate(GEOMETRIES) for h in GEOMETRIES[i + 1:]]
-    ok = all(equal(*a[g], *a[h]) for g, h in pairs)
-    spread = max(v for v, _ in a.values()) - min(v for v, _ in a.values())
-    text = ("; ".join(f"{g} {pm(*a[g])}" for g in GEOMETRIES) + f" (spread {spread:.2f}); "
-            "KS tails " + ", ".join(pm(*ks[g]) for g in GEOMETRIES))
-    return result(SUPPORTED if ok else CONTRADICTED, text, alpha={g: a[g] for g in GEOMETRIES},
-                  spread=spread)
-
-
-def window(d, run, region):
-    """(alpha, err) over TAU_WINDOW in one region (cc.tau_window), NaN if it cannot be fitted."""
-    w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
-    return (w["alpha"], w["alpha_err"]) if w else (math.nan, math.nan)
-
-
-def glass_region(d, run):
-    """(profile, region nearest the middle of the glass) as measure.py chooses them."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None, None
-    y = cp.glass_y(prof)
-    return prof, (cc.region_near(d, run, 0.5 * (y[0] + y[1])) if math.isfinite(y[0]) else None)
-
-
-def polydispersity(data, nums):
-    """Claim 'polydispersity', part (b): 1% against monodisperse in 3D; (a) is not yet run."""
-    p01, r01 = glass_region(data, "spheres3d_poly01")
-    pm0, rm0 = glass_region(data, "spheres3d_mono")
-    if r01 is None or rm0 is None:
-        return result(NOT_RUN, "not measured")
-    a, b = window(data, "spheres3d_poly01", r01), window(data, "spheres3d_mono", rm0)
-    phi_mono = cp.phi_bulk_min(pm0)
-    if not equal(*a, *b):
-        v = SUPPORTED
-    else:
-        v = UNRESOLVED if phi_mono <= CRYSTAL_PHI_3D else CONTRADICTED
-    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a[0] - b[0]):.2f}, bound "
-            f"{threshold(a[1], b[1]):.2f}); mono smallest bulk phi {phi_mono:.3f}; (a) not yet run")
-    return result(combine([v, NOT_RUN]), text, alpha_poly01=a, alpha_mono=b, phi_mono=phi_mono)
-
-
-def region_bands(d, run):
-    """{region: (y0, y1)} of a run's collision-time regions."""
-    with h5py.File(runs.seed_files(d, run)[0], "r") as f:
-        return {k: tuple(map(float, g.attrs["y"])) for k, g in f[runs.CT].items()
-                if isinstance(g, h5py.Group)}
-
-
-def location_one(d, run):
-    """Window alphas of every region inside the glass of one run: ({region: (a, err)}, ok)."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return {}, None
-    y0, y1 = cp.glass_y(prof)
-    bands = region_bands(d, run)
-    inside = sorted((r for r, (a, b) in bands.items() if y0 <= a and b <= y1),
-                    key=lambda r: bands[r][0])
-    al = {r: window(d, run, r) for r in inside}
-    al = {r: v for r, v in al.items() if math.isfinite(v[0])}
-    if len(al) < 2:
-        return al, None
-    ok = all(equal(*al[r], *al[s]) for r in al for s in al if r < s)
-    return al, ok
-
-
-def location(data, nums):
-    """Claim 'location': every pair of glass regions equal, in every geometry."""
-    parts, texts, detail = [], [], {}
-    for g in GEOMETRIES:
-        al, ok = location_one(data, f"{g}_poly15")
-        detail[g] = al
-        if ok is None:
-            parts.append(NOT_RUN)
-            continue
-        parts.append(SUPPORTED if ok else CONTRADICTED)
-        lo, hi = min(al, key=lambda r: al[r][0]), max(al, key=lambda r: al[r][0])
-        texts.append(f"{g}: {len(al)} regions, alpha {pm(*al[lo])} ({lo}) to {pm(*al[hi])} "
-                     f"({hi})")
-    return result(combine(parts), "; ".join(texts), alphas=detail)
-
-
-def relative_alpha(edges, blocks):
-    """(alpha, err) over [3, 30] times the histogram's own mean (running.window_alpha)."""
-    m = cc.mean_tau(edges, blocks)
-    w = running.window_alpha(edges, blocks, RELATIVE[0] * m, RELATIVE[1] * m)
-    return (w.alpha, w.err), m
-
-
-def distance_one(d, run):
-    """(tau, distance) exponents of one run's glass region, relative windows and KS tails."""
-    _, region = glass_region(d, run)
-    if region is None:
-        return None
-    out = {}
-    for kind, edges_name, counts_name in (("tau", "tau_log_edges", "tau_log_counts"),
-                                          ("distance", "distance_edges", "distance_counts")):
-        e = runs.edges(d, run, edges_name)
-        b = cc.block_stack(d, run, region, counts_name)
-        if e is None or b is None:
-            return None
-        (a, err), mean = relative_alpha(e, b)
-        ks = cc.power_law(e, b)
-        out[kind] = dict(alpha=a, err=err, mean=mean,
-                         ks=(ks["alpha"], ks["alpha_err"]) if ks else (math.nan, math.nan))
-    out["equal"] = equal(out["tau"]["alpha"], out["tau"]["err"], out["distance"]["alpha"],
-                         out["distance"]["err"])
-    out["region"] = region
-    return out
-
-
-def distance(data, nums):
-    """Claim 'distance': the tau and distance exponents equal in every geometry."""
-    parts, texts, detail = [], [], {}
-    for g in GEOMETRIES:
-        r = distance_one(data, f"{g}_poly15")
-        detail[g] = r
-        if r is None:
-            parts.append(NOT_RUN)
-            continue
-        parts.append(SUPPORTED if r["equal"] else CONTRADICTED)
-        t, x = r["tau"], r["distance"]
-        texts.append(f"{g}: tau {pm(t['alpha'], t['err'])}, distance {pm(x['alpha'], x['err'])}"
-                     f" (KS tails {pm(*t['ks'])}, {pm(*x['ks'])})")
-    return result(combine(parts), "; ".join(texts), detail=detail)
-
-
-def in_crystal_tolerance(v):
-    lo, hi = ALPHA_CRYSTAL["tolerance"]
-    return lo <= v <= hi
-
-
-def crystal(data, nums):
-    """Claim 'crystal': both readings in the crystal tolerance, per geometry; 3D only if the
-    column crystallized; monodisperse spheres in 2D not yet run."""
-    parts, texts = [NOT_RUN], []
-    for g in ("disks", "spheres3d"):
-        w, k = check(nums, f"alpha_window_crystal_{g}"), check(nums, f"alpha_crystal_{g}")
-        extra = ""
-        if g == "spheres3d":
-            prof = cp.profile(data, "spheres3d_mono")
-            phi = cp.phi_bulk_min(prof) if prof is not None else math.nan
-            extra = f", smallest bulk phi {phi:.3f}"
-        if not (math.isfinite(w[0]) and math.isfinite(k[0])):
-            continue
-        inside = [in_crystal_tolerance(w[0]), in_crystal_tolerance(k[0])]
-        if g == "spheres3d" and not phi > CRYSTAL_PHI_3D:
-            v = UNRESOLVED
-        else:
-            v = SUPPORTED if all(inside) else CONTRADICTED if not any(inside) else UNRESOLVED
-        why = ("no crystal" if g == "spheres3d" and v == UNRESOLVED else
-               "readings disagree" if v == UNRESOLVED else v)
-        parts.append(v)
-        texts.append(f"{g}: window {pm(*w)}, KS tail {pm(*k)}{extra} ({why})")
-    texts.append("spheres in 2D not yet run")
-    return result(combine(parts), "; ".join(texts))
-
-
-def states(data, nums):
-    """Claim 'states': fluid exponential, and glass and crystal alphas of disks differ."""
-    fluid = nums["checks"].get("fluid_exponential") or {}
-    g, c = check(nums, "alpha_window_disks"), check(nums, "alpha_window_crystal_disks")
-    gk, ck = check(nums, "alpha_glass_disks"), check(nums, "alpha_crystal_disks")
-    if not (fluid.get("measured") and math.isfinite(g[0]) and math.isfinite(c[0])):
-        return result(NOT_RUN, "not measured")
-    ok = bool(fluid.get("pass")) and not equal(*g, *c)
-    text = (f"fluid: exponential preferred = {bool(fluid.get('pass'))} (Vuong R "
-            f"{fluid['value']:.3g}); disks glass {pm(*g)} vs crystal {pm(*c)} (|diff| "
-            f"{abs(g[0] - c[0]):.2f}, bound {threshold(g[1], c[1]):.2f}); KS tails {pm(*gk)} vs "
-            f"{pm(*ck)}")
-    return result(SUPPORTED if ok else CONTRADICTED, text, glass=g, crystal=c)
-
-
-def fluid_region(d, run):
-    """Collision-time region nearest the centre of the fluid layer (measure.py's rule)."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None
-    _, span = cp.fluid_layer(prof)
-    return cc.region_near(d, run, 0.5 * (span[0] + span[1])) if math.isfinite(span[0]) else None
-
-
-def impulses(data, nums):
-    """Claim 'impulses': (a) the published shape check, (b) exponential tail in the fluid."""
-    shape = nums["checks"].get("impulse_shape_spheres2d") or {}
-    beta = check(nums, "impulse_shape_spheres2d")
-    up = nums["fits"].get("impulse_upturn_spheres2d") or {}
-    part_a = (NOT_RUN if not shape.get("measured") else
-              SUPPORTED if shape.get("pass") else CONTRADICTED)
-    texts = [f"(a) beta {pm(beta[0], up.get('beta_err', math.nan))} below a tenth of the mode "
-             f"({'upturn' if beta[0] > 0 else 'no upturn'})"]
-    parts_b = []
-    for run in ("spheres3d_poly15", "spheres2d_poly15"):
-        region = fluid_region(data, run)
-        t = cc.impulse_tail(data, run, region) if region else None
-        if t is None:
-            parts_b.append(NOT_RUN)
-            continue
-        ok = t["rule"] == "ks_test" and t["preferred"] == "exponential"
-        parts_b.append(SUPPORTED if ok else CONTRADICTED)
-        texts.append(f"(b) {run} fluid ({region}): tail from |J| = {t['jc']:.2g} by "
-                     f"{t['rule']}, scale {pm(t['scale'], t['scale_err'], 3)}, preferred "
-                     f"{t['preferred']} (p = {t['p']:.2g})")
-    return result(combine([part_a] + parts_b), "; ".join(texts), part_a=part_a, parts_b=parts_b)
-
-
-def seed_profiles(d, run):
-    """[(fluctuation n_s x D, kurtosis_vy n_s)] per seed file."""
-    out = []
-    for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            g = f["observers/profiles"]
-            out.append((g["fluctuation"][()], g["kurtosis_vy"][()]))
-    return out
-
-
-def zones(prof):
-    """Slab masks of the glass, the fluid layer and the falling slabs (checks_profiles rules)."""
-    y = prof["y"][0]
-    i0, i1 = cp.glass_range(prof)
-    glass = (np.arange(len(y)) >= i0) & (np.arange(len(y)) <= i1)
-    _, span = cp.fluid_layer(prof)
-    fluid = (y >= span[0]) & (y <= span[1]) if math.isfinite(span[0]) else np.zeros_like(glass)
-    return dict(glass=glass, fluid=fluid, free_fall=cp.falling_slabs(prof))
-
-
-def anisotropy_ratio(fluct, sel):
-    """A = <dv_y^2> / <mean of the other components' dv^2> over the slabs `sel`."""
-    f = fluct[sel]
-    other = np.delete(f, 1, axis=1).mean(axis=1)
-    return float(np.nanmean(f[:, 1]) / np.nanmean(other))
-
-
-def zone_means(d, run, fn):
-    """{zone: (mean over seeds, seed error)} of fn(seed profiles, slab mask)."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None
-    per = seed_profiles(d, run)
-    return {z: tuple(float(x) for x in runs.mean_err(np.array([fn(s, m) for s in per])))
-            for z, m in zones(prof).items() if m.sum() > 0}
-
-
-def outside_band(v, e, band):
-    margin = SIGMAS * e if math.isfinite(e) else 0.0
-    return v + margin < band[0] or v - margin > band[1]
-
-
-def anisotropy(data, nums):
-    """Claim 'anisotropy': fluid inside ISOTROPIC; glass and free fall outside it."""
-    m = zone_means(data, "spheres3d_poly15", lambda s, sel: anisotropy_ratio(s[0], sel))
-    if m is None or len(m) < 3:
-        return result(NOT_RUN, "not measured")
-    ok = (ISOTROPIC[0] <= m["fluid"][0] <= ISOTROPIC[1] and outside_band(*m["glass"], ISOTROPIC)
-          and outside_band(*m["free_fall"], ISOTROPIC))
-    text = "A = " + ", ".join(f"{z.replace('_', ' ')} {pm(*m[z])}"
-                              for z in ("glass", "fluid", "free_fall"))
-    return result(SUPPORTED if ok else CONTRADICTED, text, ratios=m)
-
-
-def kurtosis(data, nums):
-    """Claim 'kurtosis': |K - 3| in the glass beyond max(SIGMAS err, KURTOSIS_RESOLUTION)."""
-    m = zone_means(data, "spheres3d_poly15", lambda s, sel: float(np.nanmean(s[1][sel])))
-    if m is None or "glass" not in m:
-        return result(NOT_RUN, "not measured")
-    k, e = m["glass"]
-    bound = max(SIGMAS * e if math.isfinite(e) else 0.0, KURTOSIS_RESOLUTION)
-    ok = abs(k - MAXWELL_KURTOSIS) > bound
-    text = f"K glass {pm(k, e)}" + (f", fluid {pm(*m['fluid'])}" if "fluid" in m else "")
-    return result(SUPPORTED if ok else CONTRADICTED, text, kurtosis=m)
-
-
-def pressure(data, nums):
-    """Claim 'pressure': the published pressure_jamming check."""
-    c = nums["checks"].get("pressure_jamming") or {}
-    if not c.get("measured"):
-        return result(NOT_RUN, "not measured")
-    return result(SUPPORTED if c.get("pass") else CONTRADICTED,
-                  f"P / Donev {c['value']:.2f} (no error bar: one profile of both seeds; "
-                  f"phi_c that fits exactly {c.get('phi_c_effective') or math.nan:.3f})",
-                  ratio=c["value"])
-
-
-def wall_cutoff_stack(d, run, region, c):
-    """wall_cutoff_tau_counts[c] of every seed, stacked: (seeds * B, n_t)."""
-    out = []
-    for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{runs.CT}/{region}/wall_cutoff_tau_counts")
-            if ds is not None:
-                out.append(np.atleast_2d(ds[c].astype(float)))
-    return np.concatenate(out) if out else None
-
-
-def side_wall_free(d, run, region):
-    """True when no grain centred in the region can touch a side wall (x faces)."""
-    info = runs.info(d, run)
-    r_max = 1.0 + info["scene"]["grains"].get("polydispersity", 0.0)
-    with h5py.File(info["files"][0], "r") as f:
-        x0, x1 = map(float, f[f"{runs.CT}/{region}"].attrs["x"])
-    return x0 > r_max and x1 < info["box"][0] - r_max
-
-
-def wall_hits(data, nums):
-    """Claim 'wall_hits': reading B on the front/back-wall hits of spheres in 2D."""
-    run = "spheres2d_poly15"
-    _, region = glass_region(data, run)
-    if region is None or not side_wall_free(data, run, region):
-        return result(NOT_RUN, "no glass region clear of the side walls")
-    e = runs.edges(data, run, "tau_log_edges")
-    je = runs.edges(data, run, "impulse_edges")
-    tail, _, how = cc.tail_start(je, runs.counts(data, run, region, "wall_impulse_counts"))
-    stored = cc.stored_cutoff(data, run, float(je[tail[0]])) if tail else None
-    if stored is None:
-        return result(NOT_RUN, "no wall-hit impulse tail or stored cut-off")
-    cut = cc.window_or_fit(e, wall_cutoff_stack(data, run, region, stored[0]), TAU_WINDOW)
-    uncut = cc.window_or_fit(e, cc.block_stack(data, run, region, "wall_tau_counts"), TAU_WINDOW)
-    ks = cc.power_law(e, wall_cutoff_stack(data, run, region, stored[0]))
-    lo, hi = CUTOFF_WALL
-    ok = lo <= cut["alpha"] <= hi
-    text = (f"{region}: J_c = {stored[1]:.2g} (tail start {je[tail[0]]:.2g}, {how}); alpha "
-            f"cut {pm(cut['alpha'], cut['alpha_err'])}, uncut "
-            f"{pm(uncut['alpha'], uncut['alpha_err'])}"
-            + (f"; KS tail of the cut intervals {pm(ks['alpha'], ks['alpha_err'])} from tau = "
-               f"{ks['xmin']:.2g}" if ks else ""))
-    return result(SUPPORTED if ok else CONTRADICTED, text, alpha_cut=cut["alpha"],
-                  alpha_cut_err=cut["alpha_err"], alpha_uncut=uncut["alpha"], jc=stored[1])
-
-
-MEASURED = dict(geometries=geometries, polydispersity=polydispersity, location=location,
-                distance=distance, crystal=crystal, states=states, impulses=impulses,
-                anisotropy=anisotropy, kurtosis=kurtosis, pressure=pressure, wall_hits=wall_hits)
+MEASURED = {**COMMITTED, **EXPERIMENTS}
 
 
 def evaluate(data, nums, keys=None):
@@ -620,24 +218,43 @@ def tex(s):
     return s
 
 
-def run_minutes(data, run):
-    """Mean wall-clock minutes of the committed seeds of a run (its cost at the long scale)."""
-    secs = []
-    for p in runs.seed_files(data, run):
+def run_minutes(d, run):
+    """Wall-clock minutes of each seed file of a run in the folder d (its cost here)."""
+    out = []
+    for p in runs.seed_files(d, run):
         with h5py.File(p, "r") as f:
-            secs.append(float(f["run"].attrs["wall_seconds"]))
-    return sum(secs) / len(secs) / 60 if secs else math.nan
+            out.append(float(f["run"].attrs["wall_seconds"]) / 60)
+    return out
+
+
+def predicted(data):
+    """{variant/run_sN: minutes or None} of the planner, recorded before the runs."""
+    path = os.path.join(data, "claims", "predicted.json")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return {k: v.get("predicted_minutes") for k, v in json.load(f)["runs"].items()}
 
 
 def runs_text(data, c):
-    """The runs that would resolve a claim (text, number of runs), each with its cost: the
-    number of runs x the wall-clock minutes of the committed run of its base scene."""
-    out = []
+    """The cost of a claim's experiments: per variant, its runs, the planner's prediction and
+    the wall-clock minutes they took here; and the runs that would resolve what is not run,
+    each costed as the committed run of its base scene."""
+    out, plan = [], predicted(data)
+    for v in c.get("variants", []):
+        d = os.path.join(data, "claims", v)
+        took = [m for r in scales.VARIANTS[v]["runs"] for m in run_minutes(d, r)] \
+            if os.path.isdir(d) else []
+        pred = [m for k, m in plan.items() if k.startswith(v + "/")]
+        p = (f"predicted {sum(pred):.0f} min" if pred and None not in pred else
+             "no prediction (outside the planner's runs)")
+        out.append(f"{v}: {len(took) or len(pred)} runs, {p}, "
+                   + (f"took {sum(took):.0f} min" if took else "not yet run"))
     for r, n in c.get("runs", []):
         m = run_minutes(data, r.split()[0].rstrip(","))
-        out.append(r + (f" ({n} x {m:.0f} min)" if math.isfinite(m) else
+        out.append(r + (f" ({n} x {sum(m) / len(m):.0f} min)" if m else
                         f" ({n} runs; no committed run of the scene to time)"))
-    return "runs: " + "; ".join(out) if out else ""
+    return "cost: " + "; ".join(out) if out else ""
 
 
 def row(data, key, r):

@@ -6,7 +6,10 @@ Kept: the root attributes (the layout version `format` included, when the run ha
 (attributes, the resolved scene included), /faces, /observers/profiles, /observers/width,
 /observers/collision_times with every dataset except that the (tau, |J|) table is summed over
 the time blocks (attribute `summed_over_blocks` = 1), and the last snapshot of
-/observers/snapshots as /snapshot (without the XDMF sidecar's velocity_xyz). Dropped: /state.
+/observers/snapshots as /snapshot (without the XDMF sidecar's velocity_xyz); a run without
+snapshots gets the final state's positions, radii, velocities and waiting flags as /snapshot
+(attribute `source` = "state"; the bond order of figures/order.py reads it). Dropped: the rest of
+/state.
 Dimension scales are made again in the output, attached to the same axes (the summed table
 loses its block axis). Datasets are gzip-compressed. The output is written to OUT.h5.tmp and
 renamed, so a killed reduction leaves nothing behind.
@@ -101,6 +104,13 @@ def reduce(src_path, out_path):
             last = max((k for k in obs["snapshots"] if k.isdigit()), key=int)
             copy_group(obs["snapshots"][last], out.create_group("snapshot"), skip={"velocity_xyz"})
             out["snapshot"].attrs["time"] = obs["snapshots/times"][int(last)]
+        elif "state" in src:
+            snap = out.create_group("snapshot")
+            for name in ("position", "radius", "velocity", "waiting"):
+                if name in src["state"]:
+                    copy_dataset(snap, name, src["state"][name][()], src["state"][name].attrs)
+            snap.attrs["time"] = float(src["run"].attrs.get("sim_time", float("nan")))
+            snap.attrs["source"] = "state"
         copy_scales(src, out)
         out["run"].attrs["reduced_from"] = os.path.basename(src_path)
     os.replace(tmp, out_path)

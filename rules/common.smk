@@ -36,3 +36,18 @@ def committed_runs(w):
     """The committed long runs of a figure (paper/data/), read through ancient()."""
     return [ancient(f"paper/data/{r}_s{s}.h5")
             for r in present(LONG, FIGURE_RUNS[w.fig](LONG)) for s in seeds(r, LONG)]
+
+
+# The runs of the target `claims` (rules/claims.smk): (variant, run, seed) at the long scale.
+CLAIM_RUNS = scales.claim_runs(LONG)
+
+
+# The claim experiments' files as rules/claims.smk reads them: committed, through ancient(); a
+# variant not yet run is left out (its claims read "not yet run").
+def claim_files(variants=None):
+    return [ancient(f"paper/data/claims/{v}/{r}_s{s}.h5") for v, r, s in CLAIM_RUNS
+            if (variants is None or v in variants)
+            and os.path.exists(f"paper/data/claims/{v}/{r}_s{s}.h5")]
+
+
+SIZE_VARIANTS = [v for v in scales.CLAIMS if v.startswith("claim_width")]

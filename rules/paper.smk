@@ -47,6 +47,8 @@ rule paper:
         accuracy=rules.accuracy_generated.output,
         accuracy_figure=rules.figure_accuracy.output.pdf,
         claims=rules.claims_generated.output,
+        claims_figure=rules.figure_claims.output.pdf,
+        size_study=rules.figure_size.output,
     output:
         "paper/main.pdf",
     log:

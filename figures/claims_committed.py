@@ -1,0 +1,325 @@
+"""The claims of figures/claims.py that the committed long runs (paper/data/) answer: one function
+per claim, (data, nums) -> result, with nums the published checks of measure.py on those runs.
+"""
+import math
+
+import h5py
+import numpy as np
+
+import runs
+from claims_rules import (CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC,  # noqa
+                          KURTOSIS_RESOLUTION, MAXWELL_KURTOSIS, NOT_RUN, RELATIVE, SIGMAS,
+                          SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal,
+                          fluid_region, glass_region, in_crystal_tolerance, pm, result,
+                          threshold, window)
+from analysis import running
+
+def geometries(data, nums):
+    """Claim 'geometries': the three window exponents, every pair equal."""
+    a = {g: check(nums, f"alpha_window_{g}") for g in GEOMETRIES}
+    ks = {g: check(nums, f"alpha_glass_{g}") for g in GEOMETRIES}
+    if not all(math.isfinite(v) for v, _ in a.values()):
+        return result(NOT_RUN, "not measured")
+    pairs = [(g, h) for i, g in enumerate(GEOMETRIES) for h in GEOMETRIES[i + 1:]]
+    ok = all(equal(*a[g], *a[h]) for g, h in pairs)
+    spread = max(v for v, _ in a.values()) - min(v for v, _ in a.values())
+    text = ("; ".join(f"{g} {pm(*a[g])}" for g in GEOMETRIES) + f" (spread {spread:.2f}); "
+            "KS tails " + ", ".join(pm(*ks[g]) for g in GEOMETRIES))
+    return result(SUPPORTED if ok else CONTRADICTED, text, alpha={g: a[g] for g in GEOMETRIES},
+                  spread=spread)
+
+
+def polydispersity(data, nums):
+    """Claim 'polydispersity', part (b): 1% against monodisperse in 3D; (a) is not yet run."""
+    p01, r01 = glass_region(data, "spheres3d_poly01")
+    pm0, rm0 = glass_region(data, "spheres3d_mono")
+    if r01 is None or rm0 is None:
+        return result(NOT_RUN, "not measured")
+    a, b = window(data, "spheres3d_poly01", r01), window(data, "spheres3d_mono", rm0)
+    phi_mono = cp.phi_bulk_min(pm0)
+    if not equal(*a, *b):
+        v = SUPPORTED
+    else:
+        v = UNRESOLVED if phi_mono <= CRYSTAL_PHI_3D else CONTRADICTED
+    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a[0] - b[0]):.2f}, bound "
+            f"{threshold(a[1], b[1]):.2f}); mono smallest bulk phi {phi_mono:.3f}; (a) not yet run")
+    return result(combine([v, NOT_RUN]), text, alpha_poly01=a, alpha_mono=b, phi_mono=phi_mono)
+
+
+def region_bands(d, run):
+    """{region: (y0, y1)} of a run's collision-time regions."""
+    with h5py.File(runs.seed_files(d, run)[0], "r") as f:
+        return {k: tuple(map(float, g.attrs["y"])) for k, g in f[runs.CT].items()
+                if isinstance(g, h5py.Group)}
+
+
+def location_one(d, run):
+    """Window alphas of every region inside the glass of one run: ({region: (a, err)}, ok)."""
+    prof = cp.profile(d, run)
+    if prof is None:
+        return {}, None
+    y0, y1 = cp.glass_y(prof)
+    bands = region_bands(d, run)
+    inside = sorted((r for r, (a, b) in bands.items() if y0 <= a and b <= y1),
+                    key=lambda r: bands[r][0])
+    al = {r: window(d, run, r) for r in inside}
+    al = {r: v for r, v in al.items() if math.isfinite(v[0])}
+    if len(al) < 2:
+        return al, None
+    ok = all(equal(*al[r], *al[s]) for r in al for s in al if r < s)
+    return al, ok
+
+
+def location(data, nums):
+    """Claim 'location': every pair of glass regions equal, in every geometry."""
+    parts, texts, detail = [], [], {}
+    for g in GEOMETRIES:
+        al, ok = location_one(data, f"{g}_poly15")
+        detail[g] = al
+        if ok is None:
+            parts.append(NOT_RUN)
+            continue
+        parts.append(SUPPORTED if ok else CONTRADICTED)
+        lo, hi = min(al, key=lambda r: al[r][0]), max(al, key=lambda r: al[r][0])
+        texts.append(f"{g}: {len(al)} regions, alpha {pm(*al[lo])} ({lo}) to {pm(*al[hi])} "
+                     f"({hi})")
+    return result(combine(parts), "; ".join(texts), alphas=detail)
+
+
+def relative_alpha(edges, blocks):
+    """(alpha, err) over [3, 30] times the histogram's own mean (running.window_alpha)."""
+    m = cc.mean_tau(edges, blocks)
+    w = running.window_alpha(edges, blocks, RELATIVE[0] * m, RELATIVE[1] * m)
+    return (w.alpha, w.err), m
+
+
+def distance_one(d, run):
+    """(tau, distance) exponents of one run's glass region, relative windows and KS tails."""
+    _, region = glass_region(d, run)
+    if region is None:
+        return None
+    out = {}
+    for kind, edges_name, counts_name in (("tau", "tau_log_edges", "tau_log_counts"),
+                                          ("distance", "distance_edges", "distance_counts")):
+        e = runs.edges(d, run, edges_name)
+        b = cc.block_stack(d, run, region, counts_name)
+        if e is None or b is None:
+            return None
+        (a, err), mean = relative_alpha(e, b)
+        ks = cc.power_law(e, b)
+        out[kind] = dict(alpha=a, err=err, mean=mean,
+                         ks=(ks["alpha"], ks["alpha_err"]) if ks else (math.nan, math.nan))
+    out["equal"] = equal(out["tau"]["alpha"], out["tau"]["err"], out["distance"]["alpha"],
+                         out["distance"]["err"])
+    out["region"] = region
+    return out
+
+
+def distance(data, nums):
+    """Claim 'distance': the tau and distance exponents equal in every geometry."""
+    parts, texts, detail = [], [], {}
+    for g in GEOMETRIES:
+        r = distance_one(data, f"{g}_poly15")
+        detail[g] = r
+        if r is None:
+            parts.append(NOT_RUN)
+            continue
+        parts.append(SUPPORTED if r["equal"] else CONTRADICTED)
+        t, x = r["tau"], r["distance"]
+        texts.append(f"{g}: tau {pm(t['alpha'], t['err'])}, distance {pm(x['alpha'], x['err'])}"
+                     f" (KS tails {pm(*t['ks'])}, {pm(*x['ks'])})")
+    return result(combine(parts), "; ".join(texts), detail=detail)
+
+
+def crystal(data, nums):
+    """Claim 'crystal': both readings in the crystal tolerance, per geometry; 3D only if the
+    column crystallized; monodisperse spheres in 2D not yet run."""
+    parts, texts = [NOT_RUN], []
+    for g in ("disks", "spheres3d"):
+        w, k = check(nums, f"alpha_window_crystal_{g}"), check(nums, f"alpha_crystal_{g}")
+        extra = ""
+        if g == "spheres3d":
+            prof = cp.profile(data, "spheres3d_mono")
+            phi = cp.phi_bulk_min(prof) if prof is not None else math.nan
+            extra = f", smallest bulk phi {phi:.3f}"
+        if not (math.isfinite(w[0]) and math.isfinite(k[0])):
+            continue
+        inside = [in_crystal_tolerance(w[0]), in_crystal_tolerance(k[0])]
+        if g == "spheres3d" and not phi > CRYSTAL_PHI_3D:
+            v = UNRESOLVED
+        else:
+            v = SUPPORTED if all(inside) else CONTRADICTED if not any(inside) else UNRESOLVED
+        why = ("no crystal" if g == "spheres3d" and v == UNRESOLVED else
+               "readings disagree" if v == UNRESOLVED else v)
+        parts.append(v)
+        texts.append(f"{g}: window {pm(*w)}, KS tail {pm(*k)}{extra} ({why})")
+    texts.append("spheres in 2D not yet run")
+    return result(combine(parts), "; ".join(texts))
+
+
+def states(data, nums):
+    """Claim 'states': fluid exponential, and glass and crystal alphas of disks differ."""
+    fluid = nums["checks"].get("fluid_exponential") or {}
+    g, c = check(nums, "alpha_window_disks"), check(nums, "alpha_window_crystal_disks")
+    gk, ck = check(nums, "alpha_glass_disks"), check(nums, "alpha_crystal_disks")
+    if not (fluid.get("measured") and math.isfinite(g[0]) and math.isfinite(c[0])):
+        return result(NOT_RUN, "not measured")
+    ok = bool(fluid.get("pass")) and not equal(*g, *c)
+    text = (f"fluid: exponential preferred = {bool(fluid.get('pass'))} (Vuong R "
+            f"{fluid['value']:.3g}); disks glass {pm(*g)} vs crystal {pm(*c)} (|diff| "
+            f"{abs(g[0] - c[0]):.2f}, bound {threshold(g[1], c[1]):.2f}); KS tails {pm(*gk)} vs "
+            f"{pm(*ck)}")
+    return result(SUPPORTED if ok else CONTRADICTED, text, glass=g, crystal=c)
+
+
+def impulses(data, nums):
+    """Claim 'impulses': (a) the published shape check, (b) exponential tail in the fluid."""
+    shape = nums["checks"].get("impulse_shape_spheres2d") or {}
+    beta = check(nums, "impulse_shape_spheres2d")
+    up = nums["fits"].get("impulse_upturn_spheres2d") or {}
+    part_a = (NOT_RUN if not shape.get("measured") else
+              SUPPORTED if shape.get("pass") else CONTRADICTED)
+    texts = [f"(a) beta {pm(beta[0], up.get('beta_err', math.nan))} below a tenth of the mode "
+             f"({'upturn' if beta[0] > 0 else 'no upturn'})"]
+    parts_b = []
+    for run in ("spheres3d_poly15", "spheres2d_poly15"):
+        region = fluid_region(data, run)
+        t = cc.impulse_tail(data, run, region) if region else None
+        if t is None:
+            parts_b.append(NOT_RUN)
+            continue
+        ok = t["rule"] == "ks_test" and t["preferred"] == "exponential"
+        parts_b.append(SUPPORTED if ok else CONTRADICTED)
+        texts.append(f"(b) {run} fluid ({region}): tail from |J| = {t['jc']:.2g} by "
+                     f"{t['rule']}, scale {pm(t['scale'], t['scale_err'], 3)}, preferred "
+                     f"{t['preferred']} (p = {t['p']:.2g})")
+    return result(combine([part_a] + parts_b), "; ".join(texts), part_a=part_a, parts_b=parts_b)
+
+
+def seed_profiles(d, run):
+    """[(fluctuation n_s x D, kurtosis_vy n_s)] per seed file."""
+    out = []
+    for p in runs.seed_files(d, run):
+        with h5py.File(p, "r") as f:
+            g = f["observers/profiles"]
+            out.append((g["fluctuation"][()], g["kurtosis_vy"][()]))
+    return out
+
+
+def zones(prof):
+    """Slab masks of the glass, the fluid layer and the falling slabs (checks_profiles rules)."""
+    y = prof["y"][0]
+    i0, i1 = cp.glass_range(prof)
+    glass = (np.arange(len(y)) >= i0) & (np.arange(len(y)) <= i1)
+    _, span = cp.fluid_layer(prof)
+    fluid = (y >= span[0]) & (y <= span[1]) if math.isfinite(span[0]) else np.zeros_like(glass)
+    return dict(glass=glass, fluid=fluid, free_fall=cp.falling_slabs(prof))
+
+
+def anisotropy_ratio(fluct, sel):
+    """A = <dv_y^2> / <mean of the other components' dv^2> over the slabs `sel`."""
+    f = fluct[sel]
+    other = np.delete(f, 1, axis=1).mean(axis=1)
+    return float(np.nanmean(f[:, 1]) / np.nanmean(other))
+
+
+def zone_means(d, run, fn):
+    """{zone: (mean over seeds, seed error)} of fn(seed profiles, slab mask)."""
+    prof = cp.profile(d, run)
+    if prof is None:
+        return None
+    per = seed_profiles(d, run)
+    return {z: tuple(float(x) for x in runs.mean_err(np.array([fn(s, m) for s in per])))
+            for z, m in zones(prof).items() if m.sum() > 0}
+
+
+def outside_band(v, e, band):
+    margin = SIGMAS * e if math.isfinite(e) else 0.0
+    return v + margin < band[0] or v - margin > band[1]
+
+
+def anisotropy(data, nums):
+    """Claim 'anisotropy': fluid inside ISOTROPIC; glass and free fall outside it."""
+    m = zone_means(data, "spheres3d_poly15", lambda s, sel: anisotropy_ratio(s[0], sel))
+    if m is None or len(m) < 3:
+        return result(NOT_RUN, "not measured")
+    ok = (ISOTROPIC[0] <= m["fluid"][0] <= ISOTROPIC[1] and outside_band(*m["glass"], ISOTROPIC)
+          and outside_band(*m["free_fall"], ISOTROPIC))
+    text = "A = " + ", ".join(f"{z.replace('_', ' ')} {pm(*m[z])}"
+                              for z in ("glass", "fluid", "free_fall"))
+    return result(SUPPORTED if ok else CONTRADICTED, text, ratios=m)
+
+
+def kurtosis(data, nums):
+    """Claim 'kurtosis': |K - 3| in the glass beyond max(SIGMAS err, KURTOSIS_RESOLUTION)."""
+    m = zone_means(data, "spheres3d_poly15", lambda s, sel: float(np.nanmean(s[1][sel])))
+    if m is None or "glass" not in m:
+        return result(NOT_RUN, "not measured")
+    k, e = m["glass"]
+    bound = max(SIGMAS * e if math.isfinite(e) else 0.0, KURTOSIS_RESOLUTION)
+    ok = abs(k - MAXWELL_KURTOSIS) > bound
+    text = f"K glass {pm(k, e)}" + (f", fluid {pm(*m['fluid'])}" if "fluid" in m else "")
+    return result(SUPPORTED if ok else CONTRADICTED, text, kurtosis=m)
+
+
+def pressure(data, nums):
+    """Claim 'pressure': the published pressure_jamming check."""
+    c = nums["checks"].get("pressure_jamming") or {}
+    if not c.get("measured"):
+        return result(NOT_RUN, "not measured")
+    return result(SUPPORTED if c.get("pass") else CONTRADICTED,
+                  f"P / Donev {c['value']:.2f} (no error bar: one profile of both seeds; "
+                  f"phi_c that fits exactly {c.get('phi_c_effective') or math.nan:.3f})",
+                  ratio=c["value"])
+
+
+def wall_cutoff_stack(d, run, region, c):
+    """wall_cutoff_tau_counts[c] of every seed, stacked: (seeds * B, n_t)."""
+    out = []
+    for p in runs.seed_files(d, run):
+        with h5py.File(p, "r") as f:
+            ds = f.get(f"{runs.CT}/{region}/wall_cutoff_tau_counts")
+            if ds is not None:
+                out.append(np.atleast_2d(ds[c].astype(float)))
+    return np.concatenate(out) if out else None
+
+
+def side_wall_free(d, run, region):
+    """True when no grain centred in the region can touch a side wall (x faces)."""
+    info = runs.info(d, run)
+    r_max = 1.0 + info["scene"]["grains"].get("polydispersity", 0.0)
+    with h5py.File(info["files"][0], "r") as f:
+        x0, x1 = map(float, f[f"{runs.CT}/{region}"].attrs["x"])
+    return x0 > r_max and x1 < info["box"][0] - r_max
+
+
+def wall_hits(data, nums):
+    """Claim 'wall_hits': reading B on the front/back-wall hits of spheres in 2D."""
+    run = "spheres2d_poly15"
+    _, region = glass_region(data, run)
+    if region is None or not side_wall_free(data, run, region):
+        return result(NOT_RUN, "no glass region clear of the side walls")
+    e = runs.edges(data, run, "tau_log_edges")
+    je = runs.edges(data, run, "impulse_edges")
+    tail, _, how = cc.tail_start(je, runs.counts(data, run, region, "wall_impulse_counts"))
+    stored = cc.stored_cutoff(data, run, float(je[tail[0]])) if tail else None
+    if stored is None:
+        return result(NOT_RUN, "no wall-hit impulse tail or stored cut-off")
+    cut = cc.window_or_fit(e, wall_cutoff_stack(data, run, region, stored[0]), TAU_WINDOW)
+    uncut = cc.window_or_fit(e, cc.block_stack(data, run, region, "wall_tau_counts"), TAU_WINDOW)
+    ks = cc.power_law(e, wall_cutoff_stack(data, run, region, stored[0]))
+    lo, hi = CUTOFF_WALL
+    ok = lo <= cut["alpha"] <= hi
+    text = (f"{region}: J_c = {stored[1]:.2g} (tail start {je[tail[0]]:.2g}, {how}); alpha "
+            f"cut {pm(cut['alpha'], cut['alpha_err'])}, uncut "
+            f"{pm(uncut['alpha'], uncut['alpha_err'])}"
+            + (f"; KS tail of the cut intervals {pm(ks['alpha'], ks['alpha_err'])} from tau = "
+               f"{ks['xmin']:.2g}" if ks else ""))
+    return result(SUPPORTED if ok else CONTRADICTED, text, alpha_cut=cut["alpha"],
+                  alpha_cut_err=cut["alpha_err"], alpha_uncut=uncut["alpha"], jc=stored[1])
+
+
+COMMITTED = dict(geometries=geometries, polydispersity=polydispersity, location=location,
+                distance=distance, crystal=crystal, states=states, impulses=impulses,
+                anisotropy=anisotropy, kurtosis=kurtosis, pressure=pressure, wall_hits=wall_hits)
+

@@ -1,0 +1,114 @@
+"""The shared decision rules of figures/claims.py and the measurements every claim uses.
+
+Verdicts: supported, contradicted, not resolved at this size (the runs cannot decide: e.g. the
+column did not reach the state the claim is about), not yet run.
+  equal(a, b):  |a - b| <= max(SIGMAS * sqrt(err_a^2 + err_b^2), RESOLUTION)
+  differ(a, b): |a - b| >  max(SIGMAS * sqrt(err_a^2 + err_b^2), RESOLUTION)
+RESOLUTION = 0.12 is twice the paper's error bar on alpha (2.81 +- 0.06): two exponents the
+paper could not tell apart count as equal even when our errors are smaller.
+A claim of several parts: contradicted if a part is, else not resolved if a part is, else
+supported if a part is (the parts not yet run named), else not yet run.
+"""
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import checks_collisions as cc  # noqa: E402
+import checks_profiles as cp  # noqa: E402
+from published import ALPHA_CRYSTAL, TAU_WINDOW  # noqa: E402
+
+SIGMAS = 3.0
+RESOLUTION = 0.12
+ISOTROPIC = (0.8, 1.25)   # A = dv_y^2 / mean(dv_x^2, dv_z^2) within 25% of 1: "nearly isotropic"
+MAXWELL_KURTOSIS = 3.0    # <c^4>/<c^2>^2 of a Gaussian component
+KURTOSIS_RESOLUTION = 0.3  # |K - 3| above a tenth of 3: "not Maxwellian"
+CRYSTAL_PHI_3D = 0.64     # published phi_bulk_poly01: a 3D column above random close packing
+CUTOFF_WALL = (1.4, 1.6)  # published alpha_cutoff tolerance on the experiment's 1.5
+RELATIVE = (3.0, 30.0)    # window [3, 30] <x> of a histogram, in units of its own mean
+GEOMETRIES = ("disks", "spheres2d", "spheres3d")
+SUPPORTED, CONTRADICTED = "supported", "contradicted"
+UNRESOLVED, NOT_RUN = "not resolved at this size", "not yet run"
+SEEDS = "seeds 1, 2"
+# Bond order from a run's final state. 2D (disks; spheres in 2D projected on x-y): psi_6 =
+# |<exp(6 i theta_ij)>_j| over neighbours |r_ij| < NEIGHBOUR (R_i + R_j); ordered if psi_6 > 0.7.
+# 3D: q_6m(i) over the same neighbours; a bond i-j is solid if the normalised q_6(i).q_6(j)* >
+# 0.7; a grain is ordered with at least 8 solid bonds (ten Wolde, Ruiz-Montero and Frenkel).
+ORDER = dict(neighbour=1.3, psi6=0.7, bond=0.7, solid_bonds=8)
+ORDER_HALF = 5.0           # a: half-side of the square (cube) about a region's centre
+ORDERED, DISORDERED = 0.5, 0.2  # ordered fraction of a region: ordered above, disordered below
+# The size study (figures/size_study.py): the 3D chute of spheres3d_poly15 at widths 8a, 16a
+# (committed), 24a and 32a. Each number q is fitted as q(W) = q_inf + c / W (weighted least
+# squares; a width with one seed takes the largest seed error of that number at any width); the
+# table gives q at each width, the fit at 32a with its error, and per deviation: "reproduced at
+# 32a" if the 32a value lies in the published tolerance, else "shrinks" if c moves q toward the
+# tolerance as W grows with |c| > 2 err_c, "grows" if away with |c| > 2 err_c, else "flat".
+SIZE_NUMBERS = ("freefall_accel", "wall_weight", "wall_weight_local", "phi_glass_poly15",
+                "alpha_window_spheres3d", "alpha_glass_spheres3d", "fluid_layer")
+SIZE_WIDTHS = (8.0, 16.0, 24.0, 32.0)
+
+
+def threshold(ea, eb):
+    """The shared rule's bound on |a - b|."""
+    s = math.sqrt(ea ** 2 + eb ** 2) if all(map(math.isfinite, (ea, eb))) else 0.0
+    return max(SIGMAS * s, RESOLUTION)
+
+
+def equal(a, ea, b, eb):
+    return abs(a - b) <= threshold(ea, eb)
+
+
+def combine(parts):
+    """The verdict of a claim of several parts (module docstring)."""
+    for v in (CONTRADICTED, UNRESOLVED, SUPPORTED):
+        if v in parts:
+            return v
+    return NOT_RUN
+
+
+def check(nums, key):
+    """(value, err) of a published check, NaN where not measured."""
+    c = nums["checks"].get(key) or {}
+    v, e = c.get("value"), c.get("err")
+    return (float(v) if v is not None else math.nan), (float(e) if e is not None else math.nan)
+
+
+def pm(v, e, digits=2):
+    """'v +- e' (e omitted when not finite)."""
+    if not math.isfinite(v):
+        return "not measured"
+    return f"{v:.{digits}f} +- {e:.{digits}f}" if math.isfinite(e) else f"{v:.{digits}f}"
+
+
+def result(verdict, text, **values):
+    return dict(verdict=verdict, result=text, **values)
+
+
+def window(d, run, region):
+    """(alpha, err) over TAU_WINDOW in one region (cc.tau_window), NaN if it cannot be fitted."""
+    w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
+    return (w["alpha"], w["alpha_err"]) if w else (math.nan, math.nan)
+
+
+def glass_region(d, run):
+    """(profile, region nearest the middle of the glass) as measure.py chooses them."""
+    prof = cp.profile(d, run)
+    if prof is None:
+        return None, None
+    y = cp.glass_y(prof)
+    return prof, (cc.region_near(d, run, 0.5 * (y[0] + y[1])) if math.isfinite(y[0]) else None)
+
+
+def in_crystal_tolerance(v):
+    lo, hi = ALPHA_CRYSTAL["tolerance"]
+    return lo <= v <= hi
+
+
+def fluid_region(d, run):
+    """Collision-time region nearest the centre of the fluid layer (measure.py's rule)."""
+    prof = cp.profile(d, run)
+    if prof is None:
+        return None
+    _, span = cp.fluid_layer(prof)
+    return cc.region_near(d, run, 0.5 * (span[0] + span[1])) if math.isfinite(span[0]) else None

@@ -1,0 +1,120 @@
+"""Fig. S2, the claims as experiments (figures/claims.py): (a) alpha in the glass against the
+restitution (constant mu, spheres in 2D) beside Eq. 2; (b) alpha against the radius spread;
+(c) N(tau) where the grains crystallized and where they did not, in one run (bond order,
+figures/order.py); (d) N(tau) of the three geometries' glass against tau / <tau>.
+
+    /usr/bin/python3 figures/figS2_claims.py --data paper/data --out results/committed/figures/figS2
+"""
+import argparse
+import math
+import os
+import sys
+
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import checks_collisions as cc  # noqa: E402
+import claims_experiments as ce  # noqa: E402
+import runs  # noqa: E402
+import style  # noqa: E402
+from analysis.binning import centres  # noqa: E402
+from claims_rules import GEOMETRIES, glass_region  # noqa: E402
+from published import ALPHA_GLASS, TAU_WINDOW  # noqa: E402
+
+ORDER_RUN = "spheres3d_mono"  # the run of panel (c): ordered and disordered glass regions
+
+
+def band(ax, lo, hi, text):
+    ax.axhspan(lo, hi, color="0.85", lw=0, zorder=0)
+    ax.text(0.02, hi, text, transform=ax.get_yaxis_transform(), fontsize=style.SMALL,
+            color="0.4", va="bottom")
+
+
+def restitution_panel(ax, data):
+    base = ce.glass_alpha(data, "spheres2d_poly15")
+    ax.axhspan(base[0] - 0.12, base[0] + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
+    ax.axhline(base[0], color=style.COLOURS[1], lw=0.8, label="Eq. 2 (committed)")
+    pts = [(mu, ce.glass_alpha(ce.variant_dir(data, v), "spheres2d_poly15"))
+           for v, mu in ce.MU.items() if ce.has(ce.variant_dir(data, v), "spheres2d_poly15")]
+    if pts:
+        ax.errorbar([m for m, _ in pts], [a for _, (a, _) in pts], [e for _, (_, e) in pts],
+                    ls="none", **style.series(0), label=r"constant $\mu$")
+    else:
+        style.note(ax, "constant-mu runs not yet made")
+    band(ax, *ALPHA_GLASS["tolerance"], "letter: 2.81")
+    ax.set(xlabel=r"restitution $\mu$", ylabel=r"$\alpha$, $\tau\in[0.01,0.1]$", xlim=(0.4, 1.0))
+    ax.legend(loc="center right")
+
+
+def spread_panel(ax, data):
+    for k, g in enumerate(("disks", "spheres2d")):
+        run, pts = f"{g}_poly15", []
+        for half, d in ((0.075, ce.variant_dir(data, "claim_poly075")), (0.15, data),
+                        (0.26, ce.variant_dir(data, "claim_poly26"))):
+            if ce.has(d, run):
+                a = ce.glass_alpha(d, run)
+                pts.append((half / math.sqrt(3), *a))  # std/mean of a uniform a(1 +- half)
+        if pts:
+            x, y, e = zip(*pts)
+            ax.errorbar(x, y, e, ls="-", lw=0.6, **style.series(k), label=style.GEOMETRY[g])
+    band(ax, *ALPHA_GLASS["tolerance"], "letter: 2.81")
+    ax.set(xlabel="radius std / mean", ylabel=r"$\alpha$, $\tau\in[0.01,0.1]$")
+    ax.legend(loc="lower right")
+
+
+def histogram(ax, d, run, region, k, label, scale=False):
+    e, b = cc.tau_blocks(d, run, region)
+    if b is None:
+        return
+    n = b.sum(axis=0)
+    x, y = centres(e), runs.density(n, e) / n.sum()
+    if scale:
+        m = cc.mean_tau(e, b)
+        x, y = x / m, y * m
+    ax.plot(x, y, lw=0.9, color=style.COLOURS[k], label=label)
+
+
+def order_panel(ax, data):
+    o = ce.region_order(data, ORDER_RUN)
+    if not o:
+        style.note(ax, "no snapshot")
+        return
+    hi, lo = max(o, key=lambda r: o[r][0]), min(o, key=lambda r: o[r][0])
+    histogram(ax, data, ORDER_RUN, hi, 1, f"{style.region_name(hi)}, ordered {o[hi][0]:.2f}")
+    histogram(ax, data, ORDER_RUN, lo, 2, f"{style.region_name(lo)}, ordered {o[lo][0]:.2f}")
+    ax.axvspan(*TAU_WINDOW, color="0.92", lw=0, zorder=0)
+    style.guide(ax, -4.0, 0.05, 3.0, decades=1.0, text=r"$\tau^{-4}$")
+    ax.set(xscale="log", yscale="log", xlabel=r"$\tau\ (\sqrt{a/g})$", ylabel=r"$N(\tau)$",
+           title="monodisperse 3D spheres")
+    ax.legend(loc="lower left")
+
+
+def collapse_panel(ax, data):
+    for k, g in enumerate(GEOMETRIES):
+        run = f"{g}_poly15"
+        _, region = glass_region(data, run)
+        if region:
+            histogram(ax, data, run, region, k, style.GEOMETRY[g], scale=True)
+    style.guide(ax, -2.81, 10.0, 1e-3, decades=1.0, text=r"$x^{-2.81}$")
+    ax.set(xscale="log", yscale="log", xlabel=r"$\tau / \langle\tau\rangle$",
+           ylabel=r"$\langle\tau\rangle N(\tau)$", ylim=(1e-9, None))
+    ax.legend(loc="lower left")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", default=os.path.join(HERE, "..", "paper", "data"))
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    fig = style.figure("full", 4.6)
+    axes = fig.subplots(2, 2).ravel()
+    for ax, fn, letter in zip(axes, (restitution_panel, spread_panel, order_panel,
+                                     collapse_panel), "abcd"):
+        fn(ax, a.data)
+        style.label(ax, letter)
+    fig.tight_layout()
+    style.save(fig, a.out, "committed long runs and claim experiments (paper/data)")
+
+
+if __name__ == "__main__":
+    main()
