@@ -147,8 +147,12 @@ def test_events_per_grain_of_other_chutes_come_from_the_committed_runs(study):
     # between the measured widths 8a and 16a, and above them with a note
     assert cm.nu_scene(study, dict(sc, width=8.0))[0] < cm.nu_scene(study, dict(sc, width=12.0))[0] < nu
     assert any("extrapolated" in n for n in cm.nu_scene(study, dict(sc, width=32.0))[1])
+    # an unmeasured polydispersity takes the nearest measured one of the geometry, with a note
+    nu3, notes3 = cm.nu_scene(study, dict(sc, polydispersity=0.3))
+    assert nu3 == pytest.approx(nu) and any("nearest, 0.15" in n for n in notes3)
+    # a geometry with no committed run at all is refused
     with pytest.raises(ValueError):
-        cm.nu_scene(study, dict(sc, polydispersity=0.3))
+        cm.nu_scene(dict(study, long_nu=[r for r in study["long_nu"] if r["D"] == 2]), sc)
 
 
 def test_planner_gives_no_length_where_the_error_model_fails(study):

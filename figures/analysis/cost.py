@@ -156,7 +156,8 @@ class CostModel:
         """(events per grain per time unit, notes) of any chute scene `sc` (plan.scene_summary):
         the 2D disks model for 15% disks at p = 0.1; otherwise the committed long runs of the same
         geometry, polydispersity and p (counts, valid though those runs shared the cores),
-        interpolated in log width between their widths, the nearest p when none matches."""
+        interpolated in log width between their widths, the nearest polydispersity and the
+        nearest p when none matches (with a note)."""
         if sc["D"] == 2 and sc["polydispersity"] == 0.15 and sc["p"] == 0.1:
             notes = []
             if self.extrapolated(sc["width"], sc["height"]):
@@ -165,13 +166,18 @@ class CostModel:
                              "was off by a factor 0.74 at 64a)")
             return self.nu(sc["width"], sc["height"]), notes
         thin = sc["D"] == 3 and sc["depth"] < 4.0  # spheres between close walls
-        same = [r for r in study["long_nu"] if r["D"] == sc["D"]
-                and (r["D"] == 3 and r["box"][2] < 4.0) == thin
-                and abs(r["polydispersity"] - sc["polydispersity"]) < 1e-9]
-        if not same:
-            raise ValueError("no committed run of this geometry and polydispersity to take the "
-                             "events per grain from")
+        geometry = [r for r in study["long_nu"] if r["D"] == sc["D"]
+                    and (r["D"] == 3 and r["box"][2] < 4.0) == thin]
+        if not geometry:
+            raise ValueError("no committed run of this geometry to take the events per grain "
+                             "from")
+        delta = min({r["polydispersity"] for r in geometry},
+                    key=lambda d: abs(d - sc["polydispersity"]))
+        same = [r for r in geometry if abs(r["polydispersity"] - delta) < 1e-9]
         notes = []
+        if abs(delta - sc["polydispersity"]) > 1e-9:
+            notes.append(f"polydispersity {sc['polydispersity']:g} not measured for this "
+                         f"geometry: events per grain from the nearest, {delta:g}")
         p = min({r["p"] for r in same}, key=lambda q: abs(q - sc["p"]))
         if abs(p - sc["p"]) > 1e-9:
             notes.append(f"sieve p = {sc['p']:g} not measured for this geometry: events per grain "
