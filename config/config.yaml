@@ -105,17 +105,19 @@ variants:
   # differs from a committed run of paper/data/ in the settings named. The 2D experiments measure
   # 750 time units after the warm-up, half the committed runs' 1500 (their cost here), so their
   # errors are larger.
+  # constant restitution needs the TC model (tc = 1e-4, far below the tau window [0.01, 0.1]):
+  # without it mu = 0.5 collapses (more than 1e7 events per grain per time unit at t = 3.9)
   claim_mu05:
     runs: [spheres2d_poly15]
-    set: ['restitution={ law = "constant", mu = 0.5 }']
+    set: ['restitution={ law = "constant", mu = 0.5, tc = 1e-4 }']
     settings: {duration2d: 750.0}
   claim_mu07:
     runs: [spheres2d_poly15]
-    set: ['restitution={ law = "constant", mu = 0.7 }']
+    set: ['restitution={ law = "constant", mu = 0.7, tc = 1e-4 }']
     settings: {duration2d: 750.0}
   claim_mu09:
     runs: [spheres2d_poly15]
-    set: ['restitution={ law = "constant", mu = 0.9 }']
+    set: ['restitution={ law = "constant", mu = 0.9, tc = 1e-4 }']
     settings: {duration2d: 750.0}
   claim_poly075:
     runs: [disks_poly15, spheres2d_poly15]

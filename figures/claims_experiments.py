@@ -140,8 +140,14 @@ def glass_order(d, run):
     return float(np.mean([f for f, _ in o.values()])), len(o)
 
 
+# (claim variant or None for the committed runs, run) of the claim 'order': every glass reported
 ORDER_RUNS = [(None, r) for r in ("disks_mono", "disks_poly15", "spheres2d_poly15",
-                                  "spheres3d_mono", "spheres3d_poly01", "spheres3d_poly15")]
+                                  "spheres3d_mono", "spheres3d_poly01", "spheres3d_poly15")] + [
+    ("claim_poly075", "disks_poly15"), ("claim_poly075", "spheres2d_poly15"),
+    ("claim_poly26", "disks_poly15"), ("claim_mu05", "spheres2d_poly15"),
+    ("claim_mu07", "spheres2d_poly15"), ("claim_mu09", "spheres2d_poly15"),
+    ("claim_width08", "spheres3d_poly15"), ("claim_width24", "spheres3d_poly15"),
+    ("claim_width32", "spheres3d_poly15")]
 
 
 def order_one(d, run):
@@ -172,11 +178,14 @@ def order_one(d, run):
 def order(data, nums):
     """Claim 'order': per run, alpha where the grains are ordered against where they are not."""
     parts, texts, detail = [], [], {}
-    for _, run in ORDER_RUNS:
-        v, text, o = order_one(data, run)
+    for variant, run in ORDER_RUNS:
+        d = variant_dir(data, variant) if variant else data
+        if variant and not has(d, run):
+            continue
+        v, text, o = order_one(d, run)
         parts.append(v)
-        texts.append(text)
-        detail[run] = o
+        texts.append(f"{variant}: {text}" if variant else text)
+        detail[f"{variant}/{run}" if variant else run] = o
     return result(combine(parts), "; ".join(texts), regions=detail,
                   tolerance=ALPHA_CRYSTAL["tolerance"])
 
