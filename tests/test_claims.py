@@ -2,7 +2,8 @@
 written for it in figures/claims.py before its value was computed. A claim the runs do not
 support (contradicted, or not resolved at this size) is a strict xfail whose reason carries the
 measured value (claims.NOT_SUPPORTED): a pass would mean the record is stale. Claims not yet
-run have no test here; their entries must name the runs that would decide them.
+run have no test here; their entries must name the runs that would decide them. The claim
+experiments (paper/data/claims/, `snakemake --cores 2 claims`) are read like the committed runs.
 """
 import os
 import sys
@@ -44,6 +45,8 @@ def test_every_claim_has_a_rule_and_an_experiment():
             assert c.get("experiment"), key
         else:
             assert c.get("runs") and all("seed" in r and n > 0 for r, n in c["runs"]), key
+        # a claim's own experiments are variants that the target `claims` makes
+        assert all(v in claims.scales.CLAIMS for v in c.get("variants", [])), key
     for key, why in claims.NOT_SUPPORTED.items():
         assert key in claims.MEASURED and any(ch.isdigit() for ch in why), key
 
