@@ -8,12 +8,13 @@
 #include <unordered_map>
 
 #include "core/engine.hpp"
-#include "io/scene.hpp"
+#include "core/error.hpp"
+#include "core/grains.hpp"
 
 namespace chute {
 
 // Radius of grain i: uniform a(1 + delta(2U - 1)); one-sided a(1 - delta U); gaussian
-// a(1 + delta N) redrawn outside +-3 std and below 0.05 a.
+// a(1 + delta N) redrawn outside +-gaussian_cut std and below gaussian_min_radius a.
 inline double draw_radius(const GrainsSpec& g, std::uint64_t seed, int i) {
   const double a = g.radius, d = g.polydispersity;
   switch (g.form) {
@@ -25,7 +26,7 @@ inline double draw_radius(const GrainsSpec& g, std::uint64_t seed, int i) {
       for (std::uint64_t k = 0; k < 1000; ++k) {
         const double x = normal(seed, Stream::radius, i, k);
         const double r = a * (1.0 + d * x);
-        if (std::abs(x) <= 3.0 && r >= 0.05 * a) return r;
+        if (std::abs(x) <= gaussian_cut && r >= gaussian_min_radius * a) return r;
       }
       return a;
   }

@@ -2,19 +2,14 @@
 // Built once from a Scene (io/build.hpp); the engine never reads the scene itself.
 #pragma once
 #include <cstdint>
-#include <stdexcept>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/vec.hpp"
 #include "effects/restitution.hpp"
 #include "effects/walls.hpp"
 
 namespace chute {
-
-// A broken invariant (overlap beyond tolerance, time not advancing): exit status 3.
-struct InvariantError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 enum class Mode { free, gravity, growth };
 

@@ -3,18 +3,18 @@
 // threshold.
 #pragma once
 #include <cmath>
-
-#include "io/scene.hpp"
+#include <string_view>
+#include <vector>
 
 namespace chute {
+
+enum class LawKind { elastic, constant, velocity_dependent };
+// The scene's name of each law (`law = "..."`), indexed by LawKind.
+inline const std::vector<std::string_view> law_names{"elastic", "constant", "velocity-dependent"};
 
 struct Restitution {
   LawKind law = LawKind::elastic;
   double mu_const = 1.0, mu0 = 0.9, v0 = 1.0, exponent = 0.7, elastic_below = 0.0;
-
-  static Restitution from(const RestitutionSpec& s) {
-    return {s.law, s.mu, s.mu0, s.v0, s.exponent, s.elastic_below};
-  }
 
   double operator()(double vn) const {
     if (vn < elastic_below) return 1.0;

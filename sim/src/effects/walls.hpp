@@ -3,11 +3,17 @@
 // line above the lid.
 #pragma once
 #include <array>
+#include <string_view>
+#include <vector>
 
 #include "effects/restitution.hpp"
-#include "io/scene.hpp"
 
 namespace chute {
+
+// periodic is an axis without faces; every other kind is a face response.
+enum class WallKind { reflecting, lossy, periodic, sieve };
+// The scene's name of each kind (`type = "..."`), indexed by WallKind.
+inline const std::vector<std::string_view> wall_names{"reflecting", "lossy", "periodic", "sieve"};
 
 struct Face {
   WallKind kind = WallKind::reflecting;
@@ -23,19 +29,5 @@ struct FaceTally {
   std::array<double, 3> momentum{0.0, 0.0, 0.0};
   long long hits = 0, rests = 0, transmitted = 0;
 };
-
-inline Face make_face(const WallSpec& w, int axis, int side) {
-  Face f;
-  f.kind = w.kind;
-  f.axis = axis;
-  f.side = side;
-  f.loss = w.kind == WallKind::lossy ? w.loss : 0.0;
-  f.p = w.kind == WallKind::sieve ? w.p : 1.0;
-  f.drop = w.kind == WallKind::sieve ? w.drop : 0.0;
-  f.entry_depth = w.kind == WallKind::sieve ? w.entry_depth : 0.0;
-  f.rest_speed = w.rest_speed;
-  if (w.restitution) f.law = Restitution::from(*w.restitution);
-  return f;
-}
 
 }  // namespace chute

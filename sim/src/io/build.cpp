@@ -1,10 +1,32 @@
-// Scene -> World: periodic axes, the faces of the others, laws, gravity, run parameters.
-// Scene -> State: explicit grains as given; otherwise see core/prepare.hpp.
+// Scene -> World: periodic axes, the faces of the others, laws, gravity, run parameters; the one
+// place where the scene's specs become the engine's parts. Scene -> State: explicit grains as
+// given; otherwise see core/prepare.hpp.
 #include "io/build.hpp"
 
 #include "core/prepare.hpp"
 
 namespace chute {
+namespace {
+
+Restitution law_of(const RestitutionSpec& s) {
+  return {s.law, s.mu, s.mu0, s.v0, s.exponent, s.elastic_below};
+}
+
+Face face_of(const WallSpec& w, int axis, int side) {
+  Face f;
+  f.kind = w.kind;
+  f.axis = axis;
+  f.side = side;
+  f.loss = w.kind == WallKind::lossy ? w.loss : 0.0;
+  f.p = w.kind == WallKind::sieve ? w.p : 1.0;
+  f.drop = w.kind == WallKind::sieve ? w.drop : 0.0;
+  f.entry_depth = w.kind == WallKind::sieve ? w.entry_depth : 0.0;
+  f.rest_speed = w.rest_speed;
+  if (w.restitution) f.law = law_of(*w.restitution);
+  return f;
+}
+
+}  // namespace
 
 bool axis_periodic(const Scene& s, int axis) {
   return s.walls[axis][0].kind == WallKind::periodic && s.walls[axis][1].kind == WallKind::periodic;
@@ -18,12 +40,12 @@ World<D> build_world(const Scene& s) {
     if (axis_periodic(s, a))
       w.inv_period[a] = 1.0 / s.box[a];
     else
-      for (int side = 0; side < 2; ++side) w.faces.push_back(make_face(s.walls[a][side], a, side));
+      for (int side = 0; side < 2; ++side) w.faces.push_back(face_of(s.walls[a][side], a, side));
   }
   w.g = s.has_gravity ? s.g : 0.0;
   w.sleep_speed = s.has_gravity ? s.sleep_speed : 0.0;
   w.wake_speed = s.wake_speed;
-  w.law = Restitution::from(s.restitution);
+  w.law = law_of(s.restitution);
   w.tc = s.restitution.tc.value_or(0.0);
   const double a_ref = s.grains ? s.grains->radius : 1.0;
   w.h = s.run.shell * a_ref;

@@ -4,19 +4,16 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/error.hpp"
+#include "core/grains.hpp"
+#include "effects/restitution.hpp"
+#include "effects/walls.hpp"
+
 namespace chute {
-
-// Bad input: carries "file:line: key 'a.b': message" and maps to exit status 2.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-enum class LawKind { elastic, constant, velocity_dependent };
 
 // mu(v_n): elastic (1), constant (mu), or paper Eq. 2 (mu0, v0, exponent 0.7).
 struct RestitutionSpec {
@@ -30,8 +27,6 @@ struct RestitutionSpec {
   bool operator==(const RestitutionSpec&) const = default;
 };
 
-enum class WallKind { reflecting, lossy, periodic, sieve };
-
 // One face (or both faces) of an axis. Normal component: restitution law (elastic if absent);
 // lossy: tangential-vertical velocity scaled by (1 - loss); sieve: reflect with probability p.
 struct WallSpec {
@@ -44,23 +39,6 @@ struct WallSpec {
   std::optional<RestitutionSpec> restitution;  // normal restitution; elastic when absent
   double rest_speed = 1e-9;                    // floor rest rule: below this outgoing speed, rest
   bool operator==(const WallSpec&) const = default;
-};
-
-// Radii: uniform a(1 + delta u), u in [-1, 1]; one-sided a(1 - delta u), u in [0, 1];
-// gaussian a(1 + delta z), z normal, redrawn outside |z| <= 3 or below r = 0.05 a.
-enum class Polydispersity { uniform, one_sided, gaussian };
-inline constexpr double gaussian_cut = 3.0;          // gaussian radii: |z| <= 3 std
-inline constexpr double gaussian_min_radius = 0.05;  // gaussian radii: r >= 0.05 a
-
-struct GrainsSpec {
-  std::int64_t count = 0;
-  double radius = 1.0;
-  double polydispersity = 0.0;  // delta
-  Polydispersity form = Polydispersity::uniform;
-  std::string placement = "grow";  // "grow" (Lubachevsky-Stillinger) or "random"
-  double temperature = 1.0;        // initial kT per grain (velocities from the seed)
-  double growth_rate = 0.01;       // LS: d(radius scale)/dt during preparation
-  bool operator==(const GrainsSpec&) const = default;
 };
 
 struct ExplicitGrain {

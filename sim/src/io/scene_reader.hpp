@@ -91,9 +91,8 @@ class SceneReader {
 [[noreturn]] void fail_at(const toml::node* node, const std::string& file, const std::string& key,
                           const std::string& message);
 
-// The scene vocabulary, indexed by the enums of scene.hpp.
-inline const std::vector<std::string_view> law_names{"elastic", "constant", "velocity-dependent"};
-inline const std::vector<std::string_view> wall_names{"reflecting", "lossy", "periodic", "sieve"};
+// The scene vocabulary, indexed by the enums of core/grains.hpp (the names of laws and walls stand
+// beside their enums in effects/).
 inline const std::vector<std::string_view> form_names{"uniform", "one-sided", "gaussian"};
 inline const std::vector<std::string_view> placement_names{"grow", "random"};
 
