@@ -3,7 +3,7 @@ test it, a decision rule fixed before the value was computed, the measured resul
 
     /usr/bin/python3 figures/claims.py --out paper/generated [--committed results/committed/numbers]
 
-writes claims_table.tex. Claims the committed long runs (paper/data/) can answer are measured
+writes claims_table.tex and claims_summary.tex (macros listing the claims by verdict). Claims the committed long runs (paper/data/) can answer are measured
 there (figures/claims_committed.py, with the published checks of measure.py, read from
 --committed or measured again); the claims that need runs of their own are measured on the
 experiments of `snakemake --cores 2 claims` in paper/data/claims/<variant>/
@@ -29,6 +29,7 @@ from claims_experiments import EXPERIMENTS  # noqa: E402
 
 CLAIMS = {
     "restitution": dict(
+        short=r"the independence of the restitution law",
         claim="N(tau) in the glass has the same power law for any restitution below 1, constant "
               "or velocity-dependent (Eq. 2)",
         experiment="spheres2d_poly15 with a constant mu = 0.5, 0.7, 0.9 (restitution.law = "
@@ -38,11 +39,13 @@ CLAIMS = {
         rule="alpha over TAU_WINDOW in the glass region equal (shared rule) to the committed "
              "Eq. 2 runs for every mu"),
     "geometries": dict(
+        short=r"one glass exponent in the three geometries",
         claim="the glass exponent is the same in the three geometries",
         experiment="disks_poly15, spheres2d_poly15, spheres3d_poly15 (2 seeds each): alpha over "
                    "TAU_WINDOW in the glass region (the published alpha_window checks)",
         rule="every pair of geometries equal (shared rule); KS-chosen tails recorded beside"),
     "polydispersity": dict(
+        short=r"7.5\% like 15\%, 1\% unlike monodisperse",
         claim="7.5% polydispersity gives the power laws of 15%; 1% differs from monodisperse",
         experiment="(a) disks_poly15 and spheres2d_poly15 with grains.polydispersity = 0.075, "
                    f"{SEEDS}, against the committed 15% runs; (b) spheres3d_poly01 against "
@@ -52,12 +55,14 @@ CLAIMS = {
              "if they do not and the monodisperse column did not crystallize (smallest bulk "
              "phi <= CRYSTAL_PHI_3D), not resolved at this size; else contradicted"),
     "location": dict(
+        short=r"independence of the region's place in the glass",
         claim="where in the glass the region lies does not change N(tau)",
         experiment="the 15% runs of the three geometries: alpha over TAU_WINDOW in every "
                    "collision-time region whose height band lies inside the detected glass",
         rule="in each geometry every pair of regions equal (shared rule; errors from time "
              "blocks); supported if all three geometries pass"),
     "distance": dict(
+        short=r"the distance between collisions following $\tau$",
         claim="the distance between consecutive collisions has the power law of tau",
         experiment="the 15% runs, glass region: distance_counts (centre displacement between a "
                    "grain's consecutive collisions) against tau_log_counts, each fitted over "
@@ -65,6 +70,7 @@ CLAIMS = {
         rule="in each geometry the two exponents equal (shared rule); supported if all three "
              "pass; KS-chosen tails recorded beside"),
     "order": dict(
+        short=r"$\alpha = 4$ where grains crystallized",
         claim="where the grains crystallized N(tau) has alpha = 4; a glass is disordered",
         experiment="the final state of every run with collision-time regions: bond order per "
                    "grain (ORDER), the ordered fraction of the grains within ORDER_HALF of each "
@@ -75,6 +81,7 @@ CLAIMS = {
              "they lie outside it, not resolved where a run has no ordered or no disordered "
              "region; the ordered fraction of the glass of each reported glass recorded beside"),
     "crystal": dict(
+        short=r"$\alpha = 4$ for monodisperse grains",
         claim="monodisperse grains crystallize and give alpha = 4",
         experiment="disks_mono, spheres3d_mono (1 seed): the published crystal checks (alpha "
                    "over TAU_WINDOW and the KS-chosen tail), smallest bulk phi in 3D",
@@ -84,12 +91,14 @@ CLAIMS = {
              f"published crystal tolerance {ALPHA_CRYSTAL['tolerance']}, contradicted if both "
              "lie outside, not resolved if the readings disagree (a curved N(tau))"),
     "states": dict(
+        short=r"$N(\tau)$ telling fluid, crystal and glass apart",
         claim="N(tau) tells a fluid (exponential), a crystal (alpha = 4) and a glass (2.8) apart",
         experiment="fluid region of spheres3d_poly15 (published fluid_exponential); glass "
                    "disks_poly15 against crystal disks_mono, alpha over TAU_WINDOW",
         rule="supported if the fluid check passes and glass and crystal alphas differ (shared "
              "rule); contradicted otherwise; KS-chosen tails recorded beside"),
     "impulses": dict(
+        short=r"the shape of $P(|J|)$",
         claim="P(|J|) turns up at low |J| in the jammed state; the fluid too has an exponential "
               "tail",
         experiment="(a) the published impulse_shape check (spheres2d_poly15, glass); (b) "
@@ -98,6 +107,7 @@ CLAIMS = {
              "preferred); (b) the tail start found by the KS test (not the KS minimum) and "
              "Vuong's test preferring the exponential, in both runs"),
     "anisotropy": dict(
+        short=r"the anisotropy of the fluctuations",
         claim="velocity fluctuations are anisotropic in the glass and in free fall, nearly "
               "isotropic in the fluid",
         experiment="spheres3d_poly15 (2 seeds): A = dv_y^2 / mean(dv_x^2, dv_z^2) of the slab "
@@ -106,16 +116,19 @@ CLAIMS = {
              "SIGMAS seed errors (by any amount when one seed gives no error); supported if "
              "all three hold"),
     "kurtosis": dict(
+        short=r"non-Maxwellian velocities",
         claim="the velocity distribution is not Maxwellian (kurtosis)",
         experiment="spheres3d_poly15 (2 seeds): kurtosis_vy of the slab profiles (about the "
                    "slab's mean, so the x-profile of v_y adds to it), averaged over the glass",
         rule="supported if |K - 3| > max(SIGMAS seed errors, KURTOSIS_RESOLUTION) in the "
              "glass; the fluid recorded beside"),
     "pressure": dict(
+        short=r"the pressure near jamming",
         claim="the pressure approaches Donev's form D n kT / (1 - phi/phi_c) near jamming",
         experiment="spheres3d_poly15: the published pressure_jamming check",
         rule="the published tolerance (0.8, 1.2) on the ratio"),
     "poly_reading": dict(
+        short=r"our reading of ``15\% polydispersity''",
         claim="'15% polydispersity' is the half-width of a uniform radius distribution (our "
               "reading; std/mean = 0.087)",
         experiment="disks_poly15 with grains.polydispersity = 0.26 (std/mean = 0.15), "
@@ -129,6 +142,7 @@ CLAIMS = {
              "top and ordered fraction recorded beside (rule amended before the runs "
              "finished: phi dropped, spheres in 2D dropped)"),
     "wall_hits": dict(
+        short=r"the 1.5 law of wall hits above a cut-off",
         claim="the wall-hit intervals, the analogue of the experiment's transducer, give "
               "alpha = 1.5 above an impulse cut-off",
         experiment="spheres2d_poly15 (2 seeds), glass region (mid-width: its grains reach no "
@@ -288,6 +302,20 @@ def table(data, results):
     return HEAD + "\n".join(row(data, k, results[k]) for k in CLAIMS) + "\n" + TAIL
 
 
+def summary(results):
+    """LaTeX macros \\claimsSupported, \\claimsContradicted, \\claimsUnresolved and
+    \\claimsNotRun: the short names of the claims with each verdict, joined into a list."""
+    names = dict(Supported=SUPPORTED, Contradicted=CONTRADICTED, Unresolved=UNRESOLVED,
+                 NotRun=NOT_RUN)
+    out = []
+    for macro, verdict in names.items():
+        keys = [CLAIMS[k]["short"] for k, r in results.items() if r["verdict"] == verdict]
+        text = (", ".join(keys[:-1]) + " and " + keys[-1]) if len(keys) > 1 else \
+            (keys[0] if keys else "none")
+        out.append(f"\\newcommand{{\\claims{macro}}}{{{text}}}")
+    return "\n".join(out) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", default=os.path.join(HERE, "..", "paper", "data"))
@@ -303,6 +331,10 @@ def main():
     with open(tmp, "w") as f:
         f.write(table(a.data, results))
     os.replace(tmp, os.path.join(a.out, "claims_table.tex"))
+    tmp = os.path.join(a.out, "claims_summary.tex.tmp")
+    with open(tmp, "w") as f:
+        f.write(summary(results))
+    os.replace(tmp, os.path.join(a.out, "claims_summary.tex"))
 
 
 if __name__ == "__main__":

@@ -55,6 +55,7 @@ rule claims_generated:
         analysis=ANALYSIS,
     output:
         table="paper/generated/claims_table.tex",
+        summary="paper/generated/claims_summary.tex",
     log:
         "results/committed/logs/claims.log",
     params:
