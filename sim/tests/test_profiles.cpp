@@ -11,6 +11,7 @@
 
 #include "core/engine.hpp"
 #include "core/prepare.hpp"
+#include "core/rng.hpp"
 #include "helpers.hpp"
 #include "io/h5_reader.hpp"
 #include "observers/profiles.hpp"

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/progress.hpp"
 #include "core/engine.hpp"
 #include "io/build.hpp"
 #include "io/checkpoint.hpp"
@@ -190,6 +191,9 @@ void run_engine(const Scene& s, const RunOptions& o) {
     if (every == 0 || (engine.counters.rebases - 1) % every != 0) return;
     save();
   });
+  ProgressLine progress(s.run.progress_every, s.run.warmup + s.run.duration, engine.time(),
+                        engine.counters.events);
+  if (!o.quiet) engine.on_tick([&] { progress.tick(engine.time(), engine.counters.events); });
   StallWatch stall(s.run.stall_window, s.run.stall_rate);
   engine.on_tick([&] {  // a stall: checkpoint at the present, then end the run
     if (stop_requested()) {
@@ -203,7 +207,6 @@ void run_engine(const Scene& s, const RunOptions& o) {
     throw StallError(*stalled);
   });
 
-  if (!o.quiet) engine.set_progress(s.run.progress_every, s.run.warmup + s.run.duration);
   if (!p.measuring) {
     engine.run_until(s.run.warmup);
     p.at_warmup = engine.counters;
