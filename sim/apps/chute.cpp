@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "app/run.hpp"
+#include "app/watch.hpp"
 #include "core/world.hpp"
 #include "help.hpp"
 #include "io/h5_writer.hpp"
 #include "io/output_path.hpp"
-#include "io/run.hpp"
 #include "io/scene.hpp"
 #include "io/version.hpp"
-#include "io/watch.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "io/watch.hpp"
+#include "app/watch.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // HDF5 file that appears only when complete (H5Writer writes OUT.tmp and renames on commit).
 // With [checkpoint], the run saves itself at clock rebases (OUT.h5.ckpt); --resume continues
 // from there, and the output is the same as the uninterrupted run's but for wall-clock times.
-#include "io/run.hpp"
+#include "app/run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,13 +15,13 @@
 #include <optional>
 
 #include "app/progress.hpp"
+#include "app/watch.hpp"
 #include "core/engine.hpp"
 #include "io/build.hpp"
 #include "io/checkpoint.hpp"
 #include "io/collision_log.hpp"
 #include "io/h5_writer.hpp"
 #include "io/version.hpp"
-#include "io/watch.hpp"
 #include "observers/observer.hpp"
 #include "observers/snapshots.hpp"
 

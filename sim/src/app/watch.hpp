@@ -2,7 +2,7 @@
 // Stall: over a window of `window` wall-clock seconds, more than `rate` events per grain per
 // simulated time unit (a flowing chute makes about 1e2): simulated time is not advancing at a
 // useful rate. Signals: SIGTERM or SIGUSR1 (a batch system's time limit) ask the run to
-// checkpoint and stop (io/run.cpp: at the next clock rebase, or at once after a grace).
+// checkpoint and stop (app/run.cpp: at the next clock rebase, or at once after a grace).
 #pragma once
 #include <chrono>
 #include <csignal>
