@@ -28,6 +28,7 @@ constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
     {"grazing", &Counters::grazing},
     {"reentries", &Counters::reentries},
     {"overlapping", &Counters::overlapping},
+    {"collide_now", &Counters::collide_now},
     {"entry_retries", &Counters::entry_retries},
     {"waiting_max", &Counters::waiting_max},
     {"sleeps", &Counters::sleeps},
@@ -184,7 +185,7 @@ EngineImage<D> read_image(const H5Reader& r, int n) {
   std::vector<char> seen(n, 0);
   for (int i = 0; i < n; ++i) {
     if (id[i] < 0 || id[i] >= n || seen[id[i]]++) corrupt(r, "'/engine/id' is not a permutation");
-    if (count[i] > 0xFFFFFFFFu || resting[i] < 0 || resting[i] > 2)
+    if (count[i] > 0xFFFFFFFFu || resting[i] < 0 || resting[i] > 3)
       corrupt(r, "'/engine/count' or '/engine/resting' out of range");
   }
   im.id.assign(id.begin(), id.end());
