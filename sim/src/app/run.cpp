@@ -74,6 +74,7 @@ void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
   put("apex_events", c.apexes);
   put("grazing", c.grazing);
   put("overlapping_collisions", c.overlapping);
+  put("collide_now", c.collide_now);
   put("sieve_reentries", c.reentries);
   put("rebases", c.rebases);
   put("sieve_entry_retries", c.entry_retries);

@@ -148,6 +148,12 @@ void Kernel<D, M>::predict(int i) {
       e.partner_count = count[k];
     }
   }
+  if (e.kind == kPair && best == 0.0) {  // overlapping and approaching, or touching exactly
+    Vec<D> rk, vk;
+    pos_at(e.partner, rk, vk);
+    const double S = (p.R + grains[e.partner].R) * s_now;
+    e.at_once = nb.image(rk - p.r).squaredNorm() < S * S;
+  }
   ev[i] = e;
   cal.update(i, now + best);
 }

@@ -38,6 +38,7 @@ class Kernel {
     std::int32_t partner = -1;  // grain (kPair), face index (kFace, kApex) or effect (kEffect)
     std::uint32_t partner_count = 0;
     Kind kind = kCube;
+    bool at_once = false;  // kPair: the pair overlaps (round-off) and approaches; collide now
   };
 
   // The assembly completes construction: rebase(0) from a State, resync(false) from an image.

@@ -49,6 +49,7 @@ class Loop final : public Kernel<D, M> {
             this->predict(i);
             continue;
           }
+          counters.collide_now += e.at_once;
           collide(i, e.partner);
           break;
         case kFace:

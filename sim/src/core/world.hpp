@@ -45,9 +45,15 @@ struct State {
 struct Counters {
   long long events = 0, collisions = 0, face_hits = 0, cube_exits = 0, stale = 0;
   long long tc_elastic = 0, rests = 0, apexes = 0, grazing = 0, reentries = 0, rebases = 0;
-  long long overlapping = 0;    // collisions of pairs found overlapping by round-off (collide now)
-  long long entry_retries = 0;  // failed entry attempts from the sieve's waiting line
-  long long waiting_max = 0;    // most grains ever waiting at once
+  // Pair collisions at which the centres, advanced to the predicted time, are closer than contact:
+  // round-off in the predicted time, by any amount up to overlap_tolerance (about half of the
+  // collisions of a dense chute).
+  long long overlapping = 0;
+  // Pair collisions made at once because their prediction found the pair overlapping by round-off
+  // and approaching: the collide-now rule of core/roots.hpp acting (not counted when stale).
+  long long collide_now = 0;
+  long long entry_retries = 0;      // failed entry attempts from the sieve's waiting line
+  long long waiting_max = 0;        // most grains ever waiting at once
   long long sleeps = 0, wakes = 0;  // rest rule: grains put to sleep, sleepers woken
   long long sleeper_hits = 0;       // collisions with a sleeping grain that did not wake it
   long long landings = 0;           // sleeps of grains that met a sleeper at v_n <= sleep_speed
