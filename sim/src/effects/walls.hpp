@@ -1,6 +1,7 @@
-// Boundaries: a face is a plane x_axis = 0 or L_axis plus a response. reflecting: v_n -> -mu v_n;
-// lossy: also v_y -> (1 - loss) v_y; sieve: reflect with probability p, else leave for the waiting
-// line above the lid.
+// Boundaries as a world describes them: a face is a plane x_axis = 0 or L_axis plus the kind of
+// its response and the response's parameters. reflecting: v_n -> -mu v_n; lossy: also
+// v_y -> (1 - loss) v_y; sieve: reflect with probability p, else leave for the waiting line above
+// the lid (the responses: effects/responses.hpp, effects/sieve.hpp).
 #pragma once
 #include <array>
 #include <string_view>
