@@ -104,7 +104,7 @@ variants:
   # The experiments of the target `claims` (figures/claims.py; run at the long scale): each
   # differs from a committed run of paper/data/ in the settings named. The 2D experiments measure
   # 750 time units after the warm-up, half the committed runs' 1500 (their cost here), so their
-  # errors are larger.
+  # errors are larger. mu = 0.7 and the std-15% reading have one seed (the time left here).
   # constant restitution needs the TC model (tc = 1e-4, far below the tau window [0.01, 0.1]):
   # without it mu = 0.5 collapses (more than 1e7 events per grain per time unit at t = 3.9)
   claim_mu05:
@@ -114,7 +114,7 @@ variants:
   claim_mu07:
     runs: [spheres2d_poly15]
     set: ['restitution={ law = "constant", mu = 0.7, tc = 1e-4 }']
-    settings: {duration2d: 750.0}
+    settings: {duration2d: 750.0, seeds: [1]}
   claim_mu09:
     runs: [spheres2d_poly15]
     set: ['restitution={ law = "constant", mu = 0.9, tc = 1e-4 }']
@@ -127,7 +127,7 @@ variants:
   claim_poly26:
     runs: [disks_poly15]
     set: [grains.polydispersity=0.26]
-    settings: {duration2d: 750.0}
+    settings: {duration2d: 750.0, seeds: [1]}
   # the size study: the 3D chute at widths 8a, 24a, 32a beside the committed 16a
   claim_width08:
     runs: [spheres3d_poly15]

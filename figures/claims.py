@@ -194,9 +194,11 @@ NOT_SUPPORTED = {
     "geometries": "contradicted: alpha over tau in [0.01, 0.1] = 2.16 +- 0.01 (disks), 2.34 +- "
                   "0.01 (spheres in 2D), 2.01 +- 0.01 (spheres in 3D, 16a wide): spread 0.33, "
                   "bound 0.12; the KS tails 3.45, 3.66, 4.03 differ too",
-    "polydispersity": "not resolved at this size: 1% 1.78 +- 0.03 against monodisperse 1.73 +- "
-                      "0.02 (|diff| 0.05, bound 0.12), but the 8a x 8a monodisperse column did "
-                      "not crystallize (smallest bulk phi 0.581); 7.5% not yet run",
+    "polydispersity": "not resolved at this size: (a) holds, 7.5% against 15% is 2.22 +- 0.01 "
+                      "against 2.16 +- 0.01 (disks) and 2.31 +- 0.01 against 2.34 +- 0.01 "
+                      "(spheres in 2D), bound 0.12; (b) 1% 1.78 +- 0.03 against monodisperse "
+                      "1.73 +- 0.02 (|diff| 0.05, bound 0.12), but the 8a x 8a monodisperse "
+                      "column did not reach phi 0.64 (smallest bulk phi 0.581)",
     "location": "contradicted: across the glass regions alpha runs 2.16-2.28 (disks, 4 "
                 "regions), 2.34-2.65 (spheres in 2D), 1.91-2.15 (spheres in 3D), errors "
                 "0.01-0.03; the highest region (h200) is the steepest in 2D and 3D",
@@ -214,6 +216,13 @@ NOT_SUPPORTED = {
                   "fluid layer, outside (0.8, 1.25)",
     "kurtosis": "contradicted: kurtosis of v_y in the glass 2.92 +- 0.03, within 0.3 of the "
                 "Gaussian 3 (fluid 3.11 +- 0.02)",
+    "order": "contradicted: where the grains crystallized (bond order; ordered fraction > 0.5) "
+             "alpha over tau in [0.01, 0.1] is 2.19 +- 0.02 (monodisperse disks), 1.79 +- 0.02 "
+             "(monodisperse 3D), 2.36 +- 0.01 (7.5% spheres in 2D), far from 4; the 15% disks "
+             "and spheres in 2D are about half ordered (0.52, 0.58), the 15% 3D glass not (0.00)",
+    "poly_reading": "not resolved at this size: disks with radii in a(1 +- 0.15) give 2.16 +- "
+                    "0.01, with a std of 15% 2.14 +- 0.02: equal (bound 0.12), both 11 "
+                    "tolerances from 2.81",
     "wall_hits": "contradicted: front/back-wall intervals of spheres in 2D above J_c = 2 give "
                  "alpha = 0.38 +- 0.11 over tau in [0.01, 0.1] (uncut 0.71 +- 0.02), outside "
                  "(1.4, 1.6); the KS tail of the cut intervals gives 1.40 +- 0.02 from tau = "

@@ -76,7 +76,7 @@ def reading(d, run):
     prof, _ = glass_region(d, run)
     top = column_top(prof) if prof is not None else math.nan
     glass = glass_order(d, run)
-    return dict(alpha=glass_alpha(d, run), phi=cp.phi_glass(prof) if prof is not None else
+    return dict(alpha=glass_alpha(d, run), phi=cp.phi_glass(prof)[0] if prof is not None else
                 math.nan, top=top, ordered=glass)
 
 
@@ -84,7 +84,7 @@ def column_top(prof):
     """Height (a) of the highest slab with phi above half the glass's: the top of the column."""
     phi = np.nanmean(np.atleast_2d(prof["phi"]), axis=0)
     y = prof["y"][0]
-    g = cp.phi_glass(prof)
+    g = cp.phi_glass(prof)[0]
     above = np.nonzero(phi > 0.5 * g)[0] if math.isfinite(g) else []
     return float(y[above[-1]]) if len(above) else math.nan
 

@@ -47,6 +47,11 @@ ORDERED, DISORDERED = 0.5, 0.2  # ordered fraction of a region: ordered above, d
 SIZE_NUMBERS = ("freefall_accel", "wall_weight", "wall_weight_local", "phi_glass_poly15",
                 "alpha_window_spheres3d", "alpha_glass_spheres3d", "fluid_layer")
 SIZE_WIDTHS = (8.0, 16.0, 24.0, 32.0)
+# Added after the 32a run was seen (it formed no column: a third of its grains wait in the
+# sieve's line and the box holds a uniform stream at phi ~ 0.3): a width whose glass phi is below
+# COLUMN_PHI has no column; its numbers are shown apart and left out of the fit, and the verdict
+# at 32a then uses the fit's value there.
+COLUMN_PHI = 0.5
 
 
 def threshold(ea, eb):

@@ -27,6 +27,10 @@ def panel(ax, key, v):
     pts = np.array(v["points"], float)
     if len(pts):
         ax.errorbar(pts[:, 0], pts[:, 1], pts[:, 2], ls="none", **style.series(0))
+    apart = np.array(v.get("no_column", []), float)
+    if len(apart):
+        ax.plot(apart[:, 0], apart[:, 1], ls="none", marker="o", mfc="none",
+                mec=style.COLOURS[2], label="no column")
     f = v["fit"]
     if f:
         w = np.linspace(7.0, 34.0, 60)
@@ -36,7 +40,7 @@ def panel(ax, key, v):
         ax.axhspan(*tol, color="0.88", lw=0, zorder=0)
     ax.set(xlabel="width $W$ ($a$)", xticks=[8, 16, 24, 32])
     ax.set_title(NAMES[key], fontsize=style.SMALL + 0.5)
-    style.note(ax, v["verdict"], y=0.06)
+    style.note(ax, v["verdict"], y=0.95, va="top")
 
 
 def tex_table(study):
@@ -45,20 +49,23 @@ def tex_table(study):
     head = " & ".join(f"${float(w):g}a$" for w in widths)
     rows = []
     for k, v in study["numbers"].items():
-        at = {f"{w:g}": (q, e) for w, q, e in v["points"]}
-        cells = " & ".join(
-            (f"{at[w][0]:.3g}" if w in at else "---") for w in widths)
+        at = {f"{w:g}": f"{q:.3g}" for w, q, e in v["points"]}
+        at.update({f"{w:g}": f"({q:.3g})" for w, q, e in v.get("no_column", [])})
+        cells = " & ".join(at.get(w, "---") for w in widths)
         f = v["fit"]
         fit = f"{f['at32']:.3g} $\\pm$ {f['at32_err']:.2g}" if f else "---"
-        rows.append(f"{NAMES[k]} & {CHECKS[k]['published']} & {cells} & {fit} & "
+        pub = CHECKS[k]["published"].replace("+-", "$\\pm$").replace("~", "$\\sim$")
+        rows.append(f"{NAMES[k]} & {pub} & {cells} & {fit} & "
                     f"{v['verdict']} \\\\")
     lengths = ", ".join(f"${float(w):g}a$: {study['widths'][w]['duration']:g} "
                         f"($\\times${study['widths'][w]['seeds']})" for w in widths)
     return (
         "\\begin{table*}\n\\caption{The size study: the 3D chute's numbers against its width "
         "(measured time per run in $\\sqrt{a/g}$ and seeds: " + lengths + "). Fit: $q_\\infty "
-        "+ c/W$ at $W = 32a$. Verdict: reproduced at $32a$, or whether the deviation shrinks, "
-        "grows or stays flat ($|c| \\le 2\\sigma_c$) toward the letter's size.}\n"
+        "+ c/W$ over the widths with a column, at $W = 32a$; in parentheses: a width that formed no "
+        "column (left out of the fit). Verdict: reproduced at $32a$ (or the fit inside the "
+        "tolerance there), or whether the deviation shrinks, grows or stays flat "
+        "($|c| \\le 2\\sigma_c$) toward the letter's size.}\n"
         "\\label{tab:size}\n\\small\n\\begin{tabular}{ll" + "r" * len(widths) + "ll}\n\\toprule\n"
         f"number & letter & {head} & fit at $32a$ & verdict \\\\\n\\midrule\n"
         + "\n".join(rows).replace("%", "\\%") + "\n\\bottomrule\n\\end{tabular}\n\\end{table*}\n")
@@ -77,8 +84,8 @@ def main():
     for ax, (k, v) in zip(axes, study["numbers"].items()):
         panel(ax, k, v)
     axes[-1].axis("off")
-    axes[-1].text(0.0, 0.5, "points: runs (seed errors)\nline: $q_\\infty + c/W$\ngrey: the "
-                  "letter's tolerance", fontsize=style.SMALL, va="center")
+    axes[-1].text(0.0, 0.5, "points: runs (seed errors)\nopen: no column formed\n(left out of the fit)\n"
+                  "line: $q_\\infty + c/W$\ngrey: the letter's tolerance", fontsize=style.SMALL, va="center")
     fig.tight_layout()
     style.save(fig, a.out, "3D chute, committed 16a runs and claim experiments (paper/data)")
     os.makedirs(os.path.dirname(os.path.abspath(a.table)), exist_ok=True)

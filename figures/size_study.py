@@ -16,7 +16,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import measure  # noqa: E402
 import runs  # noqa: E402
-from claims_rules import SIZE_NUMBERS, SIZE_WIDTHS  # noqa: E402
+from claims_rules import COLUMN_PHI, SIZE_NUMBERS, SIZE_WIDTHS  # noqa: E402
 from published import CHECKS  # noqa: E402
 
 RUN = "spheres3d_poly15"
@@ -45,6 +45,21 @@ def measure_width(d):
     return out
 
 
+def column_state(d):
+    """(has a column, glass phi, mean grains in the sieve's waiting line / N) of the 3D chute in
+    folder d: a width whose glass phi is below COLUMN_PHI has no column (claims_rules.py)."""
+    import checks_profiles as cp
+    import h5py
+    prof = cp.profile(d, RUN)
+    phi = cp.phi_glass(prof)[0] if prof is not None else math.nan
+    line = []
+    for path in runs.seed_files(d, RUN):
+        with h5py.File(path, "r") as f:
+            line.append(float(f["run"].attrs.get("sieve_waiting_mean", 0.0))
+                        / len(f["snapshot/radius"]) if "snapshot" in f else math.nan)
+    return bool(phi >= COLUMN_PHI), float(phi), float(np.mean(line))
+
+
 def length_of(d):
     """(measured time per run, seeds) of the 3D chute in folder d."""
     info = runs.info(d, RUN)
@@ -62,13 +77,18 @@ def fit(widths, values, errs):
                 at32=float(at @ p), at32_err=float(math.sqrt(at @ cov @ at)))
 
 
-def trend(key, q32, f):
-    """The rule's verdict on one number (claims_rules.py)."""
+def trend(key, q32, f, from_fit=False, values=()):
+    """The rule's verdict on one number (claims_rules.py); from_fit: q32 is the fit's value at
+    32a (no 32a run with a column); values: every measured value (used when there is no fit)."""
     tol = CHECKS[key]["tolerance"]
-    if tol is None or not math.isfinite(q32):
-        return "no tolerance" if tol is None else "not measured"
+    if tol is None:
+        return "no tolerance"
+    if f is None and values and all(tol[0] <= v <= tol[1] for v in values):
+        return "reproduced at every width"
+    if not math.isfinite(q32):
+        return "not measured"
     if tol[0] <= q32 <= tol[1]:
-        return "reproduced at 32a"
+        return "fit inside at 32a" if from_fit else "reproduced at 32a"
     if f is None or not abs(f["c"]) > 2 * f["c_err"]:
         return "flat"
     # growing W lowers c / W: q moves by -c; toward the tolerance if that reduces the distance
@@ -82,18 +102,27 @@ def study(data):
         d = folder(data, w)
         m = measure_width(d)
         if m:
-            per[w] = dict(numbers=m, length=length_of(d))
+            per[w] = dict(numbers=m, length=length_of(d), column=column_state(d))
     out = dict(widths={f"{w:g}": dict(numbers=v["numbers"], duration=v["length"][0],
-                                      seeds=v["length"][1]) for w, v in per.items()},
+                                      seeds=v["length"][1], column=v["column"][0],
+                                      phi_glass=v["column"][1], waiting=v["column"][2])
+                       for w, v in per.items()},
                numbers={})
+    fitted = [w for w in per if per[w]["column"][0]]  # widths without a column: not fitted
     for k in SIZE_NUMBERS:
-        pts = [(w, *per[w]["numbers"][k]) for w in per if math.isfinite(per[w]["numbers"][k][0])]
+        pts = [(w, *per[w]["numbers"][k]) for w in fitted if math.isfinite(per[w]["numbers"][k][0])]
         known = [e for _, _, e in pts if math.isfinite(e) and e > 0]
         fill = max(known) if known else math.nan  # one-seed widths take the largest seed error
         pts = [(w, v, e if math.isfinite(e) and e > 0 else fill) for w, v, e in pts]
         f = fit(*zip(*pts)) if len(pts) >= 3 and math.isfinite(fill) else None
         q32 = next((v for w, v, _ in pts if w == 32.0), math.nan)
-        out["numbers"][k] = dict(points=pts, fit=f, value_32=q32, verdict=trend(k, q32, f),
+        from_fit = not math.isfinite(q32) and f is not None  # 32a not run or without a column
+        if from_fit:
+            q32 = f["at32"]
+        verdict = trend(k, q32, f, from_fit, [v for _, v, _ in pts])
+        out["numbers"][k] = dict(points=pts, fit=f, value_32=q32, verdict=verdict,
+                                 no_column=[(w, *per[w]["numbers"][k]) for w in per
+                                            if w not in fitted],
                                  published=CHECKS[k]["published"],
                                  tolerance=CHECKS[k]["tolerance"])
     return out
