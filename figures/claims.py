@@ -12,6 +12,7 @@ rules and thresholds are in figures/claims_rules.py.
 """
 import argparse
 import json
+import pathlib
 import os
 import sys
 
@@ -22,6 +23,7 @@ sys.path.insert(0, HERE)
 import runs  # noqa: E402
 sys.path.insert(0, os.path.join(HERE, "..", "rules"))
 import scales  # noqa: E402  (the claim variants of config/config.yaml)
+import scenes  # noqa: E402,F401  (the scenes the planner costs: planner_minutes)
 from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CUTOFF_WALL, ISOTROPIC,  # noqa: E402,F401
                           NOT_RUN, SEEDS, SUPPORTED, UNRESOLVED, combine, equal, result)
 from claims_committed import COMMITTED  # noqa: E402
@@ -51,6 +53,7 @@ CLAIMS = {
                    f"{SEEDS}, against the committed 15% runs; (b) spheres3d_poly01 against "
                    "spheres3d_mono (8a x 8a, 1 seed): alpha over TAU_WINDOW in each glass region",
         variants=["claim_poly075"],
+        resolve=[("spheres3d_mono", {"width3d": 16.0}, 1, "")],
         rule="(a) alpha equal (shared rule) to the 15% runs; (b) supported if the two differ; "
              "if they do not and the monodisperse column did not crystallize (smallest bulk "
              "phi <= CRYSTAL_PHI_3D), not resolved at this size; else contradicted"),
@@ -86,6 +89,10 @@ CLAIMS = {
         experiment="disks_mono, spheres3d_mono (1 seed): the published crystal checks (alpha "
                    "over TAU_WINDOW and the KS-chosen tail), smallest bulk phi in 3D",
         runs=[(f"spheres2d_mono, {SEEDS}", 2)],
+        resolve=[("spheres2d_mono", {}, 2, "monodisperse spheres in 2D hit the front and back "
+                  "walls about a thousand times as often as polydisperse ones: config/config.yaml"
+                  " records about two core-hours per run"),
+                 ("spheres3d_mono", {"width3d": 16.0}, 1, "")],
         rule="per geometry: in 3D, not resolved at this size if the column did not crystallize "
              "(smallest bulk phi <= CRYSTAL_PHI_3D); supported if both readings lie in the "
              f"published crystal tolerance {ALPHA_CRYSTAL['tolerance']}, contradicted if both "
@@ -259,6 +266,43 @@ def predicted(data):
         return {k: v.get("predicted_minutes") for k, v in json.load(f)["runs"].items()}
 
 
+def planner_minutes(run, settings):
+    """The planner's wall-clock minutes here (figures/plan.py) for one run of `run` at the long
+    scale with the scale settings `settings` replaced, and its notes on borrowed polydispersity;
+    (None, []) when it cannot plan it (no binary to resolve the scene, or no runs of the
+    geometry)."""
+    import tempfile
+
+    import plan
+    import scenes
+    s = dict(scales.settings(run, "long", 1), **{k: v for k, v in settings.items()})
+    if "width3d" in settings:
+        s["width"] = settings["width3d"]
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "scene.toml")
+            scenes.write(pathlib.Path(path), "# planned", scenes.build_from(run, s))
+            summary = plan.scene_summary(path)
+        with open(plan.DEFAULT_STUDY) as f:
+            p = plan.plan(json.load(f), summary, {})
+        return p["wall_seconds_own"] / 60, [n for n in p["notes"] if "nearest" in n]
+    except (OSError, ValueError):
+        return None, []
+
+
+def resolve_text(c):
+    """What would resolve a claim not resolved here: runs (run, scale settings, seeds, caveat)
+    with the planner's cost."""
+    out = []
+    for run, settings, n, note in c.get("resolve", []):
+        m, notes = planner_minutes(run, settings)
+        size = f" at {settings['width3d']:g}a" if "width3d" in settings else ""
+        out.append(f"{run}{size}, {n} seed{'s' if n > 1 else ''}: " +
+                   (f"planner {n} x {m:.0f} min" if m is not None else "planner: no estimate")
+                   + "".join(f" ({x})" for x in notes + ([note] if note else [])))
+    return "would resolve: " + "; ".join(out) if out else ""
+
+
 def runs_text(data, c):
     """The cost of a claim's experiments: per variant, its runs, the planner's prediction and
     the wall-clock minutes they took here; and the runs that would resolve what is not run,
@@ -282,7 +326,10 @@ def runs_text(data, c):
 
 def row(data, key, r):
     c = CLAIMS[key]
-    exp = "; ".join(x for x in (c.get("experiment", ""), runs_text(data, c)) if x)
+    parts = [c.get("experiment", ""), runs_text(data, c)]
+    if r["verdict"] == UNRESOLVED:
+        parts.append(resolve_text(c))
+    exp = "; ".join(x for x in parts if x)
     return (f"{tex(c['claim'])} & {tex(exp)} & {tex(r['result']) or '---'} & "
             f"{tex(r['verdict'])} \\\\")
 

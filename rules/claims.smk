@@ -46,6 +46,8 @@ rule claims_generated:
         runs=[ancient(f"paper/data/{r}_s{s}.h5") for r, s in all_runs(LONG)],
         claims=claim_files(),
         predicted=ancient("paper/data/claims/predicted.json"),
+        binary=ancient("build/bin/chute"),  # the planner resolves scenes with `chute check`
+        planner=["figures/plan.py", "rules/scenes.py"],
         script="figures/claims.py",
         modules=["figures/claims_rules.py", "figures/claims_committed.py",
                  "figures/claims_experiments.py", "figures/order.py"],
