@@ -17,7 +17,7 @@ class Loop final : public Kernel<D, M> {
   using K = Kernel<D, M>;
 
  public:
-  using K::kGravity, K::kGrowth, K::kPair, K::kFace, K::kApex, K::kCube, K::kEffect;
+  using K::kGrowth, K::kPair, K::kFace, K::kApex, K::kCube, K::kEffect;
   using K::w, K::grains, K::mass, K::count, K::ev, K::cal, K::nb, K::now, K::origin, K::t_rebase,
       K::counters, K::tally, K::pair_sinks, K::face_sinks, K::id, K::on_ticks;
   using typename K::Event;
