@@ -1,7 +1,7 @@
 """Fig. S2, the claims as experiments (figures/claims.py): (a) alpha in the glass against the
 restitution (constant mu, spheres in 2D) beside Eq. 2; (b) alpha against the radius spread;
-(c) N(tau) where the grains crystallized and where they did not, in one run (bond order,
-figures/order.py); (d) N(tau) of the three geometries' glass against tau / <tau>.
+(c) N(tau) in the most and the least ordered region of the dense column of one run (bond
+order, figures/order.py); (d) N(tau) of the three geometries' glass against tau / <tau>.
 
     /usr/bin/python3 figures/figS2_claims.py --data paper/data --out results/committed/figures/figS2
 """
@@ -14,6 +14,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import checks_collisions as cc  # noqa: E402
+import checks_profiles as cp  # noqa: E402
 import claims_experiments as ce  # noqa: E402
 import runs  # noqa: E402
 import style  # noqa: E402
@@ -59,7 +60,7 @@ def spread_panel(ax, data):
             ax.errorbar(x, y, e, ls="-", lw=0.6, **style.series(k), label=style.GEOMETRY[g])
     band(ax, *ALPHA_GLASS["tolerance"], "letter: 2.81")
     ax.set(xlabel="radius std / mean", ylabel=r"$\alpha$, $\tau\in[0.01,0.1]$")
-    ax.legend(loc="lower right")
+    ax.legend(loc="center right")
 
 
 def histogram(ax, d, run, region, k, label, scale=False):
@@ -74,8 +75,28 @@ def histogram(ax, d, run, region, k, label, scale=False):
     ax.plot(x, y, lw=0.9, color=style.COLOURS[k], label=label)
 
 
+def column_order(d, run):
+    """{region: ordered fraction} of the regions inside the dense column (profile phi > 0.5 at
+    the region's centre), from the first seed's final state."""
+    import numpy as np
+    import order
+    from claims_rules import ORDER, ORDER_HALF
+    prof = cp.profile(d, run)
+    path = runs.seed_files(d, run)[0]
+    got = order.ordered(path, ORDER)
+    if prof is None or got is None:
+        return {}
+    r, mask = got
+    y, phi = prof["y"][0], np.nanmean(np.atleast_2d(prof["phi"]), axis=0)
+    out = {}
+    for k, c in order.region_centres(path).items():
+        if np.interp(c[1], y, phi) > 0.5:
+            out[k] = (order.fraction_near(r, mask, c, ORDER_HALF)[0], 0)
+    return out
+
+
 def order_panel(ax, data):
-    o = ce.region_order(data, ORDER_RUN)
+    o = column_order(data, ORDER_RUN)
     if not o:
         style.note(ax, "no snapshot")
         return
