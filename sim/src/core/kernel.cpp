@@ -138,8 +138,17 @@ void Kernel<D, M>::predict(int i) {
         e.partner = -1;
       }
       t = pair_time_accelerated<D>(dr, dv, acc, S, best);
+    } else if constexpr (kGrowth) {
+      t = pair_time<D>(dr, dv, S, s_now, w.gamma);
     } else {
-      t = pair_time<D>(dr, dv, S, s_now, kGrowth ? w.gamma : 0.0);
+      // Relative motion is linear: f(t) = C + 2 b t + |dv|^2 t^2 >= C + 2 b t, so a receding pair
+      // (b >= 0) never meets and an approaching one not before C / (-2 b): beyond `best` (with a
+      // margin far above round-off in the root) it cannot win, and its root is not computed.
+      const double b = dr.dot(dv);
+      if (b >= 0.0) continue;
+      const double C = dr.squaredNorm() - S * S;
+      if (C >= -2.0 * b * best * (1.0 + 1e-9)) continue;
+      t = pair_exit_time(dv.squaredNorm(), b, C);
     }
     if (t < best) {
       best = t;
