@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -229,12 +228,28 @@ TYPED_TEST(NeighboursDim, ImageIsTheMinimumImage) {
   EXPECT_DOUBLE_EQ(std::fabs(nb.image(half)[0]), 3.5);  // a tie: either image is minimal
 }
 
-TYPED_TEST(NeighboursDim, OverfullListThrows) {
+// No fixed limit: a crowd in one cell (beyond the first widths of cell and list blocks, 8 and
+// 16 / 32) is listed in full, and the lists stay complete and symmetric through relisting.
+TYPED_TEST(NeighboursDim, CrowdedCellsAndListsWiden) {
   constexpr int D = TypeParam::value;
   const Box<D> b = make_box<D>(10.0, 0u);
-  const int n = Neighbours<D>::kCap + 2;
+  const int n = 100;
   Neighbours<D> nb;
   nb.setup(b.L, b.inv_period, 0.3, 0.6, n);
   for (int i = 0; i < n; ++i) nb.place(i, Vec<D>::Constant(5.0), 0.6);
-  EXPECT_THROW(nb.rebuild_all(n), std::runtime_error);
+  nb.rebuild_all(n);
+  for (int i = 0; i < n; ++i) ASSERT_EQ(nb.size(i), n - 1) << i;
+  for (int i = 0; i < n; i += 7) {
+    nb.place(i, Vec<D>::Constant(5.0 + 0.01 * i), 0.6);
+    nb.rebuild(i);
+  }
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(nb.size(i), n - 1) << i;
+    std::vector<int> got;
+    for (const std::int32_t* e = nb.begin(i); e != nb.end(i); ++e)
+      got.push_back(Neighbours<D>::partner(*e));
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(std::adjacent_find(got.begin(), got.end()), got.end()) << "duplicate in " << i;
+    EXPECT_FALSE(std::binary_search(got.begin(), got.end(), i));
+  }
 }

@@ -3,12 +3,14 @@
 // before one of them leaves its cube. Built from a cell grid keyed by the cube centres r0.
 // An entry packs the partner and its periodic image: (partner << 5) | image code; positions are
 // not wrapped while a grain stays in its cube, so the image of a listed pair cannot change.
+// Layout for the cache: a grain's list is one block, its count in the first slot; a cell is one
+// block of member indices, newest last; a cube's centre and pad share a record. Blocks widen
+// (every block at once) when one is full, so no list or cell has a fixed limit.
 #pragma once
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -18,8 +20,6 @@ namespace chute {
 template <int D>
 class Neighbours {
  public:
-  static constexpr int kCap = D == 2 ? 32 : 64;
-
   // L: box; inv_period: 1/L on periodic axes, 0 elsewhere; h: cube half-width;
   // reach: the largest padded radius any grain can have.
   void setup(const Vec<D>& L, const Vec<D>& inv_period, double h, double reach, int n) {
@@ -40,21 +40,20 @@ class Neighbours {
       for (int a = 0; a < 3; ++a, c /= 3)
         if (a < D) offset_[code][a] = (c % 3 - 1) * L[a];
     }
-    head_.assign(ncells_, -1);
-    next_.assign(n, -1);
-    prev_.assign(n, -1);
+    n_grains_ = n;
+    cell_width_ = kCellWidth;
+    cells_.assign(static_cast<std::size_t>(ncells_) * cell_width_, 0);
     cell_of_.assign(n, -1);
-    r0_.assign(n, Vec<D>::Zero());
-    pad_.assign(n, 0.0);
-    count_.assign(n, 0);
-    list_.assign(static_cast<std::size_t>(n) * kCap, 0);
+    cube_.assign(n, Cube{});
+    list_width_ = kListWidth;
+    list_.assign(static_cast<std::size_t>(n) * list_width_, 0);
   }
 
-  const Vec<D>& centre(int i) const { return r0_[i]; }
+  const Vec<D>& centre(int i) const { return cube_[i].r0; }
   void clear() {  // no grain placed, no lists
-    std::fill(head_.begin(), head_.end(), -1);
+    std::fill(cells_.begin(), cells_.end(), 0);
     std::fill(cell_of_.begin(), cell_of_.end(), -1);
-    std::fill(count_.begin(), count_.end(), 0);
+    for (int i = 0; i < n_grains_; ++i) block(i)[0] = 0;
   }
   int cell_count() const { return ncells_; }
   int cell_index(const Vec<D>& r) const {
@@ -63,12 +62,18 @@ class Neighbours {
     return idx;
   }
   double h() const { return h_; }
-  int size(int i) const { return count_[i]; }
-  const std::int32_t* begin(int i) const { return &list_[static_cast<std::size_t>(i) * kCap]; }
-  const std::int32_t* end(int i) const { return begin(i) + count_[i]; }
+  int size(int i) const { return block(i)[0]; }
+  const std::int32_t* begin(int i) const { return block(i) + 1; }
+  const std::int32_t* end(int i) const { return begin(i) + block(i)[0]; }
+  // Where grain i's list lives (to prefetch it).
+  const void* list_address(int i) const { return block(i); }
   static int partner(std::int32_t entry) { return entry >> 5; }
   // Offset to add to r_partner - r_i for the minimum image of a listed pair.
   const Vec<D>& offset(std::int32_t entry) const { return offset_[entry & 31]; }
+  // Bytes held, for the memory figures of the benchmarks.
+  std::size_t bytes() const {
+    return 4 * (cells_.size() + cell_of_.size() + list_.size()) + sizeof(Cube) * cube_.size();
+  }
 
   // Minimum-image difference b - a (periodic axes only).
   Vec<D> image(Vec<D> d) const {
@@ -79,43 +84,52 @@ class Neighbours {
   // Re-centre i's cube at r (already wrapped into the box) with padded radius pad; relink.
   void place(int i, const Vec<D>& r, double pad) {
     unlink(i);
-    r0_[i] = r;
-    pad_[i] = pad;
+    cube_[i] = Cube{r, pad};
     const int c = cell_index(r);
     cell_of_[i] = c;
-    prev_[i] = -1;
-    next_[i] = head_[c];
-    if (head_[c] >= 0) prev_[head_[c]] = i;
-    head_[c] = i;
+    std::int32_t* m = cell(c);
+    if (m[0] == cell_width_ - 1) {
+      widen(cells_, ncells_, cell_width_);
+      m = cell(c);
+    }
+    m[++m[0]] = i;
   }
 
   // Rebuild i's list after place(): drop i from old partners, scan the cells around r0_i.
   void rebuild(int i) {
+    for (const std::int32_t* k = begin(i); k != end(i); ++k) __builtin_prefetch(block(partner(*k)));
     for (const std::int32_t* k = begin(i); k != end(i); ++k) remove_from(partner(*k), i);
-    count_[i] = 0;
-    for_cells_around(r0_[i], [&](int j) {
-      if (j != i) link(i, j);
+    block(i)[0] = 0;
+    // Gather the candidates first and ask for their cubes at once: the misses overlap.
+    scratch_.clear();
+    for_cells_around(cube_[i].r0, [&](int j) {
+      if (j != i) {
+        __builtin_prefetch(&cube_[j]);
+        scratch_.push_back(j);
+      }
     });
+    for (const int j : scratch_) link(i, j);
   }
 
   // Take i out of the grid and out of every list (a grain leaving the box); place() puts it back.
   void remove(int i) {
     for (const std::int32_t* k = begin(i); k != end(i); ++k) remove_from(partner(*k), i);
-    count_[i] = 0;
+    block(i)[0] = 0;
     unlink(i);
   }
 
   // All lists from scratch (after every grain in the box was placed; unplaced grains get none).
   void rebuild_all(int n) {
-    std::fill(count_.begin(), count_.end(), 0);
+    for (int i = 0; i < n; ++i) block(i)[0] = 0;
     for (int i = 0; i < n; ++i)
       if (cell_of_[i] >= 0)
-        for_cells_around(r0_[i], [&](int j) {
+        for_cells_around(cube_[i].r0, [&](int j) {
           if (j > i) link(i, j);
         });
   }
 
-  // Call f(j) for every grain whose cube centre lies in the 3^D cells around point r.
+  // Call f(j) for every grain whose cube centre lies in the 3^D cells around point r, each cell's
+  // members newest first.
   template <class F>
   void for_cells_around(const Vec<D>& r, F&& f) const {
     std::array<int, D> c;
@@ -143,28 +157,57 @@ class Neighbours {
       while (a < D && ++o[a] > 1) o[a++] = -1;
       if (a == D) break;
     }
-    for (int q = 0; q < nc; ++q)
-      for (int j = head_[cells[q]]; j >= 0; j = next_[j]) f(j);
+    for (int q = 0; q < nc; ++q) {
+      const std::int32_t* m = cell(cells[q]);
+      for (int k = m[0]; k >= 1; --k) f(m[k]);
+    }
   }
 
  private:
+  static constexpr int kListWidth =
+      D == 2 ? 16 : 32;                 // first width of a list block (count + entries)
+  static constexpr int kCellWidth = 8;  // first width of a cell block (count + members)
+  struct Cube {
+    Vec<D> r0 = Vec<D>::Zero();  // centre
+    double pad = 0.0;            // padded radius of the grain it holds
+  };
+
+  std::int32_t* block(int i) { return &list_[static_cast<std::size_t>(i) * list_width_]; }
+  const std::int32_t* block(int i) const {
+    return &list_[static_cast<std::size_t>(i) * list_width_];
+  }
+  std::int32_t* cell(int c) { return &cells_[static_cast<std::size_t>(c) * cell_width_]; }
+  const std::int32_t* cell(int c) const {
+    return &cells_[static_cast<std::size_t>(c) * cell_width_];
+  }
+  // Every block of v (count blocks of width w) twice as wide, contents kept.
+  static void widen(std::vector<std::int32_t>& v, int count, int& w) {
+    const int w2 = 2 * w;
+    v.resize(static_cast<std::size_t>(count) * w2);
+    for (int b = count - 1; b >= 0; --b) {
+      std::int32_t* from = &v[static_cast<std::size_t>(b) * w];
+      std::int32_t* to = &v[static_cast<std::size_t>(b) * w2];
+      std::copy_backward(from, from + w, to + w);
+    }
+    w = w2;
+  }
   int axis_cell(double x, int a) const {
     const int k = static_cast<int>(std::floor(x / cell_[a]));
     return std::min(std::max(k, 0), n_[a] - 1);
   }
-  void unlink(int i) {
+  void unlink(int i) {  // out of its cell, the order of the others kept
     const int c = cell_of_[i];
     if (c < 0) return;
-    if (prev_[i] >= 0)
-      next_[prev_[i]] = next_[i];
-    else
-      head_[c] = next_[i];
-    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    std::int32_t* m = cell(c);
+    int k = 1;
+    while (m[k] != i) ++k;
+    std::copy(m + k + 1, m + m[0] + 1, m + k);
+    --m[0];
     cell_of_[i] = -1;
   }
   // List i and j for each other if their cubes come closer than the sum of the pads.
   void link(int i, int j) {
-    Vec<D> d = r0_[j] - r0_[i];
+    Vec<D> d = cube_[j].r0 - cube_[i].r0;
     int code = 0, place = 1;
     double s2 = 0.0;
     for (int a = 0; a < D; ++a, place *= 3) {
@@ -174,23 +217,22 @@ class Neighbours {
       const double gap = std::max(0.0, std::abs(d[a]) - 2.0 * h_);
       s2 += gap * gap;
     }
-    const double reach = (pad_[i] + pad_[j]) * (1.0 + 1e-9);
+    const double reach = (cube_[i].pad + cube_[j].pad) * (1.0 + 1e-9);
     if (s2 >= reach * reach) return;
     push(i, (j << 5) | code);
     push(j, (i << 5) | (kMirror - code));
   }
   static constexpr int kMirror = D == 2 ? 8 : 26;  // code of the opposite image
   void push(int i, std::int32_t entry) {
-    if (count_[i] == kCap)
-      throw std::runtime_error("neighbour list of grain " + std::to_string(i) + " exceeds " +
-                               std::to_string(kCap) + " entries: lower run.shell");
-    list_[static_cast<std::size_t>(i) * kCap + count_[i]++] = entry;
+    if (block(i)[0] == list_width_ - 1) widen(list_, n_grains_, list_width_);
+    std::int32_t* b = block(i);
+    b[++b[0]] = entry;
   }
   void remove_from(int k, int i) {
-    std::int32_t* b = &list_[static_cast<std::size_t>(k) * kCap];
-    for (int q = 0; q < count_[k]; ++q)
+    std::int32_t* b = block(k);
+    for (int q = 1; q <= b[0]; ++q)
       if (partner(b[q]) == i) {
-        b[q] = b[--count_[k]];
+        b[q] = b[b[0]--];
         return;
       }
   }
@@ -199,10 +241,10 @@ class Neighbours {
   double h_ = 0.0;
   std::array<int, D> n_{}, stride_{};
   std::array<double, D> cell_{};
-  int ncells_ = 0;
-  std::vector<std::int32_t> head_, next_, prev_, cell_of_, count_, list_;
-  std::vector<Vec<D>> r0_;
-  std::vector<double> pad_;
+  int ncells_ = 0, n_grains_ = 0, cell_width_ = kCellWidth, list_width_ = kListWidth;
+  std::vector<std::int32_t> cells_, cell_of_, list_;
+  std::vector<Cube> cube_;
+  std::vector<int> scratch_;  // rebuild(): the candidates around a cube
   std::array<Vec<D>, 27> offset_{};
 };
 
