@@ -248,6 +248,7 @@ void Kernel<D, M>::resync(bool wrap_first) {
     }
   }
   resynced();
+  cal.retune(now);
 }
 
 // Storage order follows the cell grid, so a grain's neighbours sit nearby in memory (counting
