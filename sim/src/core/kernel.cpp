@@ -144,10 +144,9 @@ void Kernel<D, M>::predict(int i) {
       // Relative motion is linear: f(t) = C + 2 b t + |dv|^2 t^2 >= C + 2 b t, so a receding pair
       // (b >= 0) never meets and an approaching one not before C / (-2 b): beyond `best` (with a
       // margin far above round-off in the root) it cannot win, and its root is not computed.
-      const double b = dr.dot(dv);
-      if (b >= 0.0) continue;
-      const double C = dr.squaredNorm() - S * S;
-      if (C >= -2.0 * b * best * (1.0 + 1e-9)) continue;
+      // One branch for both tests, mostly taken: easier to predict than b >= 0 alone.
+      const double b = dr.dot(dv), C = dr.squaredNorm() - S * S;
+      if ((b >= 0.0) | (C >= -2.0 * b * best * (1.0 + 1e-9))) continue;
       t = pair_exit_time(dv.squaredNorm(), b, C);
     }
     if (t < best) {
