@@ -132,30 +132,35 @@ class Neighbours {
   // members newest first.
   template <class F>
   void for_cells_around(const Vec<D>& r, F&& f) const {
-    std::array<int, D> c;
-    for (int a = 0; a < D; ++a) c[a] = axis_cell(r[a], a);
-    int cells[27], nc = 0;
-    std::array<int, D> o;
-    o.fill(-1);
-    while (true) {
-      int idx = 0;
-      bool ok = true;
-      for (int a = 0; a < D && ok; ++a) {
-        int k = c[a] + o[a];
-        if (inv_period_[a] != 0.0)
-          k = (k + n_[a]) % n_[a];
-        else if (k < 0 || k >= n_[a])
-          ok = false;
-        idx += k * stride_[a];
-      }
-      if (ok) {
+    // Per axis the cells at offsets -1, 0, +1 (wrapped on a periodic axis, dropped past a wall,
+    // each once when the grid is narrower than 3); their products, axis 0 fastest.
+    int axis_cells[D][3] = {}, na[D] = {};
+    for (int a = 0; a < D; ++a) {
+      const int c = axis_cell(r[a], a);
+      na[a] = 0;
+      for (int o = -1; o <= 1; ++o) {
+        int k = c + o;
+        if (inv_period_[a] != 0.0) {
+          if (k < 0) k += n_[a];
+          if (k >= n_[a]) k -= n_[a];
+        } else if (k < 0 || k >= n_[a]) {
+          continue;
+        }
+        k *= stride_[a];
         bool seen = false;
-        for (int q = 0; q < nc; ++q) seen |= cells[q] == idx;
-        if (!seen) cells[nc++] = idx;
+        for (int q = 0; q < na[a]; ++q) seen |= axis_cells[a][q] == k;
+        if (!seen) axis_cells[a][na[a]++] = k;
       }
-      int a = 0;
-      while (a < D && ++o[a] > 1) o[a++] = -1;
-      if (a == D) break;
+    }
+    int cells[27], nc = 0;
+    if constexpr (D == 2) {
+      for (int y = 0; y < na[1]; ++y)
+        for (int x = 0; x < na[0]; ++x) cells[nc++] = axis_cells[0][x] + axis_cells[1][y];
+    } else {
+      for (int z = 0; z < na[2]; ++z)
+        for (int y = 0; y < na[1]; ++y)
+          for (int x = 0; x < na[0]; ++x)
+            cells[nc++] = axis_cells[0][x] + axis_cells[1][y] + axis_cells[2][z];
     }
     for (int q = 0; q < nc; ++q) {
       const std::int32_t* m = cell(cells[q]);
