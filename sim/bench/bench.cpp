@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "app/run.hpp"
 #include "core/engine.hpp"
 #include "core/prepare.hpp"
 #include "io/build.hpp"
 #include "io/h5_reader.hpp"
-#include "io/run.hpp"
 #include "io/scene.hpp"
 
 namespace chute {
@@ -147,8 +147,8 @@ void soak(const std::string& path, double events, double every_s) {
   std::printf("# (f) soak %s: %lld grains, %.3g events\n", path.c_str(),
               static_cast<long long>(sc.grains ? sc.grains->count : 0), events);
   std::printf(
-      "# wall_s events sim_time max_overlap events/s RSS_MB tc_elastic overlapping "
-      "floor_rests grazing apexes\n");
+      "# wall_s events sim_time max_overlap events/s RSS_MB tc_elastic collide_now "
+      "overlapping floor_rests grazing apexes\n");
   const auto t0 = std::chrono::steady_clock::now();
   double dt = 0.01, last_s = 0.0;
   long long last_events = 0;
@@ -163,9 +163,9 @@ void soak(const std::string& path, double events, double every_s) {
     const double s = seconds_since(t0);
     if (s - last_s >= every_s || e.counters.events >= events) {
       const Counters& c = e.counters;
-      std::printf("%.0f %lld %.2f %.3g %.4g %.1f %lld %lld %lld %lld %lld\n", s, c.events, e.time(),
-                  c.max_overlap, (c.events - last_events) / (s - last_s), peak_rss_mb(),
-                  c.tc_elastic, c.overlapping, c.rests, c.grazing, c.apexes);
+      std::printf("%.0f %lld %.2f %.3g %.4g %.1f %lld %lld %lld %lld %lld %lld\n", s, c.events,
+                  e.time(), c.max_overlap, (c.events - last_events) / (s - last_s), peak_rss_mb(),
+                  c.tc_elastic, c.collide_now, c.overlapping, c.rests, c.grazing, c.apexes);
       std::fflush(stdout);
       last_s = s;
       last_events = c.events;

@@ -229,7 +229,7 @@ TYPED_TEST(NeighboursDim, ImageIsTheMinimumImage) {
 }
 
 // No fixed limit: a crowd in one cell (beyond the first widths of cell and list blocks, 8 and
-// 16 / 32) is listed in full, and the lists stay complete and symmetric through relisting.
+// 8 / 16) is listed in full, and the lists stay complete and symmetric through relisting.
 TYPED_TEST(NeighboursDim, CrowdedCellsAndListsWiden) {
   constexpr int D = TypeParam::value;
   const Box<D> b = make_box<D>(10.0, 0u);

@@ -70,10 +70,6 @@ class Neighbours {
   static int partner(std::int32_t entry) { return entry >> 5; }
   // Offset to add to r_partner - r_i for the minimum image of a listed pair.
   const Vec<D>& offset(std::int32_t entry) const { return offset_[entry & 31]; }
-  // Bytes held, for the memory figures of the benchmarks.
-  std::size_t bytes() const {
-    return 4 * (cells_.size() + cell_of_.size() + list_.size()) + sizeof(Cube) * cube_.size();
-  }
 
   // Minimum-image difference b - a (periodic axes only).
   Vec<D> image(Vec<D> d) const {
@@ -170,7 +166,7 @@ class Neighbours {
 
  private:
   static constexpr int kListWidth =
-      D == 2 ? 16 : 32;                 // first width of a list block (count + entries)
+      D == 2 ? 8 : 16;                  // first width of a list block (count + entries)
   static constexpr int kCellWidth = 8;  // first width of a cell block (count + members)
   struct Cube {
     Vec<D> r0 = Vec<D>::Zero();  // centre
