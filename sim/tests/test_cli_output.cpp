@@ -33,6 +33,26 @@ TEST_F(Cli, CheckPrintsAResolvedSceneThatChecksTheSame) {
   }
 }
 
+// [gravity] with g = 0 runs the free engine: a grain meeting the floor at 0.005 (below the rest
+// rule's sleep_speed 0.01) bounces back instead of falling asleep on it, in 2D and 3D.
+TEST_F(Cli, GravityOfZeroHoldsNoGrain) {
+  for (int d : {2, 3}) {
+    const std::string box = d == 2 ? "[10.0, 10.0]" : "[10.0, 10.0, 10.0]";
+    const std::string at = d == 2 ? "[5.0, 1.5]" : "[5.0, 1.5, 5.0]";
+    const std::string v = d == 2 ? "[0.0, -0.005]" : "[0.0, -0.005, 0.0]";
+    write("slow.toml", "dimension = " + std::to_string(d) + "\n[box]\nsize = " + box +
+                           "\n[[grain]]\nposition = " + at + "\nvelocity = " + v +
+                           "\n[gravity]\ng = 0.0\nsleep_speed = 0.01\n[run]\nwarmup = 0.0\n"
+                           "duration = 200.0\n");
+    const Result r = chute("run slow.toml -o slow.h5 --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string out = path("slow.h5");
+    EXPECT_EQ(read_attr_int64(out, "/run", "sleeps"), 0) << "D = " << d;
+    EXPECT_EQ(read_attr_int64(out, "/run", "face_hits"), 1) << "D = " << d;
+    EXPECT_DOUBLE_EQ(read_doubles(out, "/state/velocity")[1], 0.005) << "D = " << d;
+  }
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }

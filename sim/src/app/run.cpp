@@ -287,14 +287,17 @@ void run_engine(const Scene& s, const RunOptions& o) {
 
 }  // namespace
 
+// With g = 0 no face or grain can hold a grain up, so the rest rules have nothing to do: the free
+// engine runs (straight flights, no rest rule), as for a scene without [gravity].
 void run_scene(const Scene& s, const RunOptions& o) {
+  const bool gravity = s.has_gravity && s.g != 0.0;
   if (s.dimension == 2) {
-    if (s.has_gravity)
+    if (gravity)
       run_engine<2, Mode::gravity>(s, o);
     else
       run_engine<2, Mode::free>(s, o);
   } else {
-    if (s.has_gravity)
+    if (gravity)
       run_engine<3, Mode::gravity>(s, o);
     else
       run_engine<3, Mode::free>(s, o);
