@@ -1,5 +1,5 @@
 // Event calendar: one pending time per grain; top() is the grain with the earliest time, ties
-// broken by the lower index (all times infinite: grain 0). A bucketed calendar (after Paul, 1997):
+// broken by the lower index (all times infinite: grain 0). A bucketed calendar (G. Paul, 2007):
 // time is cut into buckets of width w from T0; bucket b = floor((t - T0) / w) of an event is the
 // same function of t everywhere, so it never decreases as t grows. The events of the current
 // bucket c and of any earlier one sit in a small binary heap ordered by (t, index); those of the
