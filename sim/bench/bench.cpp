@@ -31,6 +31,16 @@ double peak_rss_mb() {
   return u.ru_maxrss / 1024.0;
 }
 
+// Resident memory now (MB), from /proc/self/statm.
+double resident_mb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+
 // Elastic monodisperse spheres in a periodic cube at packing fraction phi, grown (LS) from RSA.
 State<3> grown_cube(int n, double phi, World<3>& w, const char* placement = "grow") {
   const double L = std::cbrt(n * grain_volume<3>(1.0) / phi);
@@ -90,14 +100,20 @@ void scaling(const std::vector<int>& ns, double phi, double seconds) {
   std::printf(
       "# (c) cost per event against N, elastic periodic cube at phi = %.2f (random placement)\n",
       phi);
-  std::printf("%9s %12s %12s %14s\n", "N", "events/s", "ns/event", "peak_RSS_MB");
+  // engine_B/grain: the resident memory the engine added (after its run, against before it was
+  // built, the start state already in memory), per grain.
+  std::printf("%9s %12s %12s %14s %15s\n", "N", "events/s", "ns/event", "peak_RSS_MB",
+              "engine_B/grain");
   for (int n : ns) {
     World<3> w;
     const State<3> s = grown_cube(n, phi, w, "random");
+    const double before = resident_mb();
     Engine<3, Mode::free> e(w, s);
     measure(e, 1.0);
     const Rate r = measure(e, seconds);
-    std::printf("%9d %12.4g %12.1f %14.1f\n", n, r.per_second, 1e9 / r.per_second, peak_rss_mb());
+    const double engine = (resident_mb() - before) * 1048576.0 / n;
+    std::printf("%9d %12.4g %12.1f %14.1f %15.0f\n", n, r.per_second, 1e9 / r.per_second,
+                peak_rss_mb(), engine);
     std::fflush(stdout);
   }
 }
