@@ -43,6 +43,13 @@ class Calendar {
     return heap_[0];
   }
 
+  // The runner-up of the current bucket (the likely next top), or -1 when it has none.
+  int second() const {
+    const std::size_t n = heap_.size();
+    if (n < 2) return -1;
+    return n == 2 || before(heap_[1], heap_[2]) ? heap_[1] : heap_[2];
+  }
+
   void update(int i, double t) {
     take(i);
     t_[i] = t;

@@ -41,6 +41,10 @@ class Loop final : public Kernel<D, M> {
       if (t >= t_stop) break;
       now = t;
       const Event e = ev[i];
+      if (const int k = cal.second(); k >= 0) {  // the likely next event: start its misses now
+        __builtin_prefetch(&grains[k]);
+        __builtin_prefetch(nb.list_address(k));
+      }
       switch (e.kind) {
         case kPair:
           if (count[e.partner] != e.partner_count) {
