@@ -71,7 +71,7 @@ class Calendar {
     ring_.assign(b, -1);
     t0_ = now;
     inv_width_ = 1.0 / width_;
-    turn_updates_ = 0;
+    turn_events_ = 0;
     heap_.clear();
     overflow_ = -1;
     c_ = 0.0;
@@ -95,9 +95,9 @@ class Calendar {
   void put(int i) {
     const double t = t_[i];
     if (t == kInf) return;
-    ++turn_updates_;
     const double b = bucket(t);
     if (!(b > c_)) {  // this bucket or an earlier one (or NaN-free round-off below T0)
+      ++turn_events_;
       loc_[i] = kHeap;
       hpos_[i] = static_cast<int>(heap_.size());
       heap_.push_back(i);
@@ -151,12 +151,12 @@ class Calendar {
     c_ += 1.0;
     const int s = static_cast<int>(static_cast<std::int64_t>(c_) & (buckets() - 1));
     if (s == 0) {
-      const double per_bucket = static_cast<double>(turn_updates_) / buckets();
+      const double per_bucket = static_cast<double>(turn_events_) / buckets();
       if (per_bucket < 0.5 || per_bucket > 500.0) {
         retune(t0_ + c_ * width_);
         return true;
       }
-      turn_updates_ = 0;
+      turn_events_ = 0;
       std::int32_t e = overflow_;
       overflow_ = -1;
       while (e >= 0) {
@@ -172,6 +172,7 @@ class Calendar {
     while (e >= 0) {
       const std::int32_t nx = next_[e];
       --listed_;
+      ++turn_events_;
       loc_[e] = kHeap;
       hpos_[e] = static_cast<int>(heap_.size());
       heap_.push_back(e);
@@ -213,8 +214,8 @@ class Calendar {
   std::vector<std::int32_t> next_, prev_, loc_, hpos_, heap_, ring_;
   std::int32_t overflow_ = -1;
   double t0_ = 0.0, width_ = 1.0, inv_width_ = 1.0, c_ = 0.0;  // c_: the current bucket
-  long long listed_ = 0;        // events in the ring and the overflow
-  long long turn_updates_ = 0;  // events binned since the ring last turned
+  long long listed_ = 0;       // events in the ring and the overflow
+  long long turn_events_ = 0;  // events that reached the heap since the ring last turned
 };
 
 }  // namespace chute
