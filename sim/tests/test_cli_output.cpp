@@ -1,6 +1,7 @@
 // The `chute` command line's outputs, on the real binary in a fresh directory per test: `check`
 // prints a resolved scene that checks the same, the same seed gives bit-identical datasets,
-// `--set` reaches the resolved scene, and the collision log has one row per measured collision.
+// `--set` reaches the resolved scene, the collision log has one row per measured collision, and
+// g = 0 holds no grain (the free engine runs).
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -32,6 +32,7 @@ class Calendar {
     overflow_ = -1;
     c_ = 0.0;
     listed_ = 0;
+    turn_events_ = 0;
   }
 
   int size() const { return n_; }
