@@ -87,11 +87,13 @@ ChuteRun<D> long_run() {
 }
 
 template <int D>
-ChuteRun<D> half_sieve_run() {
+ChuteRun<D> half_sieve_run(bool drift) {
+  const std::string d = drift ? "run.drift=true" : "run.drift=false";
   return run_chute<D>(
       chute_scene(D),
-      D == 2 ? std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=30", "run.duration=100"}
-             : std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=20", "run.duration=40"});
+      D == 2
+          ? std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=30", "run.duration=100", d}
+          : std::vector<std::string>{"walls.bottom.p=0.5", "run.warmup=20", "run.duration=40", d});
 }
 
 double face_momentum_y(const std::array<FaceTally, 6>& tally, bool sides_only = false) {
@@ -182,11 +184,17 @@ void inside_walls(const ChuteRun<D>& r) {
 // stay below their kinematic bound. A grain is recentred in its cube (half-width h) at each exit,
 // so it exits at most |v| / h times per time unit, and |v| <= v_max = sqrt(v0^2 + 2 g L_y) (the
 // sieve, the lid and the walls reflect without gain; collisions dissipate; re-entry keeps v).
+// Cubes drifting at the median v_y (|drift| <= v_max) move against a grain at up to 2 v_max, and
+// a drifting cube that comes within reach of a y face is placed again, at most once per other
+// placement (and once per grain at each rebase): at most 4 N T v_max / h + N (rebases + 1).
 template <int D>
 void run_clean(const ChuteRun<D>& r) {
   const double t_end = r.scene.run.warmup + r.scene.run.duration;
   const double v_max = std::sqrt(r.v0_max * r.v0_max + 2.0 * r.scene.g * r.world.L[1]);
-  const double exits_bound = r.scene.grains->count * t_end * v_max / r.world.h;
+  const int n = r.scene.grains->count;
+  const double exits_bound =
+      r.world.drift ? 4.0 * n * t_end * v_max / r.world.h + n * (r.counters.rebases + 1.0)
+                    : n * t_end * v_max / r.world.h;
   std::printf(
       "D = %d, p = %.2f: %lld events (%lld collisions, %lld cube exits, bound %.3g) to t = %.6g "
       "in %.2f s, %.3g events/s measured, max overlap %.3g\n",
@@ -199,12 +207,13 @@ void run_clean(const ChuteRun<D>& r) {
   EXPECT_LT(r.counters.max_overlap, 1e-9);
 }
 
-// The long inelastic run (over 1e6 events) and the p = 0.5 run, each put through the checks above.
+// The long inelastic run (over 1.5e5 collisions) and the p = 0.5 run, each put through the checks
+// above; and the p = 0.5 run with cubes at rest (run.drift = false).
 template <int D>
 void long_inelastic_run() {
   const ChuteRun<D> r = long_run<D>();
   run_clean<D>(r);
-  EXPECT_GT(r.counters.events, 1000000);
+  EXPECT_GT(r.counters.collisions, 150000);
   momentum_balance<D>(r);
   weight_carried<D>(r);
   sieve_fraction<D>(r);
@@ -212,8 +221,9 @@ void long_inelastic_run() {
 }
 
 template <int D>
-void half_sieve() {
-  const ChuteRun<D> r = half_sieve_run<D>();
+void half_sieve(bool drift = true) {
+  const ChuteRun<D> r = half_sieve_run<D>(drift);
+  ASSERT_EQ(r.world.drift, drift);
   run_clean<D>(r);
   momentum_balance<D>(r);
   sieve_fraction<D>(r);
@@ -224,6 +234,8 @@ TEST(Chute, LongInelasticRun2D) { long_inelastic_run<2>(); }
 TEST(Chute, LongInelasticRun3D) { long_inelastic_run<3>(); }
 TEST(Chute, SieveHalfOpen2D) { half_sieve<2>(); }
 TEST(Chute, SieveHalfOpen3D) { half_sieve<3>(); }
+TEST(Chute, SieveHalfOpenCubesAtRest2D) { half_sieve<2>(false); }
+TEST(Chute, SieveHalfOpenCubesAtRest3D) { half_sieve<3>(false); }
 
 // A grain resting on a floor is held up by it: over [0, T] the floor takes -(M g T + Delta P_y)
 // whether the grain bounces or rests, so a ball dropped from rest and resting at T gives -M g T.

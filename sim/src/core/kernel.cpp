@@ -97,18 +97,22 @@ EngineImage<D> Kernel<D, M>::image() const {
 template <int D, Mode M>
 void Kernel<D, M>::predict(int i) {
   const Grain<D>& p = grains[i];
-  if (asleep(i)) {  // a sleeper waits: the grains that move find it
+  // Its cube drifts at `drift` along y: centre c + drift now, relative velocity v - drift.
+  const double c_y = nb.centre(i)[1] + drift * now, v_y = p.v[1] - drift;
+  if (asleep(i)) {  // a sleeper waits (the grains that move find it) until its cube drifts off
     ev[i] = Event{};
-    cal.update(i, kNever);
+    cal.update(i, drift == 0.0 ? kNever : now + cube_exit_time(p.r[1], v_y, 0.0, c_y, w.h));
     return;
   }
   const double ay = acc_y(i);
   Event e;
   double best = kNever;
   for (int a = 0; a < D; ++a) {
-    const double t = cube_exit_time(p.r[a], p.v[a], a == 1 ? ay : 0.0, nb.centre(i)[a], w.h);
+    const double t = a == 1 ? cube_exit_time(p.r[a], v_y, ay, c_y, w.h)
+                            : cube_exit_time(p.r[a], p.v[a], 0.0, nb.centre(i)[a], w.h);
     best = t < best ? t : best;
   }
+  if (kGravity && drift != 0.0) best = std::min(best, face_reach_time(i, c_y));
   const double s_now = scale_at(now), rho_dot = kGrowth ? w.gamma * p.R : 0.0;
   for (std::uint8_t mask = near[i]; mask; mask &= mask - 1) {
     const int f = __builtin_ctz(mask);
@@ -166,6 +170,27 @@ void Kernel<D, M>::predict(int i) {
   cal.update(i, now + best);
 }
 
+// A drifting cube out of reach of a y face comes within reach of it when its edge,
+// c_y + drift t -+ (h + pad), meets the face (reach_gap reaches 0): then it is placed again (a
+// cube exit). place_cube() marks a y face near when the gap is below h: the grain is within h of
+// the old cube's centre, so the new cube is near, and re-placings cannot chase the face for ever.
+template <int D, Mode M>
+double Kernel<D, M>::reach_gap(const Face& F, double c_y, double pad) const {
+  return F.side == 0 ? c_y - w.h - pad : w.L[1] - (c_y + w.h + pad);
+}
+
+template <int D, Mode M>
+double Kernel<D, M>::face_reach_time(int i, double c_y) const {
+  double t = kNever;
+  for (std::size_t f = 0; f < w.faces.size(); ++f) {
+    const Face& F = w.faces[f];
+    if (F.axis != 1 || (near[i] >> f & 1u)) continue;
+    const double closing = F.side == 0 ? -drift : drift;
+    if (closing > 0.0) t = std::min(t, reach_gap(F, c_y, grains[i].R * pad_scale()) / closing);
+  }
+  return t;
+}
+
 template <int D, Mode M>
 void Kernel<D, M>::exit_cube(int i) {
   advance_grain(i);
@@ -190,13 +215,19 @@ template <int D, Mode M>
 void Kernel<D, M>::place_cube(int i) {
   const Vec<D>& r = grains[i].r;
   const double pad = grains[i].R * pad_scale();
-  nb.place(i, r, pad);
+  nb.place(i, cube_frame(r), pad);
   std::uint8_t mask = 0;
   for (std::size_t f = 0; f < w.faces.size(); ++f) {
     const Face& F = w.faces[f];
     const double x = r[F.axis];
     const bool reach = F.side == 0 ? x - w.h - pad <= 0.0 : x + w.h + pad >= w.L[F.axis];
     if (reach) mask |= static_cast<std::uint8_t>(1u << f);
+  }
+  if (kGravity && drift != 0.0) {  // a y face within h of reach is near (face_reach_time())
+    const double c_y = nb.centre(i)[1] + drift * now;
+    for (std::size_t f = 0; f < w.faces.size(); ++f)
+      if (w.faces[f].axis == 1 && reach_gap(w.faces[f], c_y, pad) <= w.h)
+        mask |= static_cast<std::uint8_t>(1u << f);
   }
   near[i] = mask;
 }
@@ -232,11 +263,19 @@ void Kernel<D, M>::rebase(double t) {
 // the box stay out of the grid.
 template <int D, Mode M>
 void Kernel<D, M>::resync(bool wrap_first) {
-  nb.clear();
-  for (int i = 0; i < n; ++i) {
-    if (wrap_first) wrap(grains[i].r);
-    if (status[i] != kWaiting) place_cube(i);
+  if (wrap_first)
+    for (int i = 0; i < n; ++i) wrap(grains[i].r);
+  if (kGravity && w.drift && w.inv_period[1] == 0.0) {
+    drift = median_fall();
+    // Over [0, t_rebase] the centres r_y - drift t stay within this span of y; beyond 3 L_y the
+    // end cells hold the rest (correct, only more crowded: clamping keeps neighbouring cells).
+    const double sweep = std::clamp(-drift * t_rebase, -3.0 * w.L[1], 3.0 * w.L[1]);
+    nb.span(1, std::min(0.0, sweep), w.L[1] + std::max(0.0, sweep));
+  } else {
+    nb.clear();
   }
+  for (int i = 0; i < n; ++i)
+    if (status[i] != kWaiting) place_cube(i);
   nb.rebuild_all(n);
   for (int i = 0; i < n; ++i) {
     if (status[i] == kWaiting) {
@@ -248,6 +287,20 @@ void Kernel<D, M>::resync(bool wrap_first) {
   }
   resynced();
   cal.retune(now);
+}
+
+// The median y velocity of the grains in the box, resting ones at 0 (0 when none): the drift that
+// leaves them slowest against their cubes (the median minimises the sum of |v_y - drift|); a pile
+// mostly at rest gets 0, and its sleepers stay without events.
+template <int D, Mode M>
+double Kernel<D, M>::median_fall() const {
+  std::vector<double> vy;
+  for (int i = 0; i < n; ++i)
+    if (status[i] != kWaiting) vy.push_back(resting(i) ? 0.0 : grains[i].v[1]);
+  if (vy.empty()) return 0.0;
+  auto mid = vy.begin() + static_cast<std::ptrdiff_t>(vy.size() / 2);
+  std::nth_element(vy.begin(), mid, vy.end());
+  return *mid;
 }
 
 // Storage order follows the cell grid, so a grain's neighbours sit nearby in memory (counting

@@ -68,6 +68,11 @@ class Kernel {
   void pos_at(int k, Vec<D>& r, Vec<D>& v) const {
     position_at<D, kGravity>(grains[k], resting(k), w.g, now, r, v);
   }
+  // Where a point r of the box sits now in the frame of the drifting cubes (nb's coordinates).
+  Vec<D> cube_frame(Vec<D> r) const {
+    r[1] -= drift * now;
+    return r;
+  }
   void predict(int i);
   void exit_cube(int i);
   void place_cube(int i);
@@ -107,6 +112,9 @@ class Kernel {
   Calendar cal;
   Neighbours<D> nb;
   double now = 0.0, origin = 0.0, scale0 = 1.0, t_rebase = 0.0, rmax = 0.0;
+  // Speed along y of every neighbour cube (World::drift; 0 otherwise): a cube placed at time t0
+  // around r has the centre r + drift (t - t0) y at time t; nb keeps r - drift t0 y.
+  double drift = 0.0;
   int n_waiting = 0;
   Counters counters;
   std::array<FaceTally, 6> tally{};  // indexed 2 * axis + side
@@ -126,6 +134,9 @@ class Kernel {
       if (w.inv_period[a] != 0.0) r[a] -= w.L[a] * std::floor(r[a] * w.inv_period[a]);
   }
   void sort_by_cell();
+  double median_fall() const;
+  double reach_gap(const Face& F, double c_y, double pad) const;
+  double face_reach_time(int i, double c_y) const;
   void thermostat();
   void check_collapse();  // every 2^22 events: is simulated time still advancing?
   double stuck_check_time_ = -1.0;

@@ -26,14 +26,9 @@ class Neighbours {
     L_ = L;
     inv_period_ = inv_period;
     h_ = h;
-    const double cell_min = 2.0 * reach + 2.0 * h;
-    ncells_ = 1;
-    for (int a = 0; a < D; ++a) {
-      n_[a] = std::max(1, static_cast<int>(std::floor(L[a] / cell_min)));
-      cell_[a] = L[a] / n_[a];
-      stride_[a] = ncells_;
-      ncells_ *= n_[a];
-    }
+    cell_min_ = 2.0 * reach + 2.0 * h;
+    lo_ = Vec<D>::Zero();
+    grid(L);
     if (n >= (1 << 26)) throw std::runtime_error("more than 2^26 grains");
     for (int code = 0; code < 27; ++code) {
       int c = code;
@@ -50,6 +45,17 @@ class Neighbours {
   }
 
   const Vec<D>& centre(int i) const { return cube_[i].r0; }
+  // The grid covers [lo, hi) along the non-periodic axis a (the box, or more when the cubes drift
+  // along a); every grain is taken out of it. Centres beyond the grid sit in its end cells.
+  void span(int a, double lo, double hi) {
+    Vec<D> extent = L_;
+    extent[a] = hi - lo;
+    lo_[a] = lo;
+    const int before = ncells_;
+    grid(extent);
+    if (ncells_ != before) cells_.assign(static_cast<std::size_t>(ncells_) * cell_width_, 0);
+    clear();
+  }
   void clear() {  // no grain placed, no lists
     std::fill(cells_.begin(), cells_.end(), 0);
     std::fill(cell_of_.begin(), cell_of_.end(), -1);
@@ -158,6 +164,7 @@ class Neighbours {
           for (int x = 0; x < na[0]; ++x)
             cells[nc++] = axis_cells[0][x] + axis_cells[1][y] + axis_cells[2][z];
     }
+    for (int q = 0; q < nc; ++q) __builtin_prefetch(cell(cells[q]));  // the misses overlap
     for (int q = 0; q < nc; ++q) {
       const std::int32_t* m = cell(cells[q]);
       for (int k = m[0]; k >= 1; --k) f(m[k]);
@@ -192,8 +199,17 @@ class Neighbours {
     }
     w = w2;
   }
+  void grid(const Vec<D>& extent) {  // cells at least cell_min_ wide over the extent
+    ncells_ = 1;
+    for (int a = 0; a < D; ++a) {
+      n_[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cell_min_)));
+      cell_[a] = extent[a] / n_[a];
+      stride_[a] = ncells_;
+      ncells_ *= n_[a];
+    }
+  }
   int axis_cell(double x, int a) const {
-    const int k = static_cast<int>(std::floor(x / cell_[a]));
+    const int k = static_cast<int>(std::floor((x - lo_[a]) / cell_[a]));
     return std::min(std::max(k, 0), n_[a] - 1);
   }
   void unlink(int i) {  // out of its cell, the order of the others kept
@@ -238,8 +254,8 @@ class Neighbours {
       }
   }
 
-  Vec<D> L_, inv_period_;
-  double h_ = 0.0;
+  Vec<D> L_, inv_period_, lo_ = Vec<D>::Zero();  // lo_: where the grid starts on each axis
+  double h_ = 0.0, cell_min_ = 0.0;
   std::array<int, D> n_{}, stride_{};
   std::array<double, D> cell_{};
   int ncells_ = 0, n_grains_ = 0, cell_width_ = kCellWidth, list_width_ = kListWidth;

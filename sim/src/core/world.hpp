@@ -24,9 +24,10 @@ struct World {
   Restitution law;                     // grain-grain restitution
   double tc = 0.0;                     // TC model window (0 = off)
   double h = 0.4;                      // neighbour cube half-width
-  double gamma = 0.0;                  // growth rate of the radius scale (preparation only)
-  double scale = 1.0;                  // radius scale at t = 0 (preparation only)
-  double temperature = 1.0;            // thermostat during growth
+  bool drift = false;  // gravity, y not periodic: cubes drift at the median v_y (set per resync)
+  double gamma = 0.0;  // growth rate of the radius scale (preparation only)
+  double scale = 1.0;  // radius scale at t = 0 (preparation only)
+  double temperature = 1.0;  // thermostat during growth
   std::uint64_t seed = 1;
   double rebase_every = 100.0;
   double overlap_tolerance = 1e-9;

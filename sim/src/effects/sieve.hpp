@@ -115,7 +115,7 @@ class Sieve {
           c[a] = k.w.inv_period[a] != 0.0 ? u * k.w.L[a] : rho + u * (k.w.L[a] - 2.0 * rho);
         }
       bool free = true;
-      k.nb.for_cells_around(c, [&](int m) {
+      k.nb.for_cells_around(k.cube_frame(c), [&](int m) {
         if (!free) return;
         Vec<D> rm, vm;
         k.pos_at(m, rm, vm);

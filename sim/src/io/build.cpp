@@ -49,6 +49,7 @@ World<D> build_world(const Scene& s) {
   w.tc = s.restitution.tc.value_or(0.0);
   const double a_ref = s.grains ? s.grains->radius : 1.0;
   w.h = s.run.shell * a_ref;
+  w.drift = s.run.drift;
   w.seed = s.run.seed;
   w.rebase_every = s.run.rebase_every;
   w.overlap_tolerance = s.run.overlap_tolerance * a_ref;

@@ -99,6 +99,7 @@ void read_run(SceneReader& top, RunSpec& run) {
                                                    std::numeric_limits<std::int64_t>::max()));
   run.rebase_every = r->number("rebase_every", run.rebase_every, positive);
   run.shell = r->number("shell", run.shell, positive);
+  run.drift = r->boolean("drift", run.drift);
   run.progress_every = r->number("progress_every", run.progress_every, positive);
   run.overlap_tolerance = r->number("overlap_tolerance", run.overlap_tolerance, positive);
   run.stall_rate = r->number("stall_rate", run.stall_rate, positive);

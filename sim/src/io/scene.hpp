@@ -54,6 +54,7 @@ struct RunSpec {
   std::uint64_t seed = 1;
   double rebase_every = 100.0;      // clock rebase / full resync interval
   double shell = 0.4;               // neighbour box half-width, in units of a
+  bool drift = true;                // neighbour boxes drift along y at the median fall speed
   double progress_every = 5.0;      // wall seconds between progress lines
   double overlap_tolerance = 1e-9;  // invariant check (units of a), exit 3 beyond it
   double stall_rate = 3e4;          // stall: events per grain per time unit, over

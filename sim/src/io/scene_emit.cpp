@@ -132,6 +132,7 @@ std::string to_toml(const Scene& s) {
            {"seed", std::to_string(r.seed)},
            {"rebase_every", format_number(r.rebase_every)},
            {"shell", format_number(r.shell)},
+           {"drift", r.drift ? "true" : "false"},
            {"progress_every", format_number(r.progress_every)},
            {"overlap_tolerance", format_number(r.overlap_tolerance)},
            {"stall_rate", format_number(r.stall_rate)},
