@@ -1,7 +1,7 @@
 // Drifting neighbour cubes (World::drift, scene key run.drift), D = 2 and 3: the cubes move along
 // y at the median fall speed, which changes the bookkeeping and nothing of the physics.
 //   1. An elastic block falling onto the floor of a closed box (many collisions, cube exits and
-//      face approaches of drifting cubes, a rebase that picks a new drift): E_kin + E_pot is
+//      face approaches of drifting cubes, new drifts with and without a rebase): E_kin + E_pot is
 //      conserved to 1e-9, no overlap, every grain inside the walls, and the falling block costs
 //      fewer cube exits than with cubes at rest.
 //   2. The same start with cubes drifting and at rest: the same events, so the states agree to
@@ -52,7 +52,7 @@ World<D> tall_box(bool drift) {
   World<D> w = box_world<D>(L);
   w.g = 1.0;
   w.drift = drift;
-  w.rebase_every = 4.0;  // a new drift from the state at t = 4, 8, ...
+  w.rebase_every = 6.0;  // new drifts from the state at t = 5 and 11 (redrift), 6 (rebase)
   return w;
 }
 
@@ -90,7 +90,7 @@ Run fall(bool drift, double T) {
 
 template <int D>
 void block_falls() {
-  const double T = 12.0;  // the block lands at t ~ 3-5 and splashes; rebases at 4 and 8
+  const double T = 12.0;  // the block lands at t ~ 3-5 and splashes
   const Run fixed = fall<D>(false, T), drifting = fall<D>(true, T);
   std::printf(
       "D = %d: cubes at rest: %lld collisions, %lld cube exits, max |dE/E| %.3g; drifting: %lld "
@@ -102,7 +102,7 @@ void block_falls() {
   EXPECT_LT(fixed.de, 1e-9);
   EXPECT_EQ(drifting.outside, 0);
   EXPECT_LT(drifting.c.max_overlap, 1e-9);
-  EXPECT_EQ(drifting.c.rebases, 3);
+  EXPECT_EQ(drifting.c.rebases, 2);
   EXPECT_LT(drifting.c.cube_exits, fixed.c.cube_exits);
 }
 

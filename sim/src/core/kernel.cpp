@@ -263,9 +263,37 @@ void Kernel<D, M>::rebase(double t) {
 // the box stay out of the grid.
 template <int D, Mode M>
 void Kernel<D, M>::resync(bool wrap_first) {
+  relist_all(wrap_first);
+  resynced();
+  cal.retune(now);
+}
+
+template <int D, Mode M>
+void Kernel<D, M>::redrift(double t) {
+  now = t;
+  struct Kept {
+    int i;
+    Event e;
+    double t;
+  };
+  std::vector<Kept> kept;  // the effects' events (the sieve's next entry attempt)
+  for (int i = 0; i < n; ++i) {
+    if (status[i] != kWaiting) advance_grain(i);
+    if (ev[i].kind == kEffect && cal.time(i) != kNever) kept.push_back({i, ev[i], cal.time(i)});
+  }
+  relist_all(true);
+  for (const Kept& k : kept) {
+    ev[k.i] = k.e;
+    cal.update(k.i, k.t);
+  }
+  cal.retune(now);
+}
+
+template <int D, Mode M>
+void Kernel<D, M>::relist_all(bool wrap_first) {
   if (wrap_first)
     for (int i = 0; i < n; ++i) wrap(grains[i].r);
-  if (kGravity && w.drift && w.inv_period[1] == 0.0) {
+  if (drift_on()) {
     drift = median_fall();
     // Over [0, t_rebase] the centres r_y - drift t stay within this span of y; beyond 3 L_y the
     // end cells hold the rest (correct, only more crowded: clamping keeps neighbouring cells).
@@ -285,8 +313,8 @@ void Kernel<D, M>::resync(bool wrap_first) {
       predict(i);
     }
   }
-  resynced();
-  cal.retune(now);
+  t_redrift = drift_on() ? now + kRedriftEvery : kNever;
+  t_sync = std::min(t_rebase, t_redrift);
 }
 
 // The median y velocity of the grains in the box, resting ones at 0 (0 when none): the drift that

@@ -1,8 +1,9 @@
 // The parts of the engine that no effect changes: the grains in storage order (sorted by cell),
-// the calendar, the neighbour cubes and lists, prediction, cube exits, clock rebases, the state
-// and the image. The event loop (core/loop.hpp) and the effects (effects/) work on these parts
-// through the public members; nothing else sees a Kernel: the engine handle (core/engine.hpp)
-// owns one, assembled from the world's effects (core/assembly.hpp).
+// the calendar, the neighbour cubes (drifting along y where the world asks) and lists,
+// prediction, cube exits, clock rebases and new drifts, the state and the image. The event loop
+// (core/loop.hpp) and the effects (effects/) work on these parts through the public members;
+// nothing else sees a Kernel: the engine handle (core/engine.hpp) owns one, assembled from the
+// world's effects (core/assembly.hpp).
 #pragma once
 #include <array>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "core/engine_image.hpp"
 #include "core/flight.hpp"
 #include "core/neighbours.hpp"
+#include "core/roots.hpp"
 #include "core/world.hpp"
 
 namespace chute {
@@ -34,6 +36,9 @@ class Kernel {
   enum Status : std::uint8_t { kInPlay = 0, kOnFloor = 1, kWaiting = 2, kAsleep = 3 };
   static constexpr double kRestHorizon = 1.0;   // look-ahead of a pair with one resting grain
   static constexpr double kCollapseRate = 1e7;  // events per grain per time unit: collapse
+  // Drifting cubes: their drift is chosen again this often (a flow changes its fall speed over
+  // tens of time units; a resync costs about as much as one event per grain).
+  static constexpr double kRedriftEvery = 5.0;
   struct Event {
     std::int32_t partner = -1;  // grain (kPair), face index (kFace, kApex) or effect (kEffect)
     std::uint32_t partner_count = 0;
@@ -55,6 +60,9 @@ class Kernel {
   State<D> state() const;
   EngineImage<D> image() const;
   void rebase(double t);
+  // Every grain brought to t, a new drift chosen, cubes and lists rebuilt, events predicted afresh;
+  // the clock, the storage order and the effects' pending events are kept.
+  void redrift(double t);
   // Grains out of the box, integrated over time since construction: their number (grain x time)
   // or, with by_mass, their mass (M x time; gravity acts on the grains in the box only).
   double waiting_integral(bool by_mass) const;
@@ -112,6 +120,8 @@ class Kernel {
   Calendar cal;
   Neighbours<D> nb;
   double now = 0.0, origin = 0.0, scale0 = 1.0, t_rebase = 0.0, rmax = 0.0;
+  double t_redrift = kNever;  // the next choice of drift without a rebase (kNever: none)
+  double t_sync = 0.0;        // min(t_rebase, t_redrift): where the loop stops to resync
   // Speed along y of every neighbour cube (World::drift; 0 otherwise): a cube placed at time t0
   // around r has the centre r + drift (t - t0) y at time t; nb keeps r - drift t0 y.
   double drift = 0.0;
@@ -124,6 +134,7 @@ class Kernel {
 
  protected:
   void resync(bool wrap_first);
+  void relist_all(bool wrap_first);  // a new drift, every cube placed, every list and event
   // After every resync: what the effects keep in storage order is rebuilt (the sieve's line).
   virtual void resynced() = 0;
 
@@ -135,6 +146,7 @@ class Kernel {
   }
   void sort_by_cell();
   double median_fall() const;
+  bool drift_on() const { return kGravity && w.drift && w.inv_period[1] == 0.0; }
   double reach_gap(const Face& F, double c_y, double pad) const;
   double face_reach_time(int i, double c_y) const;
   void thermostat();

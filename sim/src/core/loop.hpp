@@ -19,7 +19,8 @@ class Loop final : public Kernel<D, M> {
  public:
   using K::kGrowth, K::kPair, K::kFace, K::kApex, K::kCube, K::kEffect;
   using K::w, K::grains, K::mass, K::count, K::ev, K::cal, K::nb, K::now, K::origin, K::t_rebase,
-      K::counters, K::tally, K::pair_sinks, K::face_sinks, K::id, K::on_ticks;
+      K::t_redrift, K::t_sync, K::counters, K::tally, K::pair_sinks, K::face_sinks, K::id,
+      K::on_ticks;
   using typename K::Event;
 
   Loop(const World<D>& w_, const State<D>& s) : K(w_, s), fx_(make<Fx>(w_)...) {
@@ -34,8 +35,11 @@ class Loop final : public Kernel<D, M> {
       const double t_stop = t_abs - origin;
       const int i = cal.top();
       const double t = cal.time(i);
-      if (t >= t_rebase && t_rebase < t_stop) {
-        this->rebase(t_rebase);
+      if (t >= t_sync && t_sync < t_stop) {  // a clock rebase, or a new drift of the cubes
+        if (t_rebase <= t_redrift)
+          this->rebase(t_rebase);
+        else
+          this->redrift(t_redrift);
         continue;
       }
       if (t >= t_stop) break;
