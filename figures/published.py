@@ -92,7 +92,9 @@ DEVIATIONS = {
                                "scale (front/back-wall hits in the 0.002a gap make a run cost "
                                "about two core-hours)",
     "alpha_crystal_spheres3d": "measured alpha = 3.41 +- 0.14 (KS-chosen tail, tau in [0.045, "
-                               "0.45], one seed x 10 blocks), but " + MONO3D,
+                               "0.45], one seed x 10 blocks; a second realization of the run "
+                               "gives 3.83 +- 0.19 over [0.063, 0.63], inside: not settled), "
+                               "but " + MONO3D,
     "alpha_cutoff_spheres2d": "measured alpha = 2.31 +- 0.03 (reading A over tau in [0.01, 0.1], "
                               "2,700 spheres, two seeds, 1,500 time units; error asymptotic "
                               "only, the (tau, |J|) table is summed over time blocks) at J_c = "
@@ -148,7 +150,8 @@ DEVIATIONS = {
                      "two-seed error pooled over heights, one degree of freedom): the profiles "
                      "have the same shape, but their levels differ by more than that error; "
                      "h = 150 and 200, nearest the top of the glass (211a), where the stream "
-                     "lands, give most of the chi^2",
+                     "lands, give most of the chi^2; a second realization of the runs gives "
+                     "0.96 (paper/data/rerun-drifting-cubes-2026-12-21.txt): not settled",
 }
 
 GEOMETRY_NAMES = dict(disks="disks", spheres2d="spheres in 2D", spheres3d="spheres in 3D")
