@@ -6,6 +6,7 @@
 //      fewer cube exits than with cubes at rest.
 //   2. The same start with cubes drifting and at rest: the same events, so the states agree to
 //      round-off amplified by the collisions (1e-9 after 3 time units).
+//   3. Resumed from the image of a rebase (a checkpoint), the run continues bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -134,5 +135,29 @@ void same_trajectory() {
 
 TEST(Drift, SameTrajectoryAsCubesAtRest2D) { same_trajectory<2>(); }
 TEST(Drift, SameTrajectoryAsCubesAtRest3D) { same_trajectory<3>(); }
+
+// A run resumed from the image of a rebase (what a checkpoint stores) continues bit for bit, new
+// drifts included: rebases at 6, new drifts at 5 and 11.
+template <int D>
+void resume_is_exact() {
+  const World<D> w = tall_box<D>(true);
+  Engine<D, Mode::gravity> e(w, falling_block<D>(w.L));
+  EngineImage<D> im;
+  e.on_rebase([&] { im = e.image(); });
+  e.run_until(12.0);
+  Engine<D, Mode::gravity> resumed(w, im);
+  resumed.run_until(12.0);
+  const State<D> a = e.state(), b = resumed.state();
+  int differ = 0;
+  for (int i = 0; i < a.size(); ++i) differ += a.r[i] != b.r[i] || a.v[i] != b.v[i];
+  std::printf("D = %d: resumed at t = 6, %d of %d grains differ at t = 12 (%lld events)\n", D,
+              differ, a.size(), e.counters.events);
+  EXPECT_EQ(e.counters.rebases, 2);
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(resumed.counters.events, e.counters.events);
+}
+
+TEST(Drift, ResumedFromARebaseImageIsExact2D) { resume_is_exact<2>(); }
+TEST(Drift, ResumedFromARebaseImageIsExact3D) { resume_is_exact<3>(); }
 
 }  // namespace
