@@ -1,6 +1,6 @@
 // Kernel: construction, prediction, cube exits, clock rebase (all grains brought to the present,
 // times shifted to 0, cubes and lists rebuilt, every event predicted afresh), the state and the
-// image of a rebased engine.
+// image of a rebased engine. The drift of the cubes: core/kernel_drift.cpp.
 #include "core/kernel.hpp"
 
 #include <algorithm>
@@ -170,27 +170,6 @@ void Kernel<D, M>::predict(int i) {
   cal.update(i, now + best);
 }
 
-// A drifting cube out of reach of a y face comes within reach of it when its edge,
-// c_y + drift t -+ (h + pad), meets the face (reach_gap reaches 0): then it is placed again (a
-// cube exit). place_cube() marks a y face near when the gap is below h: the grain is within h of
-// the old cube's centre, so the new cube is near, and re-placings cannot chase the face for ever.
-template <int D, Mode M>
-double Kernel<D, M>::reach_gap(const Face& F, double c_y, double pad) const {
-  return F.side == 0 ? c_y - w.h - pad : w.L[1] - (c_y + w.h + pad);
-}
-
-template <int D, Mode M>
-double Kernel<D, M>::face_reach_time(int i, double c_y) const {
-  double t = kNever;
-  for (std::size_t f = 0; f < w.faces.size(); ++f) {
-    const Face& F = w.faces[f];
-    if (F.axis != 1 || (near[i] >> f & 1u)) continue;
-    const double closing = F.side == 0 ? -drift : drift;
-    if (closing > 0.0) t = std::min(t, reach_gap(F, c_y, grains[i].R * pad_scale()) / closing);
-  }
-  return t;
-}
-
 template <int D, Mode M>
 void Kernel<D, M>::exit_cube(int i) {
   advance_grain(i);
@@ -269,27 +248,6 @@ void Kernel<D, M>::resync(bool wrap_first) {
 }
 
 template <int D, Mode M>
-void Kernel<D, M>::redrift(double t) {
-  now = t;
-  struct Kept {
-    int i;
-    Event e;
-    double t;
-  };
-  std::vector<Kept> kept;  // the effects' events (the sieve's next entry attempt)
-  for (int i = 0; i < n; ++i) {
-    if (status[i] != kWaiting) advance_grain(i);
-    if (ev[i].kind == kEffect && cal.time(i) != kNever) kept.push_back({i, ev[i], cal.time(i)});
-  }
-  relist_all(true);
-  for (const Kept& k : kept) {
-    ev[k.i] = k.e;
-    cal.update(k.i, k.t);
-  }
-  cal.retune(now);
-}
-
-template <int D, Mode M>
 void Kernel<D, M>::relist_all(bool wrap_first) {
   if (wrap_first)
     for (int i = 0; i < n; ++i) wrap(grains[i].r);
@@ -315,20 +273,6 @@ void Kernel<D, M>::relist_all(bool wrap_first) {
   }
   t_redrift = drift_on() ? now + kRedriftEvery : kNever;
   t_sync = std::min(t_rebase, t_redrift);
-}
-
-// The median y velocity of the grains in the box, resting ones at 0 (0 when none): the drift that
-// leaves them slowest against their cubes (the median minimises the sum of |v_y - drift|); a pile
-// mostly at rest gets 0, and its sleepers stay without events.
-template <int D, Mode M>
-double Kernel<D, M>::median_fall() const {
-  std::vector<double> vy;
-  for (int i = 0; i < n; ++i)
-    if (status[i] != kWaiting) vy.push_back(resting(i) ? 0.0 : grains[i].v[1]);
-  if (vy.empty()) return 0.0;
-  auto mid = vy.begin() + static_cast<std::ptrdiff_t>(vy.size() / 2);
-  std::nth_element(vy.begin(), mid, vy.end());
-  return *mid;
 }
 
 // Storage order follows the cell grid, so a grain's neighbours sit nearby in memory (counting
