@@ -3,7 +3,6 @@
 investigation carries `deviation` in published.py and is a strict xfail here: it must keep
 failing (a pass would mean the deviation note is stale), and its reason gives the measured value.
 """
-import json
 import os
 import sys
 
@@ -11,7 +10,7 @@ import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "figures"))
-import measure  # noqa: E402
+from compare_data import readings  # noqa: E402
 from published import CHECKS  # noqa: E402
 
 DATA = os.path.join(ROOT, "paper", "data")
@@ -20,12 +19,7 @@ DATA = os.path.join(ROOT, "paper", "data")
 @pytest.fixture(scope="module")
 def measured():
     """Every figure's numbers on paper/data/, measured once."""
-    out = {}
-    for fig, f in measure.FIGURES.items():
-        n = measure.Numbers("long")
-        f(DATA, n)
-        out.update(json.loads(json.dumps(measure.clean(n.out)))["checks"])
-    return out
+    return readings(DATA)
 
 
 def params():
