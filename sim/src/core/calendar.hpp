@@ -21,7 +21,11 @@ class Calendar {
   // n grains, every time infinite; bucket width and origin kept.
   void reset(int n) {
     n_ = n;
-    slot_.assign(n, Slot{});
+    t_.assign(n, kInf);
+    next_.assign(n, -1);
+    prev_.assign(n, -1);
+    loc_.assign(n, kNone);
+    hpos_.assign(n, -1);
     heap_.clear();
     if (ring_.empty()) ring_.assign(kMinBuckets, -1);
     std::fill(ring_.begin(), ring_.end(), -1);
@@ -32,7 +36,7 @@ class Calendar {
   }
 
   int size() const { return n_; }
-  double time(int i) const { return slot_[i].t; }
+  double time(int i) const { return t_[i]; }
 
   int top() {
     while (heap_.empty())
@@ -49,7 +53,7 @@ class Calendar {
 
   void update(int i, double t) {
     take(i);
-    slot_[i].t = t;
+    t_[i] = t;
     put(i);
   }
 
@@ -58,10 +62,10 @@ class Calendar {
   // buckets as pending events; every event binned again from T0 = now.
   void retune(double now) {
     int k = 0;
-    for (int i = 0; i < n_; ++i) k += slot_[i].t != kInf;
+    for (int i = 0; i < n_; ++i) k += t_[i] != kInf;
     double ahead = 0.0;  // mean time ahead, summed as terms of the mean so that it stays finite
     for (int i = 0; i < n_; ++i)
-      if (slot_[i].t != kInf) ahead += std::min(std::max(slot_[i].t - now, 0.0), 1e300) / k;
+      if (t_[i] != kInf) ahead += std::min(std::max(t_[i] - now, 0.0), 1e300) / k;
     if (ahead > 0.0) width_ = 8.0 * ahead / k;
     int b = kMinBuckets;
     while (b < k / 2) b <<= 1;
@@ -74,7 +78,7 @@ class Calendar {
     c_ = 0.0;
     listed_ = 0;
     for (int i = 0; i < n_; ++i) {
-      slot_[i].loc = kNone;
+      loc_[i] = kNone;
       put(i);
     }
   }
@@ -82,26 +86,23 @@ class Calendar {
  private:
   static constexpr double kInf = __builtin_inf();
   static constexpr int kMinBuckets = 16;
-  // slot_[i].loc: a ring slot (>= 0), or one of these.
+  // loc_[i]: a ring slot (>= 0), or one of these.
   static constexpr std::int32_t kNone = -1, kHeap = -2, kOverflow = -3;
 
   double bucket(double t) const { return std::floor((t - t0_) * inv_width_); }
   int buckets() const { return static_cast<int>(ring_.size()); }
-  bool before(int a, int b) const {
-    const double ta = slot_[a].t, tb = slot_[b].t;
-    return ta < tb || (ta == tb && a < b);
-  }
+  bool before(int a, int b) const { return t_[a] < t_[b] || (t_[a] == t_[b] && a < b); }
 
   void put(int i) {
-    const double t = slot_[i].t;
+    const double t = t_[i];
     if (t == kInf) return;
     const double b = bucket(t);
     if (!(b > c_)) {  // this bucket or an earlier one (or NaN-free round-off below T0)
       ++turn_events_;
-      slot_[i].loc = kHeap;
-      slot_[i].hpos = static_cast<int>(heap_.size());
+      loc_[i] = kHeap;
+      hpos_[i] = static_cast<int>(heap_.size());
       heap_.push_back(i);
-      sift_up(slot_[i].hpos);
+      sift_up(hpos_[i]);
       return;
     }
     ++listed_;
@@ -114,33 +115,33 @@ class Calendar {
   }
 
   void take(int i) {
-    const std::int32_t l = slot_[i].loc;
+    const std::int32_t l = loc_[i];
     if (l == kNone) return;
-    slot_[i].loc = kNone;
+    loc_[i] = kNone;
     if (l == kHeap) {
-      const int p = slot_[i].hpos;
+      const int p = hpos_[i];
       const int last = heap_.back();
       heap_.pop_back();
       if (last == i) return;
       heap_[p] = last;
-      slot_[last].hpos = p;
+      hpos_[last] = p;
       sift_up(p);
-      sift_down(slot_[last].hpos);
+      sift_down(hpos_[last]);
       return;
     }
     --listed_;
-    if (slot_[i].prev >= 0)
-      slot_[slot_[i].prev].next = slot_[i].next;
+    if (prev_[i] >= 0)
+      next_[prev_[i]] = next_[i];
     else
-      (l == kOverflow ? overflow_ : ring_[l]) = slot_[i].next;
-    if (slot_[i].next >= 0) slot_[slot_[i].next].prev = slot_[i].prev;
+      (l == kOverflow ? overflow_ : ring_[l]) = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
   }
 
   void link(int i, std::int32_t& head, std::int32_t where) {
-    slot_[i].loc = where;
-    slot_[i].prev = -1;
-    slot_[i].next = head;
-    if (head >= 0) slot_[head].prev = i;
+    loc_[i] = where;
+    prev_[i] = -1;
+    next_[i] = head;
+    if (head >= 0) prev_[head] = i;
     head = i;
   }
 
@@ -160,9 +161,9 @@ class Calendar {
       std::int32_t e = overflow_;
       overflow_ = -1;
       while (e >= 0) {
-        const std::int32_t nx = slot_[e].next;
+        const std::int32_t nx = next_[e];
         --listed_;
-        slot_[e].loc = kNone;
+        loc_[e] = kNone;
         put(e);
         e = nx;
       }
@@ -170,13 +171,13 @@ class Calendar {
     std::int32_t e = ring_[s];
     ring_[s] = -1;
     while (e >= 0) {
-      const std::int32_t nx = slot_[e].next;
+      const std::int32_t nx = next_[e];
       --listed_;
       ++turn_events_;
-      slot_[e].loc = kHeap;
-      slot_[e].hpos = static_cast<int>(heap_.size());
+      loc_[e] = kHeap;
+      hpos_[e] = static_cast<int>(heap_.size());
       heap_.push_back(e);
-      sift_up(slot_[e].hpos);
+      sift_up(hpos_[e]);
       e = nx;
     }
     return true;
@@ -188,11 +189,11 @@ class Calendar {
       const int q = (p - 1) / 2;
       if (!before(x, heap_[q])) break;
       heap_[p] = heap_[q];
-      slot_[heap_[p]].hpos = p;
+      hpos_[heap_[p]] = p;
       p = q;
     }
     heap_[p] = x;
-    slot_[x].hpos = p;
+    hpos_[x] = p;
   }
   void sift_down(int p) {
     const int n = static_cast<int>(heap_.size()), x = heap_[p];
@@ -202,23 +203,16 @@ class Calendar {
       if (q + 1 < n && before(heap_[q + 1], heap_[q])) ++q;
       if (!before(heap_[q], x)) break;
       heap_[p] = heap_[q];
-      slot_[heap_[p]].hpos = p;
+      hpos_[heap_[p]] = p;
       p = q;
     }
     heap_[p] = x;
-    slot_[x].hpos = p;
+    hpos_[x] = p;
   }
 
-  // One grain's entry, half a cache line: its time, its links in a ring list or the overflow,
-  // where it is (loc), its place in the heap.
-  struct alignas(32) Slot {
-    double t = kInf;
-    std::int32_t next = -1, prev = -1, loc = kNone, hpos = -1;
-  };
-
   int n_ = 0;
-  std::vector<Slot> slot_;
-  std::vector<std::int32_t> heap_, ring_;
+  std::vector<double> t_;
+  std::vector<std::int32_t> next_, prev_, loc_, hpos_, heap_, ring_;
   std::int32_t overflow_ = -1;
   double t0_ = 0.0, width_ = 1.0, inv_width_ = 1.0, c_ = 0.0;  // c_: the current bucket
   long long listed_ = 0;       // events in the ring and the overflow
