@@ -88,6 +88,8 @@ void cube(int n, const std::vector<double>& phis, double seconds, double shell) 
     w.h = shell;
     const double prep = seconds_since(t0);
     Engine<3, Mode::free> e(w, s);
+    // On stderr, the moment the equilibration starts (side_by_side.sh together starts the peer).
+    std::fprintf(stderr, "# prepared phi %.2f\n", phi);
     measure(e, 2.0);  // equilibrate after growth
     const Rate r = measure(e, seconds);
     std::printf("%6.2f %12.1f %14.4g %10.4g %10.3f\n", phi, prep, r.collisions_per_second,

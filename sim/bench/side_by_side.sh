@@ -3,14 +3,21 @@
 # FSmallenburg/EDMD; neighbour lists, one event per particle, a binary tree plus linear lists as
 # calendar): collisions per wall-second of both on the same elastic monodisperse periodic cube.
 #
-#   bash sim/bench/side_by_side.sh PEER_CHECKOUT [PHIS [N [REPEATS [SECONDS]]]]
-#   defaults: PHIS = 0.3,0.5,0.58, N = 32000, REPEATS = 3, SECONDS = 10 (measured wall seconds)
+#   bash sim/bench/side_by_side.sh PEER_CHECKOUT [PHIS [N [REPEATS [SECONDS [ORDER]]]]]
+#   defaults: PHIS = 0.3,0.5,0.58, N = 32000, REPEATS = 3, SECONDS = 10 (measured wall seconds),
+#   ORDER = alternate
 #
 # PEER_CHECKOUT is a copy of the peer's repository (its Single/ folder is read, never written).
 # Everything of the peer's is built and run in a scratch folder (mktemp, removed at exit); our
 # chute_bench and chute are built in build-bench/. Per phi the runs alternate ours, peer, ours,
 # peer, ... (REPEATS each, one thread each), so that a change of the machine's load hits both; the
 # table gives median [min-max] of both rates and of the paired ratio ours_k / peer_k.
+# ORDER = together runs each pair at once instead, one code on each of cores 0 and 1 (taskset;
+# the cores swapped from repeat to repeat): the peer starts when chute_bench says on stderr that
+# its state is prepared, so both equilibrate EQ seconds and measure SECONDS over the same wall
+# time. Where the machine's speed changes within tens of seconds (a shared host), alternating
+# runs see different machines; runs at once see the same one, at the price of sharing the
+# last-level cache and the memory bus with each other.
 #
 # How the conditions are matched:
 #   - Same grains: N monodisperse elastic spheres, periodic cube of edge L = cbrt(N (4/3) pi / phi)
@@ -48,6 +55,8 @@ phis=${2:-0.3,0.5,0.58}
 n=${3:-32000}
 repeats=${4:-3}
 seconds=${5:-10}
+order=${6:-alternate}
+case $order in alternate | together) ;; *) echo "side_by_side.sh: ORDER is alternate or together, not $order" >&2; exit 2 ;; esac
 eq=2  # wall seconds of equilibration, as in chute_bench cube (measure(e, 2.0))
 py=/usr/bin/python3
 helper=sim/bench/side_by_side.py
@@ -104,7 +113,7 @@ gcc -O3 -march=native -fno-math-errno -o "$scratch/peer/peer_driver" \
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release > "$scratch/cmake.log"
 cmake --build build-bench --target chute_bench chute -j2 >> "$scratch/cmake.log"
 
-echo "# side-by-side (a): N = $n, repeats $repeats, $eq s equilibration, $seconds s measured"
+echo "# side-by-side (a): N = $n, repeats $repeats, $eq s equilibration, $seconds s measured, $order"
 peer_commit=$(git -C "$peer" rev-parse --short=12 HEAD 2>/dev/null || echo "not a git checkout")
 echo "# commit: $(git rev-parse --short=12 HEAD), peer: $peer ($peer_commit)"
 for phi in ${phis//,/ }; do
@@ -112,11 +121,25 @@ for phi in ${phis//,/ }; do
   $py $helper scene "$phi" "$n" > "$scratch/cube_$phi.toml"
   build-bench/bin/chute run "$scratch/cube_$phi.toml" -o "$scratch/cube_$phi.h5" --quiet
   $py $helper sph "$scratch/cube_$phi.h5" "$scratch/peer/init_$phi.sph"
-  # 4. Alternate: ours, peer, ours, peer, ...
+  # 4. Alternate: ours, peer, ours, peer, ...; or each pair at once on the two cores.
   for k in $(seq 1 "$repeats"); do
-    build-bench/bin/chute_bench cube "$phi" "$n" "$seconds" > "$scratch/runs/ours_${phi}_$k.txt"
-    (cd "$scratch/peer" && ./peer_driver "init_$phi.sph" "$eq" "$seconds") \
-      > "$scratch/runs/peer_${phi}_$k.txt"
+    ours=$scratch/runs/ours_${phi}_$k.txt peer_out=$scratch/runs/peer_${phi}_$k.txt
+    if [ "$order" = alternate ]; then
+      build-bench/bin/chute_bench cube "$phi" "$n" "$seconds" > "$ours"
+      (cd "$scratch/peer" && ./peer_driver "init_$phi.sph" "$eq" "$seconds") > "$peer_out"
+    else
+      c_ours=$((k % 2)) c_peer=$(((k + 1) % 2))
+      taskset -c $c_ours build-bench/bin/chute_bench cube "$phi" "$n" "$seconds" > "$ours" \
+        2> "$scratch/ours.err" &
+      pid=$!
+      until grep -q '^# prepared' "$scratch/ours.err"; do
+        kill -0 $pid 2> /dev/null || { cat "$scratch/ours.err" >&2; exit 1; }
+        sleep 0.05
+      done
+      (cd "$scratch/peer" && taskset -c $c_peer ./peer_driver "init_$phi.sph" "$eq" "$seconds") \
+        > "$peer_out"
+      wait $pid
+    fi
     echo "phi $phi run $k: ours $(tail -1 "$scratch/runs/ours_${phi}_$k.txt" | xargs)"
     echo "phi $phi run $k: $(grep '^peer:' "$scratch/runs/peer_${phi}_$k.txt")"
   done
