@@ -198,42 +198,46 @@ def evaluate(data, nums, keys=None):
 # Claims the committed runs do not support, with the values measured on paper/data/ (the
 # table recomputes them; tests/test_claims.py keeps each a strict xfail with this reason).
 NOT_SUPPORTED = {
-    "geometries": "contradicted: alpha over tau in [0.01, 0.1] = 2.16 +- 0.01 (disks), 2.34 +- "
-                  "0.01 (spheres in 2D), 2.01 +- 0.01 (spheres in 3D, 16a wide): spread 0.33, "
-                  "bound 0.12; the KS tails 3.45, 3.66, 4.03 differ too",
+    "geometries": "contradicted: alpha over tau in [0.01, 0.1] = 2.16 +- 0.01 (disks), 2.35 +- "
+                  "0.01 (spheres in 2D), 2.03 +- 0.02 (spheres in 3D, 16a wide): spread 0.32, "
+                  "bound 0.12; the KS tails 3.53, 3.37, 3.84 differ too",
     "polydispersity": "not resolved at this size: (a) holds, 7.5% against 15% is 2.22 +- 0.01 "
-                      "against 2.16 +- 0.01 (disks) and 2.31 +- 0.01 against 2.34 +- 0.01 "
-                      "(spheres in 2D), bound 0.12; (b) 1% 1.78 +- 0.03 against monodisperse "
-                      "1.73 +- 0.02 (|diff| 0.05, bound 0.12), but the 8a x 8a monodisperse "
-                      "column did not reach phi 0.64 (smallest bulk phi 0.581)",
-    "location": "contradicted: across the glass regions alpha runs 2.16-2.28 (disks, 4 "
-                "regions), 2.34-2.65 (spheres in 2D), 1.91-2.15 (spheres in 3D), errors "
-                "0.01-0.03; the highest region (h200) is the steepest in 2D and 3D",
-    "crystal": "not resolved: monodisperse disks give 2.12 +- 0.01 over tau in [0.01, 0.1] but "
-               "3.92 +- 0.20 in the KS tail (the readings disagree); the 3D column did not "
-               "crystallize (smallest bulk phi 0.581); spheres in 2D not yet run",
+                      "against 2.16 +- 0.01 (disks) and 2.31 +- 0.01 against 2.35 +- 0.01 "
+                      "(spheres in 2D), bound 0.12; (b) 1% 1.76 +- 0.03 against monodisperse "
+                      "1.72 +- 0.02 (|diff| 0.04, bound 0.12), but the 8a x 8a monodisperse "
+                      "column did not reach phi 0.64 (smallest bulk phi 0.580)",
+    "location": "contradicted: across the glass regions alpha runs 2.16-2.30 (disks, 4 "
+                "regions), 2.35-2.63 (spheres in 2D, 4 regions), 2.00-2.06 (spheres in 3D, the "
+                "3 regions of its glass 21-127a), errors 0.01-0.02; the highest region (h200) "
+                "is the steepest for spheres in 2D",
+    "crystal": "contradicted: monodisperse disks give 2.13 +- 0.01 over tau in [0.01, 0.1] and "
+               "3.68 +- 0.17 in the KS tail, both outside (on the runs with cubes at rest the "
+               "tail gave 3.92 +- 0.20, inside, and the claim was not resolved: not settled by "
+               "our data); the 3D column did not crystallize by the rule (smallest bulk phi "
+               "0.580); spheres in 2D not yet run",
     "states": "contradicted: the fluid is exponential, but glass (2.16 +- 0.01) and crystal "
-              "(2.12 +- 0.01) disks do not differ over tau in [0.01, 0.1] (bound 0.12); KS "
-              "tails 3.45 +- 0.15 against 3.92 +- 0.20",
+              "(2.13 +- 0.01) disks do not differ over tau in [0.01, 0.1] (bound 0.12); KS "
+              "tails 3.53 +- 0.12 against 3.68 +- 0.17",
     "impulses": "contradicted in part (a): below a tenth of the mode P(|J|) falls as "
-                "|J|^0.93 (beta = -0.93 +- 0.06, no upturn); (b) holds: the fluid's P(|J|) has "
-                "an exponential tail (scale 1.87 and 1.86 from |J| = 8.9, 3D and 2D)",
-    "anisotropy": "contradicted: A = dv_y^2 / mean(dv_x^2, dv_z^2) = 3.69 +- 0.17 in the glass, "
-                  "1.82 +- 0.01 in free fall (anisotropic, as claimed), but 1.74 +- 0.12 in the "
+                "|J|^0.95 (beta = -0.95 +- 0.05, no upturn); (b) holds: the fluid's P(|J|) has "
+                "an exponential tail (scale 1.88 from |J| = 8.9 in 3D, 1.78 from |J| = 10 in "
+                "2D)",
+    "anisotropy": "contradicted: A = dv_y^2 / mean(dv_x^2, dv_z^2) = 2.84 +- 0.10 in the glass, "
+                  "1.80 +- 0.01 in free fall (anisotropic, as claimed), but 1.77 +- 0.05 in the "
                   "fluid layer, outside (0.8, 1.25)",
-    "kurtosis": "contradicted: kurtosis of v_y in the glass 2.92 +- 0.03, within 0.3 of the "
-                "Gaussian 3 (fluid 3.11 +- 0.02)",
+    "kurtosis": "contradicted: kurtosis of v_y in the glass 3.10 +- 0.04, within 0.3 of the "
+                "Gaussian 3 (fluid 3.16 +- 0.06)",
     "order": "contradicted: where the grains crystallized (bond order; ordered fraction > 0.5) "
-             "alpha over tau in [0.01, 0.1] is 2.19 +- 0.02 (monodisperse disks), 1.79 +- 0.02 "
+             "alpha over tau in [0.01, 0.1] is 2.20 +- 0.02 (monodisperse disks), 1.79 +- 0.03 "
              "(monodisperse 3D), 2.36 +- 0.01 (7.5% spheres in 2D), far from 4; the 15% disks "
-             "and spheres in 2D are about half ordered (0.52, 0.58), the 15% 3D glass not (0.00)",
+             "and spheres in 2D are about half ordered (0.58, 0.49), the 15% 3D glass not (0.00)",
     "poly_reading": "not resolved at this size: disks with radii in a(1 +- 0.15) give 2.16 +- "
                     "0.01, with a std of 15% 2.14 +- 0.02: equal (bound 0.12), both 11 "
                     "tolerances from 2.81",
-    "wall_hits": "contradicted: front/back-wall intervals of spheres in 2D above J_c = 2 give "
-                 "alpha = 0.38 +- 0.11 over tau in [0.01, 0.1] (uncut 0.71 +- 0.02), outside "
-                 "(1.4, 1.6); the KS tail of the cut intervals gives 1.40 +- 0.02 from tau = "
-                 "0.11",
+    "wall_hits": "contradicted: front/back-wall intervals of spheres in 2D above J_c = 3 (the "
+                 "tail's start 2.5) give alpha = -0.03 +- 0.28 over tau in [0.01, 0.1] (uncut "
+                 "0.71 +- 0.02), outside (1.4, 1.6); the KS tail of the cut intervals gives "
+                 "0.91 +- 0.16 from tau = 0.0056",
 }
 
 

@@ -42,116 +42,133 @@ TAU_WINDOW = (1e-2, 1e-1)
 IMPULSE_TAIL_MIN = 200
 
 # Why a check does not reproduce on paper/data/ (measured values from figures/measure.py).
+# Three realizations of the 18 long runs exist: the same scenes, seeds and physics with another
+# round-off (neighbour cubes at rest, committed before bce1dbc; drifting cubes of engine fe90267,
+# not committed, paper/data/rerun-drifting-cubes-2026-12-21.txt; drifting cubes of f802378, the
+# committed set, compared with the first in paper/data/realizations-2026-12-21.txt). Three
+# verdicts differ between them and are not settled by our data: alpha_crystal_disks (inside with
+# cubes at rest, outside in both drifting sets), alpha_crystal_spheres3d and plug_profiles
+# (outside with cubes at rest, inside in both drifting sets). The last two reproduce on the
+# committed set and so carry no deviation here.
 GLASS_TAIL = ("N(tau) in the glass has no extended power-law range: its local slope steepens "
-              "continuously, from 0.5-0.9 near tau = 3e-3 through 1.2-1.7 at 0.01 to 3.1-3.9 "
-              "near tau = 0.1 (the three geometries); the KS-chosen tail starts at tau = 0.071, "
-              "spans 1.0-1.15 decades and gives ")
+              "continuously, from 0.4-0.9 near tau = 3e-3 through 1.1-1.7 at 0.01 to 3.1-3.7 "
+              "near tau = 0.1 (the three geometries); the KS-chosen tail starts at tau = "
+              "0.045-0.079, spans 1.0-1.15 decades and gives ")
 CURVED = ("N(tau) is curved: alpha(tau) rises through the window, by {d} across it, so the "
           "window's exponent is an average of a changing slope")
 MONO3D = ("the 8a x 8a monodisperse column (2,700 spheres, one seed, 180 time units) did not "
-          "crystallize: phi = 0.588 in its glass region, a glass")
+          "crystallize by the pre-registered rule: phi = 0.587 in its dense region, below 0.64 "
+          "(bond order finds about half of it ordered near the floor, figures/order.py)")
+GLASS3D = "region h = 50, the middle of the detected glass 21-127a"
 DEVIATIONS = {
-    "alpha_window_glass": "all three fall outside: alpha = 2.16 +- 0.01 (disks), 2.34 +- 0.01 "
-                          "(spheres in 2D), 2.01 +- 0.01 (spheres in 3D) over tau in [0.01, "
-                          "0.1]; " + CURVED.format(d="0.8-1.15"),
+    "alpha_window_glass": "all three fall outside: alpha = 2.16 +- 0.01 (disks), 2.35 +- 0.01 "
+                          "(spheres in 2D), 2.03 +- 0.02 (spheres in 3D) over tau in [0.01, "
+                          "0.1]; " + CURVED.format(d="0.8-1.4"),
     "alpha_window_disks": "measured alpha = 2.16 +- 0.01 over tau in [0.01, 0.1] (2,800 disks, "
                           "two seeds x 10 blocks, 1,500 time units); " +
-                          CURVED.format(d="0.81 +- 0.02") + "; the window [3, 30] <tau> gives "
+                          CURVED.format(d="0.77 +- 0.03") + "; the window [3, 30] <tau> gives "
                           "2.72 +- 0.01",
-    "alpha_window_spheres2d": "measured alpha = 2.34 +- 0.01 over tau in [0.01, 0.1] (2,700 "
+    "alpha_window_spheres2d": "measured alpha = 2.35 +- 0.01 over tau in [0.01, 0.1] (2,700 "
                               "spheres, two seeds x 10 blocks, 1,500 time units); " +
-                              CURVED.format(d="0.92 +- 0.03") + "; the window [3, 30] <tau> "
+                              CURVED.format(d="0.94 +- 0.03") + "; the window [3, 30] <tau> "
                               "gives 2.89 +- 0.02",
-    "alpha_window_spheres3d": "measured alpha = 2.01 +- 0.01 over tau in [0.01, 0.1] (10,800 "
-                              "spheres, 16a x 16a, two seeds x 10 blocks, 180 time units); " +
-                              CURVED.format(d="1.15 +- 0.04") + "; the window [3, 30] <tau> "
-                              "gives 3.32 +- 0.04",
-    "alpha_window_crystal_disks": "measured alpha = 2.12 +- 0.01 over tau in [0.01, 0.1] (2,800 "
+    "alpha_window_spheres3d": "measured alpha = 2.03 +- 0.02 over tau in [0.01, 0.1] (10,800 "
+                              "spheres, 16a x 16a, two seeds x 10 blocks, 180 time units; "
+                              + GLASS3D + "); " + CURVED.format(d="1.36 +- 0.03") +
+                              "; the window [3, 30] <tau> gives 3.44 +- 0.02",
+    "alpha_window_crystal_disks": "measured alpha = 2.13 +- 0.01 over tau in [0.01, 0.1] (2,800 "
                                   "disks, one seed x 10 blocks, phi = 0.84 in the column); " +
-                                  CURVED.format(d="1.02 +- 0.04") + "; the KS-chosen tail "
-                                  "(tau > 0.079) gives 3.92 +- 0.20, inside",
+                                  CURVED.format(d="1.06 +- 0.03") + "; the KS-chosen tail "
+                                  "(tau > 0.063) gives 3.68 +- 0.17, outside as well",
     "alpha_window_crystal_spheres2d": "not measured: monodisperse spheres in 2D are left out of "
                                       "the long scale",
-    "alpha_window_crystal_spheres3d": "measured alpha = 1.73 +- 0.02 over tau in [0.01, 0.1] (one "
+    "alpha_window_crystal_spheres3d": "measured alpha = 1.72 +- 0.02 over tau in [0.01, 0.1] (one "
                                       "seed x 10 blocks), but " + MONO3D,
     "power_law_decade_disks": "no decade above <tau> holds one slope: the best, tau in "
-                              "[0.035, 0.35], changes alpha by 0.80 +- 0.09 (2.79 to 3.59)",
+                              "[0.040, 0.40], changes alpha by 0.93 +- 0.10 (2.83 to 3.76)",
     "power_law_decade_spheres2d": "no decade above <tau> holds one slope: the best, tau in "
-                                  "[0.040, 0.40], changes alpha by 0.81 +- 0.10 (3.09 to 3.90)",
+                                  "[0.032, 0.32], changes alpha by 0.62 +- 0.07 (2.99 to 3.62)",
     "power_law_decade_spheres3d": "no decade above <tau> holds one slope: the best, tau in "
-                                  "[0.032, 0.32], changes alpha by 1.46 +- 0.09 (2.76 to 4.22)",
-    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.45 +- 0.15 (disks, tau in [0.071, 1.0], two "
-                         "seeds x 10 blocks); the local slope passes -2.85 near tau = 0.075",
-    "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.66 +- 0.11 (spheres in 2D, tau in [0.071, "
-                             "0.89], two seeds x 10 blocks); the local slope passes -2.85 near "
-                             "tau = 0.053",
-    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 4.03 +- 0.12 (spheres in 3D, 16a wide, tau in "
-                             "[0.071, 0.71], two seeds x 10 blocks, 180 time units); the local "
-                             "slope passes -2.85 near tau = 0.060",
+                                  "[0.028, 0.28], changes alpha by 1.45 +- 0.10 (2.78 to 4.23)",
+    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.53 +- 0.12 (disks, tau in [0.079, 0.79], two "
+                         "seeds x 10 blocks); the local slope passes -2.85 near tau = 0.067",
+    "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.37 +- 0.05 (spheres in 2D, tau in [0.045, "
+                             "0.63], two seeds x 10 blocks); the local slope passes -2.85 near "
+                             "tau = 0.047",
+    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 3.84 +- 0.21 (spheres in 3D, 16a wide, tau in "
+                             "[0.056, 0.79], two seeds x 10 blocks, 180 time units, " + GLASS3D +
+                             "); the local slope passes -2.85 near tau = 0.053",
+    "alpha_crystal_disks": "measured alpha = 3.68 +- 0.17 (KS-chosen tail, tau in [0.063, 0.71], "
+                           "2,800 disks, one seed x 10 blocks, phi = 0.84 in the column), below "
+                           "the tolerance; not settled by our data: the run with cubes at rest "
+                           "gave 3.92 +- 0.20 over [0.079, 1.0], inside, the fe90267 rerun "
+                           "3.68 +- 0.11 over [0.071, 0.71]. Over one range the three "
+                           "realizations agree (tau in [0.079, 1.0]: 3.92, 3.77, 3.90; "
+                           "[0.063, 0.71]: 3.71, 3.60, 3.68): the crystal's N(tau) steepens "
+                           "through its tail too (local slope 3.0 near tau = 0.06, 4.2 near "
+                           "0.3), and the KS rule's cut-off, which moves by one or two bins "
+                           "between realizations, decides the verdict",
     "alpha_crystal_spheres2d": "not measured: monodisperse spheres in 2D are left out of the long "
                                "scale (front/back-wall hits in the 0.002a gap make a run cost "
                                "about two core-hours)",
-    "alpha_crystal_spheres3d": "measured alpha = 3.41 +- 0.14 (KS-chosen tail, tau in [0.045, "
-                               "0.45], one seed x 10 blocks; a second realization of the run "
-                               "gives 3.83 +- 0.19 over [0.063, 0.63], inside: not settled), "
-                               "but " + MONO3D,
-    "alpha_cutoff_spheres2d": "measured alpha = 2.31 +- 0.03 (reading A over tau in [0.01, 0.1], "
+    "alpha_cutoff_spheres2d": "measured alpha = 2.28 +- 0.03 (reading A over tau in [0.01, 0.1], "
                               "2,700 spheres, two seeds, 1,500 time units; error asymptotic "
                               "only, the (tau, |J|) table is summed over time blocks) at J_c = "
                               "1.5, the stored cut-off nearest the tail's start 1.41; the "
-                              "KS-chosen tail (tau in [0.025, 0.56]) gives 2.71 +- 0.05: "
+                              "KS-chosen tail (tau in [0.045, 0.45]) gives 2.96 +- 0.10: "
                               "high-impulse collisions keep a steep tail, no 1.5 law",
-    "alpha_cutoff_b_spheres2d": "measured alpha = 0.78 +- 0.01 (reading B over tau in [0.01, 0.1], "
+    "alpha_cutoff_b_spheres2d": "measured alpha = 0.73 +- 0.02 (reading B over tau in [0.01, 0.1], "
                                 "two seeds x 10 blocks) at J_c = 1.5: the window lies below the "
                                 "mean interval between retained collisions (<tau> = 0.14), on "
                                 "the rising side of N(tau); the KS-chosen tail (tau > 0.63) "
-                                "gives 2.84 +- 0.10; no 1.5 law",
+                                "gives 2.89 +- 0.17; no 1.5 law",
     "impulse_shape_spheres2d": "the exponential tail is there (preferred over a power law; from "
-                               "|J| = 1.41, scale 0.335, passing the KS test), but there is no "
-                               "low-|J| upturn: below a tenth of the mode (0.47) P(|J|) falls as "
-                               "|J|^0.93 (beta = -0.93 +- 0.06, 1,261 collisions) towards small "
+                               "|J| = 1.41, scale 0.327, passing the KS test), but there is no "
+                               "low-|J| upturn: below a tenth of the mode (0.53) P(|J|) falls as "
+                               "|J|^0.95 (beta = -0.95 +- 0.05, 1,572 collisions) towards small "
                                "|J|",
-    "slope_dv_vy": "measured slope 0.85 +- 0.05 over all nine points (dv of all components; "
-                   "0.88 +- 0.07 for dv_y), |v_y| = 0.26-7.19 (1.4 decades), sieve p = "
+    "slope_dv_vy": "measured slope 0.81 +- 0.01 over all nine points (dv of all components; "
+                   "0.82 +- 0.03 for dv_y), |v_y| = 0.27-7.03 (1.4 decades), sieve p = "
                    "0.01-0.995 in an 8a x 8a chute (2,700 spheres), 150 time units each; the "
-                   "slope between neighbouring points scatters from 0.38 to 1.71 with no "
-                   "plateau. The fit includes the p = 0.01 point (|v_y| = 7.19, the steepest "
-                   "neighbour slope, 1.71), which is not a glass: at that p the chute keeps no "
-                   "dense column (556 of its 2,700 grains wait in the sieve's line on average, "
-                   "docs/model.md) and its detected 'glass' is 345-369a. The same fit over the "
-                   "other eight points (0.26-4.29, 1.2 decades) gives 0.76 +- 0.03 (0.77 +- "
-                   "0.04 for dv_y), still above the tolerance. The error is the scatter's (one "
-                   "seed per point, profiles without time blocks)",
+                   "slope between neighbouring points scatters from 0.66 to 0.99. The fit "
+                   "includes the p = 0.01 point (|v_y| = 7.03), which is not a glass: at that p "
+                   "the chute keeps no dense column (625 of its 2,700 grains wait in the "
+                   "sieve's line on average, docs/model.md) and its detected 'glass' is "
+                   "345-369a. The same fit over the other eight points (0.27-4.33, 1.2 decades) "
+                   "gives 0.81 +- 0.02 (0.83 +- 0.04 for dv_y), still above the tolerance, as "
+                   "in the two other realizations (nine points: 0.85 +- 0.05 with cubes at "
+                   "rest, 0.88 +- 0.04 in the fe90267 rerun; eight: 0.76 +- 0.03, 0.80 +- "
+                   "0.01). The error is the scatter's (one seed per point, profiles without "
+                   "time blocks)",
     "phi_glass_poly15": "measured phi = 0.580 +- 0.0001 (two seeds, 16a x 16a, 10,800 spheres, "
-                        "180 time units) over the glass 31-211a, and flat (dphi/dy = -4e-6 per "
-                        "a): flat as published, but 0.01 below the tolerance; suspected, "
-                        "untested: with the corrected sieve the column is fed and sheared about "
-                        "three times faster, and a faster-sheared glass packs more loosely",
+                        "180 time units) over the glass 21-127a, and flat (dphi/dy = -6e-5 per "
+                        "a): flat as published, but 0.01 below the tolerance (0.5797 and 0.5793 "
+                        "in the two other realizations, whose glass reached 211a: here phi dips "
+                        "to 0.5728 at 141-165a, 0.0006 below the glass rule's threshold, and "
+                        "the rule's plateau ends there); suspected, untested: with the "
+                        "corrected sieve the column is fed and sheared about three times "
+                        "faster, and a faster-sheared glass packs more loosely",
     "phi_bulk_poly01": "the 1% polydisperse column (2,700 spheres, 8a x 8a, one seed, 300 time "
-                       "units, its glass 19-115a) stays a glass: smallest bulk phi 0.581; no "
+                       "units, its glass 17-95a) stays a glass: smallest bulk phi 0.580; no "
                        "crystal above 0.64",
-    "freefall_accel": "measured -0.813 +- 0.006 g at 16a width (two seeds, 24 slabs with phi < "
+    "freefall_accel": "measured -0.812 +- 0.006 g at 16a width (two seeds, 25 slabs with phi < "
                       "0.25 above the column): with the corrected sieve the grains above the "
                       "column fall as a dense stream fed at the sieve's flux, not in dilute free "
                       "fall (docs/model.md: phi 0.3-0.5 over the column, -0.5 to -1.0 g in the "
                       "disks chute); collisions in the stream and with the lossy side walls "
                       "brake it. The widths and reflecting walls run with the earlier sieve "
                       "have not been rerun",
-    "wall_weight_local": "measured f_wall = 1.146 +- 0.014 (two seeds, one degree of freedom; "
-                         "h = 50, 100, 150, 200: 1.00, 1.03, 1.03, 1.52): at h = 50-150 the shear "
-                         "gradient d_x P_xy (-0.144 to -0.154) carries all of the weight and a "
-                         "little more (d_y P_yy = +0.0003 to +0.005 per a); at h = 200, 11a below "
-                         "the top of the glass (211a), P_yy grows steeply upwards (d_y P_yy = "
-                         "+0.069 per a, d_x P_xy = -0.201): suspected, untested, the walls there "
-                         "also carry the dense stream landing on the column; the measured "
-                         "balance closes to 1.03 (0.95-1.08 per height)",
-    "plug_profiles": "chi^2 / dof = 6.4 between the v_y(x) profiles at h = 50, 100, 150, 200 and "
-                     "their mean (two seeds, 16a x 16a, 180 time units; error per bin the "
-                     "two-seed error pooled over heights, one degree of freedom): the profiles "
-                     "have the same shape, but their levels differ by more than that error; "
-                     "h = 150 and 200, nearest the top of the glass (211a), where the stream "
-                     "lands, give most of the chi^2; a second realization of the runs gives "
-                     "0.96 (paper/data/rerun-drifting-cubes-2026-12-21.txt): not settled",
+    "wall_weight_local": "measured f_wall = 1.022 +- 0.001 (two seeds, one degree of freedom) "
+                         "over h = 50 and 100 (1.02, 1.03), the paper's heights inside the "
+                         "detected glass (21-127a): the shear gradient d_x P_xy (-0.147, "
+                         "-0.152) carries all of the weight and a little more, as P_yy grows "
+                         "upwards (d_y P_yy = +0.003, +0.004 per a); the measured balance "
+                         "closes to 1.05 (1.04-1.07 per height). In the two other realizations "
+                         "the glass reached 211a and h = 150, 200 were read too: 1.15 and 1.16 "
+                         "(h = 200, 11a below the top of the glass, 1.52-1.54, where P_yy grows "
+                         "steeply upwards); their h = 50 and 100 alone give 1.015 and 1.018. "
+                         "Above the tolerance in every realization; why P_yy grows upwards in "
+                         "the glass is not known",
 }
 
 GEOMETRY_NAMES = dict(disks="disks", spheres2d="spheres in 2D", spheres3d="spheres in 3D")
@@ -242,21 +259,21 @@ CAUSE = {
     "alpha_window_glass": CURVATURE, "alpha_window_disks": CURVATURE,
     "alpha_window_spheres2d": CURVATURE, "alpha_window_spheres3d": CURVATURE,
     "alpha_window_crystal_disks": UNKNOWN, "alpha_window_crystal_spheres2d": None,
-    "alpha_window_crystal_spheres3d": SHOWN,   # phi = 0.588 measured: the column is a glass
+    "alpha_window_crystal_spheres3d": SHOWN,   # phi = 0.587 measured: no crystal by the rule
     "power_law_decade_disks": CURVATURE, "power_law_decade_spheres2d": CURVATURE,
     "power_law_decade_spheres3d": CURVATURE,
     "alpha_glass_disks": CURVATURE, "alpha_glass_spheres2d": CURVATURE,
     "alpha_glass_spheres3d": CURVATURE,
+    "alpha_crystal_disks": SHOWN,    # refits over fixed ranges of the three realizations: the
+                                     # KS cut-off of a curved tail decides the verdict
     "alpha_crystal_spheres2d": None,
-    "alpha_crystal_spheres3d": SHOWN,          # phi = 0.588 measured: the column is a glass
     "alpha_cutoff_spheres2d": UNKNOWN, "alpha_cutoff_b_spheres2d": UNKNOWN,
     "impulse_shape_spheres2d": UNKNOWN,
     "slope_dv_vy": SUSPECTED,        # an 8a chute, four times narrower than the published 32a
     "phi_glass_poly15": SUSPECTED,   # the faster feed and shear of the corrected sieve, untested
     "phi_bulk_poly01": SUSPECTED,    # too narrow or too short to crystallize
     "freefall_accel": SUSPECTED,     # a dense stream above the column (disks runs, docs/model.md)
-    "wall_weight_local": SUSPECTED,  # h = 200: the stream landing on the column, untested
-    "plug_profiles": UNKNOWN,
+    "wall_weight_local": UNKNOWN,    # d_y P_yy > 0 in the glass is measured, its cause is not
 }
 
 # What each row measures: its unit, the run it is measured on (for the run size, length and
