@@ -4,7 +4,7 @@
 
 Prints a Markdown table (README.md, "What a figure costs"). Smoke and quick: the runs' own
 wall-clock times from results/{smoke,quick}/reduced/ (one run per core). Long: paper/data/, whose
-runs shared the two cores up to seven at a time, so their wall-clock times are scaled by the
+runs shared the two cores two at a time, so their wall-clock times are scaled by the
 sharing factor of that batch (2 cores x its wall-clock time / the runs' summed wall-clock time,
 paper/data/timings.json). Paper: predicted by the accuracy study's cost model
 (figures/analysis/cost.py) for 2D runs; for the 3D chutes, which the model measured at 8a only,

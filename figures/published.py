@@ -59,7 +59,7 @@ CURVED = ("N(tau) is curved: alpha(tau) rises through the window, by {d} across 
 MONO3D = ("the 8a x 8a monodisperse column (2,700 spheres, one seed, 180 time units) did not "
           "crystallize by the pre-registered rule: phi = 0.587 in its dense region, below 0.64 "
           "(bond order finds about half of it ordered near the floor, figures/order.py)")
-GLASS3D = "region h = 50, the middle of the detected glass 21-127a"
+GLASS3D = "region h = 50, nearest the middle of the detected glass 21-127a"
 DEVIATIONS = {
     "alpha_window_glass": "all three fall outside: alpha = 2.16 +- 0.01 (disks), 2.35 +- 0.01 "
                           "(spheres in 2D), 2.03 +- 0.02 (spheres in 3D) over tau in [0.01, "
