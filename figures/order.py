@@ -117,7 +117,7 @@ def fraction_near(r, mask, centre, half):
 
 
 def main(paths):
-    from claims import ORDER, ORDER_HALF
+    from claims_rules import ORDER, ORDER_HALF
     for p in paths:
         got = ordered(p, ORDER)
         if got is None:

@@ -259,7 +259,8 @@ CAUSE = {
     "alpha_window_glass": CURVATURE, "alpha_window_disks": CURVATURE,
     "alpha_window_spheres2d": CURVATURE, "alpha_window_spheres3d": CURVATURE,
     "alpha_window_crystal_disks": UNKNOWN, "alpha_window_crystal_spheres2d": None,
-    "alpha_window_crystal_spheres3d": SHOWN,   # phi = 0.587 measured: no crystal by the rule
+    # phi = 0.587: no crystal by the rule, but bond order finds half of the column ordered
+    "alpha_window_crystal_spheres3d": SUSPECTED,
     "power_law_decade_disks": CURVATURE, "power_law_decade_spheres2d": CURVATURE,
     "power_law_decade_spheres3d": CURVATURE,
     "alpha_glass_disks": CURVATURE, "alpha_glass_spheres2d": CURVATURE,

@@ -60,3 +60,15 @@ def test_shared_rule():
     assert claims.combine([claims.SUPPORTED, claims.NOT_RUN]) == claims.SUPPORTED
     assert claims.combine([claims.UNRESOLVED, claims.SUPPORTED]) == claims.UNRESOLVED
     assert claims.combine([claims.NOT_RUN]) == claims.NOT_RUN
+
+
+def test_order_command_line_reports_every_region(capsys):
+    """figures/order.py's command line: the ordered fraction of the monodisperse 3D column and of
+    each of its regions, one line each, fractions in [0, 1]."""
+    import order
+    path = os.path.join(DATA, "spheres3d_mono_s1.h5")
+    order.main([path])
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith(f"{path}: ") and lines[0].endswith(" of 2700 grains ordered")
+    regions = [ln.split() for ln in lines[1:]]
+    assert regions and all(0.0 <= float(f[1]) <= 1.0 and f[2] == "of" for f in regions)
