@@ -50,6 +50,7 @@ rule claims_generated:
         planner=["figures/plan.py", "rules/scenes.py"],
         script="figures/claims.py",
         modules=["figures/claims_rules.py", "figures/claims_committed.py",
+                 "figures/claims_table.py",
                  "figures/claims_experiments.py", "figures/order.py"],
         checks=CHECK_SCRIPTS,
         loading="figures/runs.py",
