@@ -28,6 +28,7 @@ wildcard_constraints:
     run="|".join(re.escape(r) for r in sorted(ALL_RUN_NAMES, key=len, reverse=True)),
     seed="[0-9][0-9]*",
     fig="fig[0-9]",
+    committed="committed(/capped)?",
 
 
 include: "rules/simulate.smk"
@@ -57,6 +58,8 @@ localrules:
     figure_committed,
     data,
     reduce_data,
+    data_capped,
+    reduce_data_capped,
     measure_committed,
     accuracy,
     accuracy_scene,

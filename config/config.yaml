@@ -8,6 +8,19 @@ scale: quick
 # A variant of `variants` below, for the target `variant` ("" = none).
 variant: ""
 
+# The sieve's re-entry rule of every run (docs/model.md, "The sieve and re-entry"): a name of
+# `reentry_rules`, whose scene overrides (`chute run --set` syntax) go into each run's scene
+# before a variant's. A scale, a scale's `runs` entry or a variant's `settings` may give its own.
+#   line    the scenes as they are: a blocked grain waits above the lid for a free spot of the
+#           entry band (150a below the lid, scaled with the height); the sieve reflects p
+#   capped  a grain that finds no free spot in the four layers below the lid (7a) is reflected
+#           instead: the top caps the flux, and the reflected fraction rises above p
+# The committed long runs of each rule: paper/data/ (line) and paper/data/capped/ (capped).
+reentry: line
+reentry_rules:
+  line: []
+  capped: [walls.bottom.reentry=capped, walls.bottom.entry_depth=7.0]
+
 # Each scale: widths (x, and z in 3D) of the 3D chutes, the 2D chutes and the Fig. 3 sweep, in a;
 # the height in a; warm-up and measured time (units of sqrt(a/g)) of the 3D, 2D and sweep runs;
 # seeds of the 2D and 3D runs (the sweep uses seed 1); the p values of the sweep; `checkpoint`,
@@ -89,12 +102,16 @@ scales:
     sweep: [0.01, 0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
     checkpoint: 500.0
 
-# Variants: named sets of scene overrides for some runs, in the syntax of `chute run --set`
+# Variants: named sets of scene overrides for some runs (`runs: [all]`: every run of the scale), in the syntax of `chute run --set`
 # (key.path=TOML value; a bare word is a string). Made by
 #   snakemake --cores 2 variant --config scale=smoke variant=NAME
 # into results/<scale>/<NAME>/ (the baseline stays in results/<scale>/). A key the chosen
 # restitution law does not read is an error, so a new law replaces the whole table.
 variants:
+  # The committed runs under the other re-entry rule (`snakemake --cores 2 data_capped`).
+  capped:
+    runs: [all]
+    settings: {reentry: capped}
   mu09:
     runs: [disks_poly15]
     set: ['restitution={ law = "constant", mu = 0.9 }']

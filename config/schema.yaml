@@ -31,6 +31,7 @@ definitions:
     seeds: {$ref: "#/definitions/seeds"}
     seeds3d: {$ref: "#/definitions/seeds"}
     checkpoint: {$ref: "#/definitions/length"}
+    reentry: {type: string}
 properties:
   scale:
     type: string
@@ -64,6 +65,16 @@ properties:
             properties: *settings
             additionalProperties: false
       additionalProperties: false
+  reentry:
+    type: string
+    default: line
+  reentry_rules:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    additionalProperties:
+      type: array
+      items: {type: string, pattern: "^[A-Za-z0-9_-]+(\\.[A-Za-z0-9_-]+)*=.+$"}
   variants:
     type: object
     default: {}
@@ -78,7 +89,7 @@ properties:
       properties:
         runs:
           type: array
-          items: {$ref: "#/definitions/run_name"}
+          items: {$ref: "#/definitions/run_name"}  # or `all`
           minItems: 1
           uniqueItems: true
         set:

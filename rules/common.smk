@@ -7,7 +7,7 @@ import scales  # noqa: E402
 
 scales.use(config)  # the scales and variants of config/config.yaml, --config and --configfile
 from scales import SCALES, VARIANTS, FIGURE_RUNS, RUNS, all_runs, present, run_files, seeds  # noqa: E402
-from scales import settings_json, tree_parts, variant_files  # noqa: E402
+from scales import settings_json, tree_parts, variant_files, variant_runs  # noqa: E402
 import cluster  # noqa: E402
 
 # The interpreter of the scripts: Snakemake's own (Debian's, with numpy and h5py), or under
@@ -32,9 +32,19 @@ TREE = "({})(/({}))?".format("|".join(re.escape(s) for s in SCALES),
 
 
 
+# The committed long runs of each re-entry rule: results/committed/ reads paper/data/ (the line),
+# results/committed/capped/ reads paper/data/capped/ (the wildcard `committed`).
+COMMITTED = {"committed": "paper/data", "committed/capped": "paper/data/capped"}
+
+
+def committed_dir(w):
+    return COMMITTED[w.get("committed", "committed")]
+
+
 def committed_runs(w):
-    """The committed long runs of a figure (paper/data/), read through ancient()."""
-    return [ancient(f"paper/data/{r}_s{s}.h5")
+    """The committed long runs of a figure (paper/data/ or paper/data/capped/), read through
+    ancient()."""
+    return [ancient(f"{committed_dir(w)}/{r}_s{s}.h5")
             for r in present(LONG, FIGURE_RUNS[w.fig](LONG)) for s in seeds(r, LONG)]
 
 

@@ -27,22 +27,47 @@ rule reduce_data:
 
 rule measure_committed:
     input:
-        runs=lambda w: [ancient(f"paper/data/{r}_s{s}.h5")
-                        for r in present(LONG, FIGURE_RUNS[w.fig](LONG)) for s in seeds(r, LONG)],
+        runs=committed_runs,
         script="figures/measure.py",
         checks=CHECK_SCRIPTS,
         loading="figures/runs.py",
         published="figures/published.py",
         analysis=ANALYSIS,
     output:
-        "results/committed/numbers/{fig}.json",
+        "results/{committed}/numbers/{fig}.json",
     log:
-        "results/committed/logs/measure_{fig}.log",
+        "results/{committed}/logs/measure_{fig}.log",
     params:
         py=PY,
         long=LONG,
+        data=committed_dir,
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --figure {wildcards.fig} --runs paper/data --scale {params.long} "
-        "--out {output} > {log} 2>&1"
+        "{params.py} {input.script} --figure {wildcards.fig} --runs {params.data} "
+        "--scale {params.long} --out {output} > {log} 2>&1"
+
+
+# The same runs under the capped re-entry (the variant `capped` of config/config.yaml), reduced
+# into paper/data/capped/: `snakemake --cores 2 data_capped`.
+rule data_capped:
+    input:
+        f"results/{LONG}/capped.done",
+
+
+rule reduce_data_capped:
+    input:
+        runs=[f"results/{LONG}/capped/runs/{r}_s{s}.h5"
+              for r in variant_runs("capped", LONG) for s in seeds(r, LONG, "capped")],
+        script="figures/reduce.py",
+    output:
+        touch(f"results/{LONG}/capped.done"),
+    log:
+        f"results/{LONG}/logs/data_capped.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "(mkdir -p paper/data/capped && for f in {input.runs}; do {params.py} {input.script} $f "
+        "paper/data/capped/$(basename $f) || exit 1; done) > {log} 2>&1"

@@ -74,40 +74,43 @@ rule figure:
 rule provenance_committed:
     input:
         runs=committed_runs,
-        numbers="results/committed/numbers/{fig}.json",
+        numbers="results/{committed}/numbers/{fig}.json",
         script="figures/provenance.py",
     output:
-        "results/committed/numbers/provenance_{fig}.json",
+        "results/{committed}/numbers/provenance_{fig}.json",
     log:
-        "results/committed/logs/provenance_{fig}.log",
+        "results/{committed}/logs/provenance_{fig}.log",
     params:
         py=PY,
         long=LONG,
+        label=lambda w: "committed long runs" + (", capped re-entry"
+                                                  if w.committed.endswith("capped") else ""),
     conda:
         CONDA
     shell:
         "{params.py} {input.script} record --figure {wildcards.fig} --scale {params.long} "
-        "--label 'committed long runs' --out {output} {input.runs} > {log} 2>&1"
+        "--label '{params.label}' --out {output} {input.runs} > {log} 2>&1"
 
 
 rule figure_committed:
     input:
         runs=committed_runs,
-        numbers="results/committed/numbers/{fig}.json",
-        provenance="results/committed/numbers/provenance_{fig}.json",
+        numbers="results/{committed}/numbers/{fig}.json",
+        provenance="results/{committed}/numbers/provenance_{fig}.json",
         script=lambda w: next(str(p.relative_to(workflow.basedir))
                               for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
         style="figures/style.py",
         loading="figures/runs.py",
     output:
-        pdf="results/committed/figures/{fig}.pdf",
-        png="results/committed/figures/{fig}.png",
+        pdf="results/{committed}/figures/{fig}.pdf",
+        png="results/{committed}/figures/{fig}.png",
     log:
-        "results/committed/logs/{fig}.log",
+        "results/{committed}/logs/{fig}.log",
     params:
         py=PY,
+        data=committed_dir,
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs paper/data --numbers {input.numbers} "
-        "--out results/committed/figures/{wildcards.fig} > {log} 2>&1"
+        "{params.py} {input.script} --runs {params.data} --numbers {input.numbers} "
+        "--out results/{wildcards.committed}/figures/{wildcards.fig} > {log} 2>&1"

@@ -28,6 +28,9 @@ _config = load()
 SCALES = _config["scales"]
 VARIANTS = _config.get("variants", {})
 CLAIMS = list(_config.get("claims", []))  # the variants of the target `claims`
+# The sieve's re-entry rules (name -> scene overrides) and the rule of the main job.
+REENTRY_RULES = _config["reentry_rules"]
+REENTRY = {"main": _config["reentry"]}
 
 
 def use(config):
@@ -37,6 +40,13 @@ def use(config):
     VARIANTS.clear()
     VARIANTS.update(config.get("variants", {}))
     CLAIMS[:] = config.get("claims", [])
+    REENTRY_RULES.clear()
+    REENTRY_RULES.update(config["reentry_rules"])
+    REENTRY["main"] = config["reentry"]
+    rules = [config["reentry"]] + [v.get("settings", {}).get("reentry") for v in VARIANTS.values()]
+    unknown = sorted({r for r in rules if r is not None and r not in REENTRY_RULES})
+    if unknown:
+        raise ValueError(f"reentry: {', '.join(unknown)} not in reentry_rules (config/config.yaml)")
     unknown = [v for v in CLAIMS if v not in VARIANTS]
     if unknown:
         raise ValueError(f"claims: {', '.join(unknown)} not in variants (config/config.yaml)")
@@ -55,10 +65,19 @@ def is_3d_chute(run):
 
 def param(run, scale, key, variant=None):
     """A setting of the scale: the variant's `settings` where it gives one, else the run's own
-    value where the scale's `runs` gives one, else the scale's."""
+    value where the scale's `runs` gives one, else the scale's (for `reentry`: the main job's)."""
     s = SCALES[scale]
     own = VARIANTS[variant].get("settings", {}) if variant else {}
-    return own.get(key, s.get("runs", {}).get(run, {}).get(key, s[key]))
+    fallback = s.get(key, REENTRY["main"]) if key == "reentry" else s[key]
+    return own.get(key, s.get("runs", {}).get(run, {}).get(key, fallback))
+
+
+def variant_runs(variant, scale):
+    """The runs a variant changes: its `runs`, where `all` stands for every run of the scale."""
+    names = VARIANTS[variant]["runs"]
+    if "all" in names:
+        names = RUNS + sweep_runs(scale)
+    return present(scale, names)
 
 
 def seeds(run, scale, variant=None):
@@ -108,9 +127,9 @@ def settings(run, scale, seed, variant=None):
     variant's `--set` overrides."""
     kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "2d")
     suffix = "_sweep" if kind == "sweep" else kind
-    if variant and run not in VARIANTS[variant]["runs"]:
+    if variant and run not in variant_runs(variant, scale):
         raise ValueError(f"variant {variant} has no run {run} (its runs: "
-                         f"{', '.join(VARIANTS[variant]['runs'])})")
+                         f"{', '.join(variant_runs(variant, scale))})")
     def get(key):
         return param(run, scale, key, variant)
     has_checkpoint = "checkpoint" in SCALES[scale] or "checkpoint" in (
@@ -118,7 +137,8 @@ def settings(run, scale, seed, variant=None):
     return dict(kind=kind, width=get("width" + suffix), height=get("height"),
                 warmup=get("warmup" + suffix), duration=get("duration" + suffix), seed=int(seed),
                 checkpoint=get("checkpoint") if has_checkpoint else None,
-                set=list(VARIANTS[variant].get("set", [])) if variant else [])
+                set=list(REENTRY_RULES[get("reentry")])
+                + (list(VARIANTS[variant].get("set", [])) if variant else []))
 
 
 def tree_parts(tree):
@@ -139,13 +159,12 @@ def variant_files(scale, variant):
         raise ValueError("target variant: give --config variant=NAME, one of "
                          f"{', '.join(VARIANTS) or '(none)'} (config/config.yaml: variants)")
     return [f"results/{scale}/{variant}/reduced/{r}_s{s}.h5"
-            for r in present(scale, VARIANTS[variant]["runs"]) for s in seeds(r, scale, variant)]
+            for r in variant_runs(variant, scale) for s in seeds(r, scale, variant)]
 
 
 def claim_runs(scale):
     """(variant, run, seed) of every run of the target `claims` at a scale."""
-    return [(v, r, s) for v in CLAIMS for r in present(scale, VARIANTS[v]["runs"])
-            for s in seeds(r, scale, v)]
+    return [(v, r, s) for v in CLAIMS for r in variant_runs(v, scale) for s in seeds(r, scale, v)]
 
 
 def run_files(scale, fig, where="reduced"):

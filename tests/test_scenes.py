@@ -94,3 +94,37 @@ def test_claim_variant_scene_applies_its_settings_and_overrides(tmp_path, scale,
 
 def test_claims_name_only_known_variants():
     assert scales.CLAIMS and all(v in scales.VARIANTS for v in scales.CLAIMS)
+
+
+@pytest.mark.parametrize("scale", ["smoke", "long"])
+def test_reentry_rule_reaches_every_run_of_the_capped_variant(tmp_path, scale):
+    # the variant `capped` covers every run of the scale; its scenes carry the capped rule's
+    # overrides of config/config.yaml (checked by `chute check`: the resolved scene says capped),
+    # while the main job's scenes (reentry: line) keep the scene files' own sieve
+    runs = scales.variant_runs("capped", scale)
+    assert sorted(runs) == sorted({r for r, _ in all_runs(scale)})
+    rule = scales.REENTRY_RULES["capped"]
+    assert "walls.bottom.reentry=capped" in rule
+    for run in runs:
+        s = scales.settings(run, scale, 1, "capped")
+        assert s["set"][:len(rule)] == rule
+        assert scales.settings(run, scale, 1)["set"] == scales.REENTRY_RULES[scales.REENTRY["main"]]
+    run = runs[0]
+    path = tmp_path / "scene.toml"
+    scenes.main(["scenes.py", run, scale, "1", str(path),
+                 json.dumps(scales.settings(run, scale, 1, "capped"))])
+    bottom = tomllib.loads(path.read_text())["walls"]["bottom"]
+    assert bottom["reentry"] == "capped" and bottom["entry_depth"] == 7.0
+    if not os.path.exists(CHUTE):
+        pytest.skip("build/bin/chute not built")
+    done = subprocess.run([CHUTE, "check", str(path)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert 'reentry = "capped"' in done.stdout
+
+
+def test_unknown_reentry_rule_is_refused():
+    config = scales.load()
+    config["reentry"] = "nowhere"
+    with pytest.raises(ValueError, match="nowhere not in reentry_rules"):
+        scales.use(config)
+    scales.use(scales.load())

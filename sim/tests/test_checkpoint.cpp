@@ -229,6 +229,25 @@ TEST_P(Checkpoint, KillDuringTheWriteKeepsThePreviousCheckpoint) {
   }
 }
 
+// Under the capped re-entry (the lid's layer only, so entries are blocked and reflected) a run
+// killed between checkpoints resumes to the uninterrupted file, its blocked count included.
+TEST_P(Checkpoint, CappedReentryKilledAndResumedGivesTheUninterruptedFile) {
+  const std::vector<std::string> capped = {"--set", "walls.bottom.reentry=capped", "--set",
+                                           "walls.bottom.entry_depth=0"};
+  auto with = [&](std::vector<std::string> args) {
+    args.insert(args.end(), capped.begin(), capped.end());
+    return args;
+  };
+  ASSERT_EQ(run(with({"-o", "ref.h5"})).status, 0);
+  EXPECT_GT(H5Reader(path("ref.h5")).attr_int64("/run", "sieve_blocked"), 0);
+  const Outcome killed =
+      run(with({"-o", "out.h5"}), "CHUTE_TEST_KILL_BEFORE_RENAME=6");  // after checkpoint 5
+  ASSERT_EQ(killed.status, -SIGKILL) << killed.err;
+  const Outcome r = run(with({"-o", "out.h5", "--resume"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_same_as_reference();
+}
+
 // Without a checkpoint, --resume runs from the start.
 TEST_P(Checkpoint, ResumeWithoutCheckpointRunsFromTheStart) {
   reference();

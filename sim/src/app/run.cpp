@@ -78,6 +78,7 @@ void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
   put("sieve_reentries", c.reentries);
   put("rebases", c.rebases);
   put("sieve_entry_retries", c.entry_retries);
+  put("sieve_blocked", c.entry_blocked);
   put("sieve_waiting_max", c.waiting_max);
   put("sleeps", c.sleeps);
   put("wakes", c.wakes);
@@ -273,6 +274,12 @@ void run_engine(const Scene& s, const RunOptions& o) {
     out.attr(g, "hits", static_cast<std::int64_t>(t.hits));
     out.attr(g, "rests", static_cast<std::int64_t>(t.rests));
     out.attr(g, "sieve_transmitted", static_cast<std::int64_t>(t.transmitted));
+    if (f.kind == WallKind::sieve) {  // the fraction of arrivals reflected, blocked ones included
+      const double arrivals = static_cast<double>(t.hits + t.transmitted);
+      out.attr(g, "sieve_blocked", static_cast<std::int64_t>(engine.counters.entry_blocked));
+      out.attr(g, "reflected_fraction", arrivals > 0 ? t.hits / arrivals : 0.0);
+      out.attr(g, "reentry", std::string(reentry_names[static_cast<int>(f.reentry)]));
+    }
   }
   out.commit();
   for (const auto& ob : observers)  // sidecars name the finished file, so they come after it

@@ -54,6 +54,7 @@ struct Counters {
   // and approaching: the collide-now rule of core/roots.hpp acting (not counted when stale).
   long long collide_now = 0;
   long long entry_retries = 0;      // failed entry attempts from the sieve's waiting line
+  long long entry_blocked = 0;      // capped re-entry: transmissions reflected, no spot free
   long long waiting_max = 0;        // most grains ever waiting at once
   long long sleeps = 0, wakes = 0;  // rest rule: grains put to sleep, sleepers woken
   long long sleeper_hits = 0;       // collisions with a sleeping grain that did not wake it

@@ -1,12 +1,15 @@
-// The sieve at the bottom and its waiting line (docs/model.md, "The sieve and re-entry"). A grain
-// reaching the sieve is reflected with probability p (an independent draw at each arrival);
-// otherwise it leaves the box for the end of the waiting line, keeping its velocity (and with
-// drop > 0, v_y -> -sqrt(v_y^2 + 2 g drop), as if it had fallen `drop` more). The head of the line
-// enters at the first free spot of the entry band below the lid; when none is free it tries again
-// entry_retry later (the only event the line has), the grains behind it waiting their turn.
-// Nothing is ever reflected in place of a blocked entry, so the reflected fraction is p.
-// Also in an engine with no sieve but waiting grains in its start (they enter from the lid's
-// layer).
+// The sieve at the bottom and its re-entry rules (docs/model.md, "The sieve and re-entry"). A
+// grain reaching the sieve is reflected with probability p (an independent draw at each arrival);
+// otherwise it leaves the box, keeping its velocity (and with drop > 0,
+// v_y -> -sqrt(v_y^2 + 2 g drop), as if it had fallen `drop` more), for the first free spot of the
+// entry band below the lid. What a grain does when no spot is free is the face's Reentry:
+// - line: it joins the end of the waiting line; the head of the line tries again entry_retry
+//   later (the only event the line has), the grains behind it waiting their turn. Nothing is
+//   reflected in place of a blocked entry, so the reflected fraction is p.
+// - capped: it is reflected at the sieve instead (counted in entry_blocked and in the face's
+//   hits), so the top caps the flux and the reflected fraction is p or more.
+// The line also serves grains that wait in a start (under either rule, and in an engine with no
+// sieve: they enter from the lid's layer).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -34,13 +37,25 @@ class Sieve {
   bool respond(L& e, int i, const Face& F, double rho_dot) {
     if (uniform(e.w.seed, Stream::sieve, e.id[i], e.count[i]) < F.p)
       return Reflect::respond(e, i, F, rho_dot);
+    typename L::Vector spot;
+    const bool capped = F.reentry == Reentry::capped;
+    if (capped && !find_spot(e, i, spot)) {
+      ++e.counters.entry_blocked;
+      return Reflect::respond(e, i, F, rho_dot);  // the loop counts it as a hit
+    }
     if (!e.face_sinks.empty()) {
       const typename L::Vector zero = L::Vector::Zero();
       e.report(
           FaceHit{e.time(), e.id[i], 2 * F.axis + F.side, true, zero.data(), e.grains[i].r.data()});
     }
-    transmit(e, i, F);
-    if (line_.size() == 1) serve(e);
+    leave(e, i, F);
+    if (capped) {
+      place(e, i, spot);
+    } else {
+      e.counters.waiting_max = std::max<long long>(e.counters.waiting_max, e.n_waiting);
+      line_.push_back(i);
+      if (line_.size() == 1) serve(e);
+    }
     return false;
   }
   template <class L>
@@ -62,10 +77,9 @@ class Sieve {
   }
 
  private:
-  // The grain leaves the box for the end of the line; its entry spot is its own x (and z) just
-  // below the lid.
+  // The grain leaves the box (it waits at its own x, and z, just below the lid).
   template <int D, Mode M>
-  void transmit(Kernel<D, M>& k, int i, const Face& F) {
+  void leave(Kernel<D, M>& k, int i, const Face& F) {
     Grain<D>& p = k.grains[i];
     ++k.tally[2].transmitted;
     if (F.drop > 0.0) {
@@ -80,9 +94,7 @@ class Sieve {
     k.status[i] = Kernel<D, M>::kWaiting;
     k.rest_since[i] = k.now;
     ++k.n_waiting;
-    k.counters.waiting_max = std::max<long long>(k.counters.waiting_max, k.n_waiting);
     k.cal.update(i, kNever);
-    line_.push_back(i);
   }
 
   // The head of the line enters if it can, then the next, and so on; the first that cannot is
@@ -93,19 +105,31 @@ class Sieve {
     if (!line_.empty()) e.template schedule<Sieve>(line_.front(), e.now + retry_);
   }
 
-  // An entry attempt: in each layer from just below the lid down to the entry depth (layers one
-  // largest diameter apart), the grain's own spot (x, and z in 3D) first, then 15 random spots;
-  // it takes the first spot where it overlaps no grain in the box, keeping its velocity.
+  // An entry attempt of a waiting grain: the first free spot (find_spot), or a retry counted.
   template <int D, Mode M>
   bool enter(Kernel<D, M>& k, int i) {
-    Grain<D>& p = k.grains[i];
+    Vec<D> c;
+    if (!find_spot(k, i, c)) {
+      ++k.counters.entry_retries;
+      return false;
+    }
+    place(k, i, c);
+    return true;
+  }
+
+  // In each layer from just below the lid down to the entry depth (layers one largest diameter
+  // apart), the grain's own spot (x, and z in 3D) first, then 15 random spots; the first spot
+  // where grain i overlaps no other grain in the box goes to `c`.
+  template <int D, Mode M>
+  bool find_spot(Kernel<D, M>& k, int i, Vec<D>& c) {
+    const Grain<D>& p = k.grains[i];
     const double rho = p.R;
     const double depth = std::min(depth_, k.w.L[1] - 2.0 * rho);  // never below the floor
     const int layers = 1 + static_cast<int>(depth / (2.0 * k.rmax));
     ++k.count[i];  // a fresh set of random spots at every attempt
     const Vec<D> own = p.r;
     for (int attempt = 0; attempt < 16 * layers; ++attempt) {
-      Vec<D> c = own;
+      c = own;
       c[1] = k.w.L[1] - rho - 2.0 * k.rmax * (attempt / 16);
       if (attempt % 16 > 0)
         for (int a = 0; a < D; ++a) {
@@ -116,28 +140,31 @@ class Sieve {
         }
       bool free = true;
       k.nb.for_cells_around(k.cube_frame(c), [&](int m) {
-        if (!free) return;
+        if (!free || m == i) return;
         Vec<D> rm, vm;
         k.pos_at(m, rm, vm);
         const double s = rho + k.grains[m].R;
         free = k.nb.image(rm - c).squaredNorm() >= s * s;
       });
-      if (free) {
-        p.r = c;
-        p.t = k.now;
-        k.status[i] = Kernel<D, M>::kInPlay;
-        k.counters.waiting_time += k.now - k.rest_since[i];
-        k.counters.waiting_mass_time += k.mass[i] * (k.now - k.rest_since[i]);
-        --k.n_waiting;
-        ++k.counters.reentries;
-        k.place_cube(i);
-        k.nb.rebuild(i);
-        k.predict(i);
-        return true;
-      }
+      if (free) return true;
     }
-    ++k.counters.entry_retries;
     return false;
+  }
+
+  // Waiting grain i enters the box at spot c, keeping its velocity.
+  template <int D, Mode M>
+  void place(Kernel<D, M>& k, int i, const Vec<D>& c) {
+    Grain<D>& p = k.grains[i];
+    p.r = c;
+    p.t = k.now;
+    k.status[i] = Kernel<D, M>::kInPlay;
+    k.counters.waiting_time += k.now - k.rest_since[i];
+    k.counters.waiting_mass_time += k.mass[i] * (k.now - k.rest_since[i]);
+    --k.n_waiting;
+    ++k.counters.reentries;
+    k.place_cube(i);
+    k.nb.rebuild(i);
+    k.predict(i);
   }
 
   double retry_, depth_ = 0.0;     // entry_retry; the sieve's entry_depth (0: the lid's layer)

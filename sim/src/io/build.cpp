@@ -21,6 +21,7 @@ Face face_of(const WallSpec& w, int axis, int side) {
   f.p = w.kind == WallKind::sieve ? w.p : 1.0;
   f.drop = w.kind == WallKind::sieve ? w.drop : 0.0;
   f.entry_depth = w.kind == WallKind::sieve ? w.entry_depth : 0.0;
+  f.reentry = w.reentry;
   f.rest_speed = w.rest_speed;
   if (w.restitution) f.law = law_of(*w.restitution);
   return f;

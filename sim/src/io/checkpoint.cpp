@@ -30,6 +30,7 @@ constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
     {"overlapping", &Counters::overlapping},
     {"collide_now", &Counters::collide_now},
     {"entry_retries", &Counters::entry_retries},
+    {"entry_blocked", &Counters::entry_blocked},
     {"waiting_max", &Counters::waiting_max},
     {"sleeps", &Counters::sleeps},
     {"wakes", &Counters::wakes},

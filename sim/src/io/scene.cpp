@@ -65,12 +65,13 @@ WallSpec read_wall(SceneReader r, std::string_view face) {
     wall.p = r.number("p", wall.p, unit);
     wall.drop = r.number("drop", wall.drop, non_negative);
     wall.entry_depth = r.number("entry_depth", wall.entry_depth, non_negative);
+    wall.reentry = static_cast<Reentry>(r.choice("reentry", 0, reentry_names));
   }
   if (wall.kind != WallKind::periodic) {
     if (auto law = r.table("restitution")) wall.restitution = read_law(*law, false);
     wall.rest_speed = r.number("rest_speed", wall.rest_speed, non_negative);
   }
-  r.finish({"loss", "p", "drop", "entry_depth", "restitution", "rest_speed"},
+  r.finish({"loss", "p", "drop", "entry_depth", "reentry", "restitution", "rest_speed"},
            "with type = " + quoted(wall_names[static_cast<int>(wall.kind)]));
   return wall;
 }

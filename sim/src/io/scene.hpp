@@ -31,11 +31,12 @@ struct RestitutionSpec {
 // lossy: tangential-vertical velocity scaled by (1 - loss); sieve: reflect with probability p.
 struct WallSpec {
   WallKind kind = WallKind::reflecting;
-  double loss = 0.1;         // lossy: fraction of v_y removed at each hit
-  double p = 0.1;            // sieve: reflection probability
-  double drop = 0.0;         // sieve: a transmitted grain re-enters as if it had
-                             // fallen this far above the lid (a)
-  double entry_depth = 0.0;  // sieve: re-entry spots reach this far below the lid (a)
+  double loss = 0.1;                // lossy: fraction of v_y removed at each hit
+  double p = 0.1;                   // sieve: reflection probability
+  double drop = 0.0;                // sieve: a transmitted grain re-enters as if it had
+                                    // fallen this far above the lid (a)
+  double entry_depth = 0.0;         // sieve: re-entry spots reach this far below the lid (a)
+  Reentry reentry = Reentry::line;  // sieve: a blocked entry waits (line) or reflects (capped)
   std::optional<RestitutionSpec> restitution;  // normal restitution; elastic when absent
   double rest_speed = 1e-9;                    // floor rest rule: below this outgoing speed, rest
   bool operator==(const WallSpec&) const = default;

@@ -45,6 +45,7 @@ void wall(std::ostream& out, std::string_view face, const WallSpec& w) {
     e.emplace_back("p", format_number(w.p));
     e.emplace_back("drop", format_number(w.drop));
     e.emplace_back("entry_depth", format_number(w.entry_depth));
+    e.emplace_back("reentry", quoted(reentry_names[static_cast<int>(w.reentry)]));
   }
   if (w.kind != WallKind::periodic) {
     if (w.restitution) {
