@@ -274,9 +274,10 @@ void run_engine(const Scene& s, const RunOptions& o) {
     out.attr(g, "hits", static_cast<std::int64_t>(t.hits));
     out.attr(g, "rests", static_cast<std::int64_t>(t.rests));
     out.attr(g, "sieve_transmitted", static_cast<std::int64_t>(t.transmitted));
-    if (f.kind == WallKind::sieve) {  // the fraction of arrivals reflected, blocked ones included
-      const double arrivals = static_cast<double>(t.hits + t.transmitted);
-      out.attr(g, "sieve_blocked", static_cast<std::int64_t>(engine.counters.entry_blocked));
+    if (f.kind == WallKind::sieve) {  // over the measured time, as the tally: blocked entries
+      const double arrivals = static_cast<double>(t.hits + t.transmitted);  // are among the hits
+      const long long blocked = engine.counters.entry_blocked - p.at_warmup.entry_blocked;
+      out.attr(g, "sieve_blocked", static_cast<std::int64_t>(blocked));
       out.attr(g, "reflected_fraction", arrivals > 0 ? t.hits / arrivals : 0.0);
       out.attr(g, "reentry", std::string(reentry_names[static_cast<int>(f.reentry)]));
     }
