@@ -80,6 +80,7 @@ rule figures:
     input:
         expand("results/{scale}/figures/{fig}.{ext}", scale=SCALE, fig=FIGURES, ext=["pdf", "png"]),
         expand("results/committed/figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
+        expand("results/committed/capped/figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         rules.figure_accuracy.output,
 
 

@@ -112,6 +112,14 @@ variants:
   capped:
     runs: [all]
     settings: {reentry: capped}
+  # The letter's own chute (32a x 400a x 32a, 43,200 spheres) under the capped re-entry, 1,000 time
+  # units after a warm-up of 200, two seeds: a run of several sessions, checkpointed every 25
+  # (`snakemake --cores 1 variant --config scale=long variant=letter32_capped`; docs/workflow.md,
+  # "Runs that span sessions").
+  letter32_capped:
+    runs: [spheres3d_poly15]
+    settings: {width3d: 32.0, warmup3d: 200.0, duration3d: 1000.0, seeds3d: [1, 2],
+               checkpoint: 25.0, reentry: capped}
   mu09:
     runs: [disks_poly15]
     set: ['restitution={ law = "constant", mu = 0.9 }']

@@ -10,13 +10,18 @@ rule generated:
     input:
         fig=expand("results/{scale}/numbers/{fig}.json", scale=SCALE, fig=FIGURES),
         committed=expand("results/committed/numbers/{fig}.json", fig=FIGURES),
+        capped=expand("results/committed/capped/numbers/{fig}.json", fig=FIGURES),
         script="figures/tables.py",
         published="figures/published.py",
         config="config/config.yaml",
         timings="paper/data/timings.json",
         provenance="figures/provenance.py",
+        rules_script="figures/rules_summary.py",
+        rule_runs=[ancient(f"{d}/{r}_s{s}.h5") for d in COMMITTED.values()
+                   for r, s in all_runs(LONG)],
     output:
         numbers="paper/generated/numbers.tex",
+        rules="paper/generated/rules.tex",
         table="paper/generated/table.tex",
         setup="paper/generated/setup.tex",
         figures="paper/generated/figures.tex",
@@ -30,10 +35,12 @@ rule generated:
     shell:
         "{params.py} {input.script} --scale {params.scale} "
         "--figure-numbers results/{params.scale}/numbers --committed results/committed/numbers "
+        "--committed-capped results/committed/capped/numbers "
         "--figures ../results/{params.scale}/figures/ "
         "--timings {input.timings} --out paper/generated > {log} 2>&1 && "
         "{params.py} {input.provenance} tex --figures ../results/committed/figures "
-        "--label 'committed long runs' --setup {output.setup} --out {output.figures} >> {log} 2>&1"
+        "--label 'committed long runs' --setup {output.setup} --out {output.figures} >> {log} 2>&1 && "
+        "{params.py} {input.rules_script} --tex {output.rules} >> {log} 2>&1"
 
 
 rule paper:
@@ -42,6 +49,7 @@ rule paper:
         bib="paper/refs.bib",
         generated=rules.generated.output,
         figures=expand("results/committed/figures/{fig}.pdf", fig=FIGURES),
+        capped_figures=expand("results/committed/capped/figures/{fig}.pdf", fig=FIGURES),
         scale_figures=expand("results/{scale}/figures/{fig}.pdf", scale=SCALE, fig=FIGURES),
         provenance="figures/provenance.py",
         accuracy=rules.accuracy_generated.output,

@@ -31,6 +31,10 @@ def test_every_figure_and_the_paper_were_written():
         for ext in ("pdf", "png"):
             path = os.path.join(SMOKE, "figures", f"{fig}.{ext}")
             assert os.path.getsize(path) > 1000, path
+    for rule in ("committed", os.path.join("committed", "capped")):  # both re-entry rules
+        for fig in FIGS:
+            path = os.path.join(ROOT, "results", rule, "figures", f"{fig}.pdf")
+            assert os.path.getsize(path) > 1000, path
     with open(os.path.join(ROOT, "paper", "main.pdf"), "rb") as f:
         assert f.read(5) == b"%PDF-"
 

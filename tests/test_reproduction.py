@@ -1,7 +1,9 @@
 """Published against reproduced: every check of figures/published.py on the committed long runs
-(paper/data/), at the tolerance stated there. A check that does not reproduce after
-investigation carries `deviation` in published.py and is a strict xfail here: it must keep
-failing (a pass would mean the deviation note is stale), and its reason gives the measured value.
+of each re-entry rule (paper/data/: the line; paper/data/capped/: the capped re-entry), at the
+tolerance stated there, the same for both. A check that does not reproduce under a rule after
+investigation carries a deviation for that rule in published.py (published.deviation) and is a
+strict xfail here: it must keep failing (a pass would mean the deviation note is stale), and its
+reason gives the measured value.
 """
 import os
 import sys
@@ -11,28 +13,34 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "figures"))
 from compare_data import readings  # noqa: E402
-from published import CHECKS  # noqa: E402
+from published import CHECKS, DATA, DEVIATIONS_CAPPED, CAUSE_CAPPED, RULES  # noqa: E402
+from published import deviation  # noqa: E402
 
-DATA = os.path.join(ROOT, "paper", "data")
+_MEASURED = {}
 
 
 @pytest.fixture(scope="module")
 def measured():
-    """Every figure's numbers on paper/data/, measured once."""
-    return readings(DATA)
+    """Every figure's numbers on each rule's committed runs, measured once per rule."""
+    def get(rule):
+        if rule not in _MEASURED:
+            _MEASURED[rule] = readings(os.path.join(ROOT, DATA[rule]))
+        return _MEASURED[rule]
+    return get
 
 
 def params():
-    for key, c in CHECKS.items():
-        marks = ([pytest.mark.xfail(strict=True, reason=c["deviation"])]
-                 if c.get("deviation") else [])
-        yield pytest.param(key, marks=marks, id=key)
+    for rule in RULES:
+        for key in CHECKS:
+            why = deviation(key, rule)
+            marks = [pytest.mark.xfail(strict=True, reason=why[0])] if why else []
+            yield pytest.param(rule, key, marks=marks, id=f"{rule}-{key}")
 
 
-@pytest.mark.parametrize("key", params())
-def test_published_number_reproduces(measured, key):
-    c = measured.get(key)
-    assert c is not None and c["measured"], f"{key}: not measured on paper/data/"
+@pytest.mark.parametrize("rule,key", params())
+def test_published_number_reproduces(measured, rule, key):
+    c = measured(rule).get(key)
+    assert c is not None and c["measured"], f"{key}: not measured on {DATA[rule]}/"
     lo_hi = CHECKS[key]["tolerance"]
     detail = {k: v for k, v in c.items() if k not in ("published", "tolerance", "pass")}
     assert c["pass"], (f"{key}: measured {c['value']} +- {c['err']} against the published "
@@ -50,3 +58,8 @@ def test_every_row_is_described():
             assert c["cause"] in states or (c["cause"] is None
                                             and c["deviation"].startswith("not measured")), key
             assert any(ch.isdigit() for ch in c["deviation"]), key
+    assert set(DEVIATIONS_CAPPED) == set(CAUSE_CAPPED) <= set(CHECKS)
+    for key, why in DEVIATIONS_CAPPED.items():
+        assert CAUSE_CAPPED[key] in states or (CAUSE_CAPPED[key] is None
+                                               and why.startswith("not measured")), key
+        assert any(ch.isdigit() for ch in why), key
