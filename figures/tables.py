@@ -90,28 +90,6 @@ def dof(numbers, key):
     return sum(r.get("blocks", 0) for r in files.values()) - 1
 
 
-def run_text(numbers, key):
-    """Size, grains, measured (after warm-up) time in sqrt(a/g), seeds x blocks of the runs."""
-    files = run_files(numbers, key)
-    if not files:
-        return "--"
-    groups = {}
-    for k, r in sorted(files.items()):
-        groups.setdefault(k.rsplit("_s", 1)[0], []).append(r)
-    parts = []
-    for name, rs in groups.items():
-        r = rs[0]
-        box = "x".join(f"{b:g}" for b in r.get("box", [])) + "a"
-        blocks = f" x {r['blocks']} blocks" if CHECKS[key]["err_from"] == "blocks" and \
-            r.get("blocks") else ""
-        parts.append(f"{box}, {r.get('grains', 0)} grains, {r.get('duration', 0):g} "
-                     f"(+{r.get('warmup', 0):g}), {len(rs)} seed{'s' if len(rs) > 1 else ''}"
-                     + blocks)
-    if len(set(parts)) == 1 and len(parts) > 1:
-        return f"{len(parts)} runs of " + parts[0]
-    return "; ".join(dict.fromkeys(parts))
-
-
 def tolerance(key):
     tol = CHECKS[key]["tolerance"]
     rule = CHECKS[key].get("rule", "")
@@ -197,20 +175,19 @@ def numbers_tex(fig, long, timings, capped):
 
 
 def table_tex(scale, fig, long, capped):
-    rows = []
+    """Two floats (the checks of Fig. 4; those of Figs. 1-3 and 5), so that each fits a page."""
+    rows = {True: [], False: []}
     for key, c in CHECKS.items():
         cl, cf, cc = long["checks"].get(key), fig["checks"].get(key), capped["checks"].get(key)
-        rows.append(" & ".join([tex_escape(c["what"]) + f" [{tex_escape(c['unit'])}]",
-                                c["figure"].replace("fig", ""),
-                                tex_escape(c["published"]), tex_escape(tolerance(key)),
-                                value_text(cl, dof(long, key)), verdict_cell(key, cl, "line"),
-                                value_text(cc, dof(capped, key)),
-                                verdict_cell(key, cc, "capped"),
-                                tex_escape(run_text(long, key)),
-                                value_text(cf, dof(fig, key))]) + r" \\")
-    return "\n".join([
-        r"\begin{table*}",
-        r"\caption{Published numbers against the reproduced ones, under each re-entry rule of the"
+        rows[c["figure"] == "fig4"].append(
+            " & ".join([tex_escape(c["what"]) + f" [{tex_escape(c['unit'])}]",
+                        c["figure"].replace("fig", ""),
+                        tex_escape(c["published"]), tex_escape(tolerance(key)),
+                        value_text(cl, dof(long, key)), verdict_cell(key, cl, "line"),
+                        value_text(cc, dof(capped, key)), verdict_cell(key, cc, "capped"),
+                        value_text(cf, dof(fig, key))]) + r" \\")
+    caption = (
+        r"Published numbers against the reproduced ones, under each re-entry rule of the"
         r" sieve. \emph{Line}: the committed runs of \texttt{paper/data/}, where a blocked grain"
         r" waits above the lid (the sieve reflects $p$); \emph{capped}: the same scenes and seeds"
         r" in \texttt{paper/data/capped/}, where a blocked grain is reflected (the top caps the"
@@ -219,16 +196,22 @@ def table_tex(scale, fig, long, capped):
         r" seed to seed (one standard error; ``1 dof'': two seeds, one degree of freedom, the"
         r" error to one digit). Verdict: reproduced, not reproduced (reported in"
         r" Sec.~\ref{sec:deviations}, with the state of its cause: shown by an experiment,"
-        r" suspected, unknown) or not measured. Runs: size, grains, measured time after the"
-        r" warm-up in $\sqrt{a/g}$, seeds (the same under both rules).}",
-        r"\label{tab:checks}",
-        r"\scriptsize",
-        r"\begin{tabular}{p{0.18\textwidth}cp{0.07\textwidth}p{0.1\textwidth}p{0.08\textwidth}"
-        r"p{0.08\textwidth}p{0.08\textwidth}p{0.08\textwidth}p{0.12\textwidth}p{0.06\textwidth}}",
-        r"\hline",
-        rf"observable [unit] & Fig. & published & tolerance & line & verdict & capped & verdict"
-        rf" & runs & {scale} \\",
-        r"\hline", *rows, r"\hline", r"\end{tabular}", r"\end{table*}", ""])
+        r" suspected, unknown) or not measured. The runs of each check (size, grains, length,"
+        r" seeds, the same under both rules) are those of Sec.~\ref{sec:scales}.")
+    head = [r"\scriptsize",
+            r"\begin{tabular}{p{0.21\textwidth}cp{0.07\textwidth}p{0.13\textwidth}"
+            r"p{0.08\textwidth}p{0.1\textwidth}p{0.08\textwidth}p{0.1\textwidth}"
+            r"p{0.07\textwidth}}",
+            r"\hline",
+            rf"observable [unit] & Fig. & published & tolerance & line & verdict & capped & verdict"
+            rf" & {scale} \\",
+            r"\hline"]
+    tail = [r"\hline", r"\end{tabular}", r"\end{table*}"]
+    return "\n".join([
+        r"\begin{table*}", r"\caption{" + caption + " This part: the checks of Fig.~4.}",
+        r"\label{tab:checks}", *head, *rows[True], *tail, "",
+        r"\begin{table*}", r"\caption{Table~\ref{tab:checks}, continued: the checks of"
+        r" Figs.~1--3 and 5.}", r"\label{tab:checks-b}", *head, *rows[False], *tail, ""])
 
 
 def write(path, text):
