@@ -1,0 +1,48 @@
+"""The state of a run in progress, read from its checkpoint: per slab of height DY, the packing
+fraction (centre counts weighted by grain volume, a coarse estimate beside the observers' exact
+slab cuts), the mean v_y, and the sieve's counters so far. For watching a long run form or lose
+its column between sessions.
+
+    /usr/bin/python3 figures/checkpoint_profile.py OUT.h5.ckpt [DY]
+"""
+import math
+import sys
+import tomllib
+
+import h5py
+import numpy as np
+
+
+def profile(path, dy=25.0):
+    """(time, rows of (y0, phi, v_y), sieve counters) of a checkpoint."""
+    with h5py.File(path, "r") as f:
+        scene = tomllib.loads(f.attrs["scene"])
+        e = f["engine"]
+        r, v, radius = e["r"][()], e["v"][()], e["R"][()]
+        t = float(e.attrs["origin"])
+        c = f["engine/counters"].attrs
+        counters = {k: int(c[k]) for k in ("entry_blocked", "reentries", "waiting_max")}
+    box = scene["box"]["size"]
+    dim = scene["dimension"]
+    vol = (4.0 / 3.0 * math.pi * radius ** 3) if dim == 3 else math.pi * radius ** 2
+    area = box[0] * (box[2] if dim == 3 else 1.0)
+    edges = np.arange(0.0, box[1] + dy / 2, dy)
+    w, _ = np.histogram(r[:, 1], edges, weights=vol)
+    n, _ = np.histogram(r[:, 1], edges)
+    vy, _ = np.histogram(r[:, 1], edges, weights=v[:, 1])
+    rows = [(edges[i], w[i] / (area * dy), vy[i] / max(n[i], 1)) for i in range(len(n))]
+    return t, rows, counters
+
+
+def main(argv):
+    if len(argv) not in (2, 3):
+        sys.exit(__doc__)
+    t, rows, counters = profile(argv[1], float(argv[2]) if len(argv) == 3 else 25.0)
+    print(f"# {argv[1]}: t = {t:g}; " + ", ".join(f"{k} {v}" for k, v in counters.items()))
+    print(f"{'y0':>6s} {'phi':>6s} {'v_y':>7s}")
+    for y0, phi, vy in rows:
+        print(f"{y0:6.0f} {phi:6.3f} {vy:7.2f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,41 @@
+"""figures/checkpoint_profile.py on a checkpoint-shaped file of known grains: the packing
+fraction per slab is the grains' volume over the slab's, v_y their mean, in 2D and 3D."""
+import math
+import os
+import sys
+
+import h5py
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "figures"))
+import checkpoint_profile  # noqa: E402
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_slab_packing_fraction_and_velocity(tmp_path, dim):
+    box = [10.0, 20.0] + ([10.0] if dim == 3 else [])
+    r = np.array([[5.0, 2.0] + [5.0] * (dim - 2), [5.0, 7.0] + [5.0] * (dim - 2),
+                  [2.0, 12.0] + [5.0] * (dim - 2)])
+    v = np.zeros_like(r)
+    v[:, 1] = [-1.0, -3.0, 2.0]
+    radius = np.array([1.0, 0.5, 1.0])
+    path = tmp_path / "run.h5.ckpt"
+    with h5py.File(path, "w") as f:
+        size = ", ".join(f"{x}" for x in box)
+        f.attrs["scene"] = f"dimension = {dim}\n[box]\nsize = [{size}]\n"
+        e = f.create_group("engine")
+        e["r"], e["v"], e["R"] = r, v, radius
+        e.attrs["origin"] = 40.0
+        c = e.create_group("counters")
+        for k, n in (("entry_blocked", 5), ("reentries", 7), ("waiting_max", 0)):
+            c.attrs[k] = n
+    t, rows, counters = checkpoint_profile.profile(str(path), 10.0)
+    assert t == 40.0 and counters == {"entry_blocked": 5, "reentries": 7, "waiting_max": 0}
+    vol = (lambda a: 4 / 3 * math.pi * a ** 3) if dim == 3 else (lambda a: math.pi * a ** 2)
+    slab = 10.0 * 10.0 * (10.0 if dim == 3 else 1.0)
+    assert [y0 for y0, _, _ in rows] == [0.0, 10.0]
+    assert rows[0][1] == pytest.approx((vol(1.0) + vol(0.5)) / slab)
+    assert rows[1][1] == pytest.approx(vol(1.0) / slab)
+    assert rows[0][2] == pytest.approx(-2.0) and rows[1][2] == pytest.approx(2.0)
