@@ -120,6 +120,14 @@ variants:
     runs: [spheres3d_poly15]
     settings: {width3d: 32.0, warmup3d: 200.0, duration3d: 1000.0, seeds3d: [1, 2],
                checkpoint: 25.0, reentry: capped}
+  # The disks at the letter's run length (10^4 time units after the warm-up), one seed per rule:
+  # does the window exponent move with the run's length?
+  length_disks:
+    runs: [disks_poly15]
+    settings: {duration2d: 10000.0, seeds: [1], checkpoint: 500.0}
+  length_disks_capped:
+    runs: [disks_poly15]
+    settings: {duration2d: 10000.0, seeds: [1], checkpoint: 500.0, reentry: capped}
   mu09:
     runs: [disks_poly15]
     set: ['restitution={ law = "constant", mu = 0.9 }']
