@@ -19,7 +19,7 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from published import DATA, RULES  # noqa: E402
+from published_rules import DATA, RULES  # noqa: E402
 from runs import seed_files  # noqa: E402
 
 RUNS = ["disks_poly15", "spheres2d_poly15", "spheres3d_poly15", "sweep16_p0.1", "sweep16_p0.9"]

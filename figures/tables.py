@@ -21,7 +21,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rules"))
-from published import CHECKS, deviation  # noqa: E402
+from published import CHECKS  # noqa: E402
+from published_rules import deviation  # noqa: E402
 from scales import SCALES  # noqa: E402
 
 
@@ -57,7 +58,7 @@ def verdict(key, check):
 
 
 def cause(key, check, rule="line"):
-    """The state of the cause of a deviation under a rule (published.deviation); '--' where
+    """The state of the cause of a deviation under a rule (published_rules.deviation); '--' where
     there is none."""
     if verdict(key, check) == "reproduced":
         return "--"

@@ -12,7 +12,7 @@ rule generated:
         committed=expand("results/committed/numbers/{fig}.json", fig=FIGURES),
         capped=expand("results/committed/capped/numbers/{fig}.json", fig=FIGURES),
         script="figures/tables.py",
-        published="figures/published.py",
+        published=["figures/published.py", "figures/published_rules.py"],
         config="config/config.yaml",
         timings="paper/data/timings.json",
         provenance="figures/provenance.py",

@@ -1,7 +1,7 @@
 """Published against reproduced: every check of figures/published.py on the committed long runs
 of each re-entry rule (paper/data/: the line; paper/data/capped/: the capped re-entry), at the
 tolerance stated there, the same for both. A check that does not reproduce under a rule after
-investigation carries a deviation for that rule in published.py (published.deviation) and is a
+investigation carries a deviation for that rule in figures/published_rules.py and is a
 strict xfail here: it must keep failing (a pass would mean the deviation note is stale), and its
 reason gives the measured value.
 """
@@ -13,8 +13,8 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "figures"))
 from compare_data import readings  # noqa: E402
-from published import CHECKS, DATA, DEVIATIONS_CAPPED, CAUSE_CAPPED, RULES  # noqa: E402
-from published import deviation  # noqa: E402
+from published import CHECKS  # noqa: E402
+from published_rules import CAUSE_CAPPED, DATA, DEVIATIONS_CAPPED, RULES, deviation  # noqa: E402
 
 _MEASURED = {}
 

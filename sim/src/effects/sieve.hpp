@@ -77,7 +77,7 @@ class Sieve {
   }
 
  private:
-  // The grain leaves the box (it waits at its own x, and z, just below the lid).
+  // The grain leaves the box and waits at its own x (and z) just below the lid until placed.
   template <int D, Mode M>
   void leave(Kernel<D, M>& k, int i, const Face& F) {
     Grain<D>& p = k.grains[i];

@@ -1,0 +1,95 @@
+"""The published checks under each re-entry rule of the sieve (docs/model.md, "The sieve and
+re-entry"): the folder of each rule's committed long runs, the deviations under the capped
+re-entry, and deviation(key, rule) for both. The checks, tolerances and readings are those of
+figures/published.py, the same for both rules; its DEVIATIONS and CAUSE are the line's.
+"""
+from published import CHECKS, CURVATURE, CURVED, SUSPECTED, UNKNOWN
+
+RULES = ("line", "capped")
+DATA = {"line": "paper/data", "capped": "paper/data/capped"}
+CAP = "capped re-entry, paper/data/capped/, "
+NOT_MEASURED_CAPPED = ("not measured: monodisperse spheres in 2D are left out of the long scale "
+                       "(skip in config/config.yaml) under both rules; 0 runs")
+DEVIATIONS_CAPPED = {
+    "alpha_window_glass": "the farthest of the three is the disks, alpha = 2.606 +- 0.008; spheres "
+                          "in 2D 2.743 +- 0.013 (0.5 standard errors below the bound 2.75: not "
+                          "settled by two seeds), spheres in 3D 2.785 +- 0.012 (inside); " + CAP
+                          + "tau in [0.01, 0.1]",
+    "alpha_window_disks": "measured alpha = 2.606 +- 0.008 over tau in [0.01, 0.1] (" + CAP
+                          + "two seeds x 10 blocks); " + CURVED.format(d="0.50 +- 0.04")
+                          + "; the window [3, 30] <tau> gives 2.71 +- 0.01",
+    "alpha_window_spheres2d": "measured alpha = 2.743 +- 0.013 over tau in [0.01, 0.1] (" + CAP
+                              + "two seeds x 10 blocks), 0.5 standard errors below the lower "
+                              "bound 2.75: not settled by two seeds; " +
+                              CURVED.format(d="0.33 +- 0.04"),
+    "alpha_window_crystal_disks": "measured alpha = 3.12 +- 0.05 over tau in [0.01, 0.1] (" + CAP
+                                  + "one seed x 10 blocks, phi = 0.88 in the column); " +
+                                  CURVED.format(d="0.63 +- 0.09"),
+    "alpha_window_crystal_spheres2d": NOT_MEASURED_CAPPED,
+    "alpha_window_crystal_spheres3d": "measured alpha = 2.25 +- 0.04 over tau in [0.01, 0.1] ("
+                                      + CAP + "8a x 8a, one seed; phi = 0.606 in its densest "
+                                      "region, a glass by the rule, not a crystal)",
+    "power_law_decade_spheres3d": "the decade tau in [0.022, 0.22] changes slope by 0.53 +- 0.10 "
+                                  "(alpha from 3.19 to 3.72; " + CAP + "two seeds)",
+    "alpha_glass_disks": "KS-chosen tail tau in [0.050, 1.0] (1.3 decades) gives alpha = 3.11 "
+                         "+- 0.07 (" + CAP + "two seeds)",
+    "alpha_glass_spheres2d": "KS-chosen tail tau in [0.022, 0.89] (1.6 decades) gives alpha = 3.00 "
+                             "+- 0.05 (" + CAP + "two seeds)",
+    "alpha_glass_spheres3d": "KS-chosen tail tau in [0.050, 0.63] (1.1 decades) gives alpha = 3.67 "
+                             "+- 0.12 (" + CAP + "two seeds)",
+    "alpha_crystal_disks": "KS-chosen tail gives alpha = 3.58 +- 0.13 (" + CAP + "one seed, phi "
+                           "= 0.88 in the column)",
+    "alpha_crystal_spheres2d": NOT_MEASURED_CAPPED,
+    "alpha_crystal_spheres3d": "KS-chosen tail gives alpha = 3.20 +- 0.19 in the densest region of "
+                               "the 8a monodisperse column (" + CAP + "phi = 0.606: a glass by "
+                               "the rule, no crystal)",
+    "alpha_cutoff_spheres2d": "reading A: alpha = 2.48 +- 0.02 above J_c = 0.7 over tau in [0.01, "
+                              "0.1] (" + CAP + "asymptotic error)",
+    "alpha_cutoff_b_spheres2d": "reading B: alpha = 1.292 +- 0.007 above J_c = 0.7 (" + CAP
+                                + "two seeds x 10 blocks)",
+    "impulse_shape_spheres2d": "beta = -1.03 below the mode of P(|J|): no low-impulse upturn ("
+                               + CAP.rstrip(", ") + ")",
+    "slope_dv_vy": "slope 0.794 +- 0.021 over the nine sweep points (" + CAP + "one seed each; "
+                   "the sieve's p is not the reflected fraction here)",
+    "phi_bulk_poly01": "phi = 0.597 in the glass of the 8a 1% chute (" + CAP + "one seed), below "
+                       "0.64: no crystal",
+    "freefall_accel": "dv_y/dt = -0.954 +- 0.003 g over 47 slabs of the dilute stream (" + CAP
+                      + "16a, two seeds): closer to free fall than under the line (-0.81 g), "
+                      "0.016 g short of the bound",
+    "wall_weight": "0.9178 +- 0.0003 of the weight on the side walls (" + CAP + "16a, two seeds): "
+                   "a slow plug takes less wall friction than the line's fast one (0.970)",
+    "wall_weight_local": "1.024 +- 0.001 (mean over h = 50-200; " + CAP + "16a, two seeds); the "
+                         "stress balance closes to 1.031 there",
+    "pressure_jamming": "ratio 1.37 to the free-volume form at phi_c = 0.64 (" + CAP + "16a): "
+                        "the glass is at phi = 0.605, nearer phi_c, where the form is steep "
+                        "(it would hold at phi_c = 0.615, the mean over the glass's slabs)",
+}
+CAUSE_CAPPED = {
+    "alpha_window_glass": CURVATURE, "alpha_window_disks": CURVATURE,
+    "alpha_window_spheres2d": CURVATURE,
+    "alpha_window_crystal_disks": UNKNOWN, "alpha_window_crystal_spheres2d": None,
+    "alpha_window_crystal_spheres3d": SUSPECTED,  # the 8a column does not crystallize
+    "power_law_decade_spheres3d": CURVATURE,
+    "alpha_glass_disks": CURVATURE, "alpha_glass_spheres2d": CURVATURE,
+    "alpha_glass_spheres3d": CURVATURE,
+    "alpha_crystal_disks": UNKNOWN, "alpha_crystal_spheres2d": None,
+    "alpha_crystal_spheres3d": SUSPECTED,  # no crystal by the rule (phi 0.606)
+    "alpha_cutoff_spheres2d": UNKNOWN, "alpha_cutoff_b_spheres2d": UNKNOWN,
+    "impulse_shape_spheres2d": UNKNOWN,
+    "slope_dv_vy": SUSPECTED,  # an 8a chute, and p is not the reflected fraction
+    "phi_bulk_poly01": SUSPECTED,  # too narrow or too short to crystallize
+    "freefall_accel": SUSPECTED,  # the lossy walls brake the stream (-1.05 g with reflecting walls)
+    "wall_weight": SUSPECTED,  # a slower plug: the flux, not the rule, sets the wall share
+    "wall_weight_local": UNKNOWN,
+    "pressure_jamming": SUSPECTED,  # phi_c = 0.64 against a glass at 0.605
+}
+
+
+def deviation(key, rule):
+    """(reason, cause state) of a check that does not reproduce under a rule, or None."""
+    if rule == "line":
+        c = CHECKS[key]
+        return (c["deviation"], c["cause"]) if "deviation" in c else None
+    if key in DEVIATIONS_CAPPED:
+        return DEVIATIONS_CAPPED[key], CAUSE_CAPPED[key]
+    return None
