@@ -36,6 +36,7 @@ include: "rules/figures.smk"
 include: "rules/data.smk"
 include: "rules/accuracy.smk"
 include: "rules/claims.smk"
+include: "rules/flux.smk"
 include: "rules/paper.smk"
 
 

@@ -80,7 +80,11 @@ scales:
     seeds3d: [1, 2]
     sweep: [0.01, 0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
     checkpoint: 100.0
+    # The three runs of the headline readings have five seeds (Student-t intervals over seeds).
     runs:
+      disks_poly15: {seeds: [1, 2, 3, 4, 5]}
+      spheres2d_poly15: {seeds: [1, 2, 3, 4, 5]}
+      spheres3d_poly15: {seeds3d: [1, 2, 3, 4, 5]}
       disks_mono: {seeds: [1]}
       spheres3d_poly01: {width3d: 8.0, seeds3d: [1]}
       spheres3d_mono: {width3d: 8.0, seeds3d: [1]}

@@ -115,6 +115,25 @@ def fluid_layer(prof):
     return float((last - first + 1) * prof["dy"]), [float(y[first]), float(y[last])]
 
 
+def top_load(prof):
+    """The stream's load on the column: the mean-flow momentum flux rho v_y^2 (rho = phi / V_1,
+    V_1 the volume of a grain of radius a, masses (r/a)^D) at its largest over the falling
+    slabs and its mean over the glass, their difference (what the column top takes from the
+    stream), and P_yy at its peak (with the height) and in the lowest slab."""
+    sel = falling_slabs(prof)
+    i0, i1 = glass_range(prof)
+    if sel.sum() < 1 or i1 < i0:
+        return {}
+    v1 = 4.0 / 3.0 * np.pi if prof["D"] == 3 else np.pi
+    y, phi, vy = prof["y"][0], prof["phi"][0], prof["velocity"][0][:, 1]
+    pyy = prof["pressure"][0][:, 1, 1]
+    flux2 = phi / v1 * vy ** 2
+    k = int(np.nanargmax(pyy))
+    stream, glass = float(np.nanmax(flux2[sel])), float(np.nanmean(flux2[i0:i1 + 1]))
+    return dict(ram_stream=stream, ram_glass=glass, ram_jump=stream - glass,
+                pyy_peak=float(pyy[k]), pyy_peak_y=float(y[k]), pyy_floor=float(pyy[0]))
+
+
 def wall_weight(d, run):
     """Share of the weight carried by the side walls (all seeds) and its seed error."""
     per_seed = [runs.weight_on_walls(d, run, seed=k) for k in range(runs.info(d, run)["seeds"])]
@@ -210,15 +229,20 @@ def parabola(d, run, h):
     return [float(c[2]), float(c[1]), float(c[0])], float(r2), float(w["heights"][0][k])
 
 
-def plug_chi2(d, run, heights=(50.0, 100.0, 150.0, 200.0)):
+def plug_chi2(d, run, heights=(50.0, 100.0, 150.0, 200.0), normalised=True):
     """chi^2 per degree of freedom of the profiles v_y(x) at `heights` about their mean; the error
     of bin x is the seed error pooled over the heights, sqrt(mean_h e_h(x)^2) (NaN with one
-    seed)."""
+    seed). `normalised`: each profile and its errors divided by its mean over x first, so that
+    the shapes are compared and not the levels (phi v_y is constant along the glass: a denser
+    slab falls slower by flux conservation alone)."""
     ps = [width_profile(d, run, h) for h in heights]
     if any(p is None for p in ps):
         return np.nan
-    v = np.array([p[1] for p in ps])
-    e = np.broadcast_to(np.sqrt(np.mean(np.array([p[2] for p in ps]) ** 2, axis=0)), v.shape)
+    v, e = np.array([p[1] for p in ps]), np.array([p[2] for p in ps])
+    if normalised:
+        level = np.nanmean(v, axis=1, keepdims=True)
+        v, e = v / level, e / np.abs(level)
+    e = np.broadcast_to(np.sqrt(np.mean(e ** 2, axis=0)), v.shape)
     mean = v.mean(axis=0)
     ok = np.all(np.isfinite(v) & np.isfinite(e) & (e > 0), axis=0)
     if ok.sum() == 0:
@@ -240,15 +264,15 @@ def reduced_pressure(prof):
         return phi, P / (D * phi / v_grain * kT)
 
 
-def pressure_jamming(prof):
-    """Fluid side of the glass: R = Z (1 - phi/PHI_C), the measured pressure over Eq. (Donev et
-    al.) P = D n kT / (1 - phi/PHI_C); its mean over the slabs above the glass with
+def pressure_jamming(prof, phi_c=PHI_C):
+    """Fluid side of the glass: R = Z (1 - phi/phi_c), the measured pressure over Eq. (Donev et
+    al.) P = D n kT / (1 - phi/phi_c); its mean over the slabs above the glass with
     0.5 < phi < phi_glass - GLASS_DROP (the approach to jamming), and R per slab."""
     i0, i1 = glass_range(prof)
     if i1 < i0:
         return np.nan, None
     phi, Z = reduced_pressure(prof)
-    R = Z * (1 - phi / PHI_C)
+    R = Z * (1 - phi / phi_c)
     phig = np.mean(phi[i0:i1 + 1])
     sel = (np.arange(len(phi)) > i1) & (phi > 0.5) & (phi < phig - GLASS_DROP) & np.isfinite(R)
     if sel.sum() < 1:

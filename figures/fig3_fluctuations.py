@@ -6,7 +6,9 @@ Each sweep run is averaged over the slabs of its glass (numbers glass_y, else th
 within 0.02 of its maximum): stars dv = (dv_x^2 + dv_y^2 + dv_z^2)^(1/2), triangles dv = dv_y,
 against |v_y| (slab means of each, as measure.py fits them). Fitted lines
 log10 dv = intercept + slope log10 |v_y|; grey: slope 2/3. The sieve p of each run labels its
-points, in order of |v_y| alternately above the star and below the triangle.
+points, in order of |v_y| alternately above the star and below the triangle, with the reflected
+fraction of the sieve's arrivals after a slash where it differs from p by more than 0.02. Open
+markers: points without a glass by measure.py's rule (left out of the fits).
 """
 import numpy as np
 
@@ -45,9 +47,14 @@ def main():
             sections.add(r"%g\times%g" % (inf["box"][0], inf["box"][2]))
     pts = np.array(pts, float).reshape(-1, 4)
     ok = np.all(np.isfinite(pts[:, 1:]), axis=1) & (pts[:, 1] > 0)
+    sp = {q["p"]: q for q in nums.get("fits", {}).get("sweep_points", [])}
+    glass = np.array([sp.get(p, {}).get("glass", True) for p in pts[:, 0]], bool)
     for col, (name, marker, lab, ms, ls, c) in enumerate(SERIES, start=2):
         good = ok & (pts[:, col] > 0)
-        ax.loglog(pts[good, 1], pts[good, col], marker, color=c, ms=ms, ls="none", label=lab)
+        ax.loglog(pts[good & glass, 1], pts[good & glass, col], marker, color=c, ms=ms,
+                  ls="none", label=lab)
+        ax.loglog(pts[good & ~glass, 1], pts[good & ~glass, col], marker, color=c, mfc="white",
+                  ms=ms, ls="none")
         f = runs.fit(nums, f"slope_dv_vy_{name}", "slope", "intercept")
         if f and good.any():
             v = np.geomspace(pts[good, 1].min(), pts[good, 1].max(), 20)
@@ -59,7 +66,9 @@ def main():
         style.guide(ax, 2 / 3, x0, 1.3 * y0, decades=span + 0.2, text="2/3")
         for k, (p, v, full, dvy) in enumerate(pts[ok][np.argsort(pts[ok][:, 1])]):
             above = k % 2 == 0
-            ax.annotate(f"{p:g}", (v, full if above else dvy), xytext=(0, 5 if above else -5),
+            r = sp.get(p, {}).get("reflected")
+            text = f"{p:g}" + (f"/{r:.2f}" if r is not None and abs(r - p) > 0.02 else "")
+            ax.annotate(text, (v, full if above else dvy), xytext=(0, 5 if above else -5),
                         textcoords="offset points", fontsize=style.SMALL, ha="center",
                         va="bottom" if above else "top")
     else:
@@ -67,7 +76,7 @@ def main():
     ax.set_xlabel(r"$|v_y|$ ($\sqrt{ga}$)")
     ax.set_ylabel(r"$\delta v$ ($\sqrt{ga}$)")
     title = ("sweep runs " + ", ".join(f"${s}\\,a^2$" for s in sorted(sections)) +
-             "; labels: sieve $p$") if sections else None
+             "; labels: sieve $p$/reflected fraction") if sections else None
     if ok.any():  # room for the labels above the top star and the legend below the points
         ax.set_ylim(pts[ok, 3].min() / 6, pts[ok, 2].max() * 1.6)
     ax.legend(loc="lower right", title=title)

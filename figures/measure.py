@@ -17,6 +17,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "rules"))
 import checks_collisions as cc  # noqa: E402
 import checks_profiles as cp  # noqa: E402
+import rules_summary  # noqa: E402
 import runs  # noqa: E402
 import h5py  # noqa: E402
 from published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance  # noqa: E402
@@ -61,7 +62,8 @@ def fig1(d, n):
         w, w_err = cp.wall_weight(d, "spheres3d_poly15")
         n.check("wall_weight", w, w_err, width=p15["box"][0])
         f, f_err, detail = cp.wall_weight_local(d, "spheres3d_poly15")
-        n.check("wall_weight_local", f, f_err, width=p15["box"][0], **detail)
+        n.check("wall_weight_local", f, f_err, width=p15["box"][0], **detail,
+                **cp.top_load(p15))
     if p01 is not None:
         n.out["glass_y"]["spheres3d_poly01"] = cp.glass_y(p01)
         n.check("phi_bulk_poly01", cp.phi_bulk_min(p01), glass_y=cp.glass_y(p01))
@@ -81,11 +83,16 @@ def fig2(d, n):
             span=span, parabola_r2=r2, parabola_h=h_used, layer_centre=centre,
             parabola_offset=h_used - centre if h_used is not None else None)
     chi2 = cp.plug_chi2(d, "spheres3d_poly15")
-    n.check("plug_profiles", chi2, rule_ok=chi2 < 3 if math.isfinite(chi2) else None)
+    n.check("plug_profiles", chi2, rule_ok=chi2 < 3 if math.isfinite(chi2) else None,
+            chi2_levels=cp.plug_chi2(d, "spheres3d_poly15", normalised=False))
 
 
 def fig3(d, n):
-    pts, errs, how = [], [], set()
+    """The dv-v_y slope over the sweep points that have a glass: phi of the plateau within
+    checks_profiles.GLASS_DROP of the densest point's (the glass rule of one profile applied
+    across the sweep); the fit over all points is recorded beside it, and each point's
+    reflected fraction of sieve arrivals."""
+    pts, errs, how, info = [], [], set(), []
     for p, run in runs.sweep(d):
         prof = cp.profile(d, run)
         gv = cp.glass_velocities(d, run)
@@ -97,19 +104,31 @@ def fig3(d, n):
         pts.append((p, *gv))
         errs.append(e if e is not None else [math.nan] * 3)
         how.add(h)
+        phi = cp.phi_glass(prof)[0]
+        info.append(dict(phi=phi,
+                         reflected=rules_summary.one(runs.seed_files(d, run)[0])["reflected"]))
+    densest = max((i["phi"] for i in info), default=math.nan)
+    for i in info:
+        i["glass"] = bool(i["phi"] >= densest - cp.GLASS_DROP)
     n.out["fits"]["sweep_points"] = [dict(p=p, vy=v, dv_full=a, dv_y=b, vy_err=e[0],
-                                          dv_full_err=e[1], dv_y_err=e[2])
-                                     for (p, v, a, b), e in zip(pts, errs)]
+                                          dv_full_err=e[1], dv_y_err=e[2], **i)
+                                     for (p, v, a, b), e, i in zip(pts, errs, info)]
+    glass = [i["glass"] for i in info]
     for name, col in (("slope_dv_vy_full", 2), ("slope_dv_vy_y", 3)):
-        n.out["fits"][name] = cp.sweep_slopes([q[1] for q in pts], [q[col] for q in pts],
-                                              [e[col - 1] for e in errs])
-    f = n.out["fits"]["slope_dv_vy_full"]
+        for tag, keep in (("", glass), ("_all", [True] * len(pts))):
+            sel = [k for k, ok in enumerate(keep) if ok]
+            n.out["fits"][name + tag] = cp.sweep_slopes(
+                [pts[k][1] for k in sel], [pts[k][col] for k in sel],
+                [errs[k][col - 1] for k in sel])
+    f, fa = n.out["fits"]["slope_dv_vy_full"], n.out["fits"]["slope_dv_vy_full_all"]
     n.check("slope_dv_vy", f["slope"], f["slope_err"],
             slope_dv_y=n.out["fits"]["slope_dv_vy_y"]["slope"], points=f["points"],
-            p=[q[0] for q in pts], vy_range=[f["vy_min"], f["vy_max"]], vy_decades=f["decades"],
-            neighbour_slopes=f["neighbour_slopes"],
-            neighbour_slope_errs=f["neighbour_slope_errs"], weighted=f["weighted"],
-            point_err_from=sorted(how))
+            p=[q[0] for q, g in zip(pts, glass) if g], vy_range=[f["vy_min"], f["vy_max"]],
+            vy_decades=f["decades"], slope_all=fa["slope"], slope_all_err=fa["slope_err"],
+            points_all=fa["points"], slope_dv_y_all=n.out["fits"]["slope_dv_vy_y_all"]["slope"],
+            neighbour_slopes=fa["neighbour_slopes"],
+            neighbour_slope_errs=fa["neighbour_slope_errs"], weighted=f["weighted"],
+            point_err_from=sorted(how), glass_phi_min=densest - cp.GLASS_DROP)
 
 
 def glass_region(d, n, run):
@@ -169,21 +188,12 @@ def decade_fit(d, n, run, key):
 
 
 def fig4(d, n):
-    windows = {}
     for g in GEOMETRIES:
         glass_fit(d, n, f"{g}_poly15", f"alpha_glass_{g}")
         glass_fit(d, n, f"{g}_mono", f"alpha_crystal_{g}")
-        windows[g] = window_fit(d, n, f"{g}_poly15", f"alpha_window_{g}")
+        window_fit(d, n, f"{g}_poly15", f"alpha_window_{g}")
         window_fit(d, n, f"{g}_mono", f"alpha_window_crystal_{g}")
         decade_fit(d, n, f"{g}_poly15", f"power_law_decade_{g}")
-    if all(windows.values()):
-        far = max(GEOMETRIES, key=lambda g: abs(windows[g]["alpha"] - 2.81))
-        n.check("alpha_window_glass", windows[far]["alpha"], windows[far]["alpha_err"],
-                rule_ok=all(in_tolerance("alpha_window_glass", w["alpha"])
-                            for w in windows.values()),
-                farthest=far, **{g: w["alpha"] for g, w in windows.items()})
-    else:
-        n.check("alpha_window_glass", math.nan)
     prof = cp.profile(d, "spheres3d_poly15")
     if prof is None:
         return

@@ -61,9 +61,6 @@ MONO3D = ("the 8a x 8a monodisperse column (2,700 spheres, one seed, 180 time un
           "(bond order finds about half of it ordered near the floor, figures/order.py)")
 GLASS3D = "region h = 50, nearest the middle of the detected glass 21-127a"
 DEVIATIONS = {
-    "alpha_window_glass": "all three fall outside: alpha = 2.16 +- 0.01 (disks), 2.35 +- 0.01 "
-                          "(spheres in 2D), 2.03 +- 0.02 (spheres in 3D) over tau in [0.01, "
-                          "0.1]; " + CURVED.format(d="0.8-1.4"),
     "alpha_window_disks": "measured alpha = 2.16 +- 0.01 over tau in [0.01, 0.1] (2,800 disks, "
                           "two seeds x 10 blocks, 1,500 time units); " +
                           CURVED.format(d="0.77 +- 0.03") + "; the window [3, 30] <tau> gives "
@@ -81,7 +78,8 @@ DEVIATIONS = {
                                   CURVED.format(d="1.06 +- 0.03") + "; the KS-chosen tail "
                                   "(tau > 0.063) gives 3.68 +- 0.17, outside as well",
     "alpha_window_crystal_spheres2d": "not measured: monodisperse spheres in 2D are left out of "
-                                      "the long scale",
+                                      "the long scale (front/back-wall hits in the 0.002a gap "
+                                      "make a run cost about two core-hours)",
     "alpha_window_crystal_spheres3d": "measured alpha = 1.72 +- 0.02 over tau in [0.01, 0.1] (one "
                                       "seed x 10 blocks), but " + MONO3D,
     "power_law_decade_disks": "no decade above <tau> holds one slope: the best, tau in "
@@ -177,9 +175,6 @@ GEOMETRY_NAMES = dict(disks="disks", spheres2d="spheres in 2D", spheres3d="spher
 WINDOW_TEXT = "fixed window tau in [0.01, 0.1]"
 
 CHECKS = {
-    "alpha_window_glass": dict(figure="fig4", what="alpha, glass, 15% poly, every geometry, "
-                               + WINDOW_TEXT + " (the paper's reading)", **ALPHA_GLASS,
-                               rule="all three geometries inside; value: the farthest"),
     **{f"alpha_window_{g}": dict(figure="fig4", what=f"alpha, glass, {name}, 15% poly, "
                                  + WINDOW_TEXT, **ALPHA_GLASS)
        for g, name in GEOMETRY_NAMES.items()},
@@ -239,7 +234,8 @@ CHECKS = {
                              "nearest the detected layer's centre (the paper: h = 280)"),
     "plug_profiles": dict(figure="fig2", what="v_y(x) at h = 50 ... 200 coincide, 3D",
                           published="coincide", tolerance=None,
-                          rule="chi^2 / dof < 3 between each profile and their mean"),
+                          rule="chi^2 / dof < 3 between each profile and their mean, each "
+                               "divided by its mean over x (shapes, not levels)"),
     "wall_weight_local": dict(figure="fig1", what="weight share of the side walls, 3D, 15% poly: "
                               "d_x P_xy / (d_x P_xy + d_y P_yy) in the glass (the paper's reading)",
                               published="~0.98", tolerance=(0.95, 0.995),
@@ -258,7 +254,7 @@ CHECKS = {
 SHOWN, SUSPECTED, UNKNOWN = "shown by an experiment", "suspected", "unknown"
 CURVATURE = SUSPECTED  # N(tau) is measured curved; whether the paper's was straighter is untested
 CAUSE = {
-    "alpha_window_glass": CURVATURE, "alpha_window_disks": CURVATURE,
+    "alpha_window_disks": CURVATURE,
     "alpha_window_spheres2d": CURVATURE, "alpha_window_spheres3d": CURVATURE,
     "alpha_window_crystal_disks": UNKNOWN, "alpha_window_crystal_spheres2d": None,
     # phi = 0.587: no crystal by the rule, but bond order finds half of the column ordered
@@ -295,8 +291,6 @@ def run_of(key):
     for g in ("disks", "spheres2d", "spheres3d"):
         if key.endswith("_" + g):
             return f"{g}_mono" if "crystal" in key else f"{g}_poly15"
-    if key == "alpha_window_glass":
-        return "disks_poly15 spheres2d_poly15 spheres3d_poly15"
     if key == "slope_dv_vy":
         return "sweep16"
     return "spheres3d_poly01" if key.endswith("poly01") else "spheres3d_poly15"

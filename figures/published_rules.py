@@ -11,10 +11,6 @@ CAP = "capped re-entry, paper/data/capped/, "
 NOT_MEASURED_CAPPED = ("not measured: monodisperse spheres in 2D are left out of the long scale "
                        "(skip in config/config.yaml) under both rules; 0 runs")
 DEVIATIONS_CAPPED = {
-    "alpha_window_glass": "the farthest of the three is the disks, alpha = 2.606 +- 0.008; spheres "
-                          "in 2D 2.743 +- 0.013 (0.5 standard errors below the bound 2.75: not "
-                          "settled by two seeds), spheres in 3D 2.785 +- 0.012 (inside); " + CAP
-                          + "tau in [0.01, 0.1]",
     "alpha_window_disks": "measured alpha = 2.606 +- 0.008 over tau in [0.01, 0.1] (" + CAP
                           + "two seeds x 10 blocks); " + CURVED.format(d="0.50 +- 0.04")
                           + "; the window [3, 30] <tau> gives 2.71 +- 0.01",
@@ -65,7 +61,7 @@ DEVIATIONS_CAPPED = {
                         "(it would hold at phi_c = 0.615, the mean over the glass's slabs)",
 }
 CAUSE_CAPPED = {
-    "alpha_window_glass": CURVATURE, "alpha_window_disks": CURVATURE,
+    "alpha_window_disks": CURVATURE,
     "alpha_window_spheres2d": CURVATURE,
     "alpha_window_crystal_disks": UNKNOWN, "alpha_window_crystal_spheres2d": None,
     "alpha_window_crystal_spheres3d": SUSPECTED,  # the 8a column does not crystallize

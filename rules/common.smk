@@ -37,6 +37,10 @@ TREE = "({})(/({}))?".format("|".join(re.escape(s) for s in SCALES),
 COMMITTED = {"committed": "paper/data", "committed/capped": "paper/data/capped"}
 
 
+# The runs of the headline readings read seed by seed (figures/seeds.py).
+HEADLINE_RUNS = ("disks_poly15", "spheres2d_poly15", "spheres3d_poly15")
+
+
 def committed_dir(w):
     return COMMITTED[w.get("committed", "committed")]
 

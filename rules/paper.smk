@@ -11,6 +11,8 @@ rule generated:
         fig=expand("results/{scale}/numbers/{fig}.json", scale=SCALE, fig=FIGURES),
         committed=expand("results/committed/numbers/{fig}.json", fig=FIGURES),
         capped=expand("results/committed/capped/numbers/{fig}.json", fig=FIGURES),
+        seeds=["results/committed/numbers/seeds.json",
+               "results/committed/capped/numbers/seeds.json"],
         script="figures/tables.py",
         published=["figures/published.py", "figures/published_rules.py"],
         config="config/config.yaml",
@@ -57,6 +59,7 @@ rule paper:
         claims=rules.claims_generated.output,
         claims_figure=rules.figure_claims.output.pdf,
         size_study=rules.figure_size.output,
+        flux_figure=rules.figure_flux.output,
     output:
         "paper/main.pdf",
     log:

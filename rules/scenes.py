@@ -16,7 +16,8 @@ Observers (heights h in the paper's 400a chute, scaled with the height of the sc
                    0.03 ... 3, finely spaced around the start of the exponential tail of
                    P(|J|) (about 0.7), for readings A and B
   snapshots        the final state (3D chutes with 15% and 1% polydispersity: Fig. 1a)
-The sweep runs of Fig. 3 have profiles only. Scales with `checkpoint` add [checkpoint] every = it.
+The sweep runs of Fig. 3 have the same observers but snapshots, so that every reading can be drawn
+against the plug speed (figures/figS4_flux.py); observers do not change a run's events. Scales with `checkpoint` add [checkpoint] every = it.
 A variant's overrides (`set`, the syntax of `chute run --set`) are put in last.
 """
 import json
@@ -71,13 +72,12 @@ def build_from(run, settings):
     if "entry_depth" in bottom:  # the sieve's re-entry band scales with the chute
         bottom["entry_depth"] = bottom["entry_depth"] * f
     observe = {"profiles": {"dy": 2.0, "every": 0.5}}
-    if kind != "sweep":
-        observe["width"] = {"heights": [h * f for h in WIDTH_HEIGHTS], "half_height": 2.0,
-                            "dx": width / 32, "every": 0.5}
-        observe["collision_times"] = {
-            "blocks": 10, "cutoffs": CUTOFFS,
-            "region": [{"name": region_name(h), "x": [width / 2 - 1.25, width / 2 + 1.25],
-                        "y": [h * f - 1.25, h * f + 1.25]} for h in REGION_HEIGHTS]}
+    observe["width"] = {"heights": [h * f for h in WIDTH_HEIGHTS], "half_height": 2.0,
+                        "dx": width / 32, "every": 0.5}
+    observe["collision_times"] = {
+        "blocks": 10, "cutoffs": CUTOFFS,
+        "region": [{"name": region_name(h), "x": [width / 2 - 1.25, width / 2 + 1.25],
+                    "y": [h * f - 1.25, h * f + 1.25]} for h in REGION_HEIGHTS]}
     if run in ("spheres3d_poly15", "spheres3d_poly01"):
         observe["snapshots"] = {"times": [warmup + duration]}
     scene["observe"] = observe

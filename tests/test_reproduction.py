@@ -3,7 +3,9 @@ of each re-entry rule (paper/data/: the line; paper/data/capped/: the capped re-
 tolerance stated there, the same for both. A check that does not reproduce under a rule after
 investigation carries a deviation for that rule in figures/published_rules.py and is a
 strict xfail here: it must keep failing (a pass would mean the deviation note is stale), and its
-reason gives the measured value.
+reason gives the measured value. The headline readings (figures/seeds.py) are read on their
+Student-t interval over at least five seeds: they reproduce only if the whole interval lies inside
+the tolerance, and one that is "not settled" (a bound inside the interval) is a strict xfail too.
 """
 import os
 import sys
@@ -12,11 +14,13 @@ import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "figures"))
+import seeds  # noqa: E402
 from compare_data import readings  # noqa: E402
 from published import CHECKS  # noqa: E402
 from published_rules import CAUSE_CAPPED, DATA, DEVIATIONS_CAPPED, RULES, deviation  # noqa: E402
 
-_MEASURED = {}
+_MEASURED, _SEEDS = {}, {}
+MIN_SEEDS = 5
 
 
 @pytest.fixture(scope="module")
@@ -29,6 +33,16 @@ def measured():
     return get
 
 
+@pytest.fixture(scope="module")
+def intervals():
+    """The headline readings' seed intervals on each rule's committed runs, once per rule."""
+    def get(rule):
+        if rule not in _SEEDS:
+            _SEEDS[rule] = seeds.measure_seeds(os.path.join(ROOT, DATA[rule]))
+        return _SEEDS[rule]
+    return get
+
+
 def params():
     for rule in RULES:
         for key in CHECKS:
@@ -38,7 +52,15 @@ def params():
 
 
 @pytest.mark.parametrize("rule,key", params())
-def test_published_number_reproduces(measured, rule, key):
+def test_published_number_reproduces(measured, intervals, rule, key):
+    if key in seeds.HEADLINE:
+        iv = intervals(rule)[key]
+        lo, hi = CHECKS[key]["tolerance"]
+        assert iv["verdict"] == "reproduced", (
+            f"{key}: mean {iv.get('mean')} with the 95% t-interval [{iv.get('lo')}, "
+            f"{iv.get('hi')}] over seeds {iv['seeds']} against the tolerance [{lo}, {hi}]: "
+            f"{iv['verdict']}")
+        return
     c = measured(rule).get(key)
     assert c is not None and c["measured"], f"{key}: not measured on {DATA[rule]}/"
     lo_hi = CHECKS[key]["tolerance"]
@@ -46,6 +68,12 @@ def test_published_number_reproduces(measured, rule, key):
     assert c["pass"], (f"{key}: measured {c['value']} +- {c['err']} against the published "
                        f"{CHECKS[key]['published']} (tolerance {lo_hi} "
                        f"{CHECKS[key].get('rule', '')}); {detail}")
+
+
+@pytest.mark.parametrize("rule", RULES)
+def test_headline_readings_have_five_seeds(intervals, rule):
+    short = {k: iv["n"] for k, iv in intervals(rule).items() if iv["n"] < MIN_SEEDS}
+    assert not short, f"{DATA[rule]}/: headline readings with fewer than {MIN_SEEDS} seeds: {short}"
 
 
 def test_every_row_is_described():

@@ -1,0 +1,93 @@
+"""The headline readings of every run of a directory against its plug speed and flux: each run
+(one file, one seed) read alone, with the rules of measure.py and the published checks.
+
+    /usr/bin/python3 figures/flux.py --runs paper/data --out results/committed/numbers/flux.json
+
+Per run: geometry, sieve p, the sieve's outcome (figures/rules_summary.py: reflected fraction,
+flux, plug v_y over h = 50-200), the flux per unit cross-section (grains per time unit per a^(D-1)),
+and alpha over published.TAU_WINDOW in the glass region, phi of the glass, free fall, both wall
+shares, the fluid layer and dv in the glass (Fig. 3's dv of all components), NaN where the run has
+no glass or too few counts. figures/figS4_flux.py draws them.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+import tomllib
+
+import h5py
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import checks_collisions as cc  # noqa: E402
+import checks_profiles as cp  # noqa: E402
+import measure  # noqa: E402
+import rules_summary  # noqa: E402
+from published import TAU_WINDOW  # noqa: E402
+
+NAME = re.compile(r"^(?P<run>.+)_s(?P<seed>\d+)\.h5$")
+READ = ("disks_poly15", "spheres2d_poly15", "spheres3d_poly15", "sweep16_p")
+
+
+def geometry(size):
+    """disks, spheres2d (a gap below 2.5a) or spheres3d, from the box size."""
+    if len(size) == 2:
+        return "disks"
+    return "spheres2d" if size[2] < 2.5 else "spheres3d"
+
+
+def one(path):
+    """The readings of one run file (module doc)."""
+    run = NAME.match(os.path.basename(path)).group("run")
+    with h5py.File(path, "r") as f:
+        scene = tomllib.loads(f.attrs["scene"])
+        has_ct = cc.CT in f
+    size = scene["box"]["size"]
+    out = dict(file=os.path.basename(path), run=run, p=scene["walls"]["bottom"]["p"],
+               reentry=scene["walls"]["bottom"].get("reentry", "line"),
+               geometry=geometry(size), width=size[0], **rules_summary.one(path))
+    out["flux_density"] = out["flux"] / (size[0] * (size[2] if len(size) == 3 else 1.0))
+    with tempfile.TemporaryDirectory() as d:
+        os.symlink(os.path.abspath(path), os.path.join(d, os.path.basename(path)))
+        prof = cp.profile(d, run)
+        y = cp.glass_y(prof)
+        glass = math.isfinite(y[0])
+        region = cc.region_near(d, run, 0.5 * (y[0] + y[1])) if glass and has_ct else None
+        gv = cp.glass_velocities(d, run) if glass else None
+        out.update(glass_y=y, phi_glass=cp.phi_glass(prof)[0] if glass else math.nan,
+                   freefall=cp.free_fall(prof)[0],
+                   fluid_layer=cp.fluid_layer(prof)[0] if glass else math.nan,
+                   dv=gv[1] if gv else math.nan, region=region)
+        if out["geometry"] == "spheres3d":
+            out["wall_weight"] = cp.wall_weight(d, run)[0]
+            out["wall_weight_local"] = cp.wall_weight_local(d, run)[0]
+        w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
+        out["alpha_window"] = w["alpha"] if w else math.nan
+        out["alpha_window_err"] = w["alpha_err"] if w else math.nan
+    return out
+
+
+def runs_of(folder):
+    """The run files of a folder that the figure reads, sorted."""
+    return sorted(os.path.join(folder, f) for f in os.listdir(folder)
+                  if NAME.match(f) and f.startswith(READ))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", required=True, help="directory of reduced <run>_s<seed>.h5 files")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    out = dict(runs_dir=a.runs, window=list(TAU_WINDOW),
+               runs=[one(p) for p in runs_of(a.runs)])
+    tmp = a.out + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(measure.clean(out), f, indent=1, sort_keys=True)
+    os.replace(tmp, a.out)
+
+
+if __name__ == "__main__":
+    main()
