@@ -132,12 +132,33 @@ variants:
   length_disks_capped:
     runs: [disks_poly15]
     settings: {duration2d: 10000.0, seeds: [1], checkpoint: 500.0, reentry: capped}
+  length_spheres2d:
+    runs: [spheres2d_poly15]
+    settings: {duration2d: 10000.0, seeds: [1], checkpoint: 500.0}
+  length_spheres2d_capped:
+    runs: [spheres2d_poly15]
+    settings: {duration2d: 10000.0, seeds: [1], checkpoint: 500.0, reentry: capped}
   mu09:
     runs: [disks_poly15]
     set: ['restitution={ law = "constant", mu = 0.9 }']
   p03:
     runs: [disks_poly15, spheres2d_poly15]
     set: [walls.bottom.p=0.3]
+  # The 2D chutes along the flux (Fig. S4, figures/flux.py): slower plugs under the waiting line,
+  # one seed, 300 time units after the long scale's warm-up (a fifth of the committed runs'
+  # length: slow plugs cost several times more per time unit). Committed in paper/data/flux2d/.
+  flux2d_p06:
+    runs: [disks_poly15, spheres2d_poly15]
+    settings: {duration2d: 300.0, seeds: [1]}
+    set: [walls.bottom.p=0.6]
+  flux2d_p09:
+    runs: [disks_poly15, spheres2d_poly15]
+    settings: {duration2d: 300.0, seeds: [1]}
+    set: [walls.bottom.p=0.9]
+  flux2d_p099:
+    runs: [disks_poly15, spheres2d_poly15]
+    settings: {duration2d: 300.0, seeds: [1]}
+    set: [walls.bottom.p=0.99]
   # The experiments of the target `claims` (figures/claims.py; run at the long scale): each
   # differs from a committed run of paper/data/ in the settings named. The 2D experiments measure
   # 750 time units after the warm-up, half the committed runs' 1500 (their cost here), so their

@@ -1,7 +1,8 @@
 """The headline readings of every run of a directory against its plug speed and flux: each run
 (one file, one seed) read alone, with the rules of measure.py and the published checks.
 
-    /usr/bin/python3 figures/flux.py --runs paper/data --out results/committed/numbers/flux.json
+    /usr/bin/python3 figures/flux.py --runs paper/data paper/data/flux2d/* \
+        --out results/committed/numbers/flux.json
 
 Per run: geometry, sieve p, the sieve's outcome (figures/rules_summary.py: reflected fraction,
 flux, plug v_y over h = 50-200), the flux per unit cross-section (grains per time unit per a^(D-1)),
@@ -78,11 +79,12 @@ def runs_of(folder):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runs", required=True, help="directory of reduced <run>_s<seed>.h5 files")
+    ap.add_argument("--runs", required=True, nargs="+",
+                    help="directories of reduced <run>_s<seed>.h5 files")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     out = dict(runs_dir=a.runs, window=list(TAU_WINDOW),
-               runs=[one(p) for p in runs_of(a.runs)])
+               runs=[one(p) for d in a.runs for p in runs_of(d)])
     tmp = a.out + ".tmp"
     with open(tmp, "w") as f:
         json.dump(measure.clean(out), f, indent=1, sort_keys=True)

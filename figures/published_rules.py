@@ -45,8 +45,9 @@ DEVIATIONS_CAPPED = {
                                 + "two seeds x 10 blocks)",
     "impulse_shape_spheres2d": "beta = -1.03 below the mode of P(|J|): no low-impulse upturn ("
                                + CAP.rstrip(", ") + ")",
-    "slope_dv_vy": "slope 0.794 +- 0.021 over the nine sweep points (" + CAP + "one seed each; "
-                   "the sieve's p is not the reflected fraction here)",
+    "slope_dv_vy": "slope 0.761 +- 0.012 over the seven sweep points with a glass (p = 0.4-0.995; "
+                   + CAP + "one seed each; 0.79 over all nine); the reflected fraction is 0.48-0.50 "
+                   "at p = 0.01 and 0.1, far above p",
     "phi_bulk_poly01": "phi = 0.597 in the glass of the 8a 1% chute (" + CAP + "one seed), below "
                        "0.64: no crystal",
     "freefall_accel": "dv_y/dt = -0.954 +- 0.003 g over 47 slabs of the dilute stream (" + CAP

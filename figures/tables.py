@@ -182,6 +182,8 @@ def numbers_tex(fig, long, timings, capped, seeds):
         for key, iv in ivs.items():
             for k in ("mean", "lo", "hi", "n"):
                 out.append(define(f"info@seeds_{tag}_{key}_{k}", f"{iv[k]:.4g}"))
+            for k, v in zip(("minus", "plus"), iv.get("ratio_shifted", [])):  # phi_c -+ 0.005
+                out.append(define(f"info@seeds_{tag}_{key}_phic_{k}", f"{v:.3g}"))
     for tag, numbers in (("line", long), ("capped", capped)):  # verdict counts per rule
         verdicts = [verdict(k, numbers["checks"].get(k), seeds[tag].get(k)) for k in CHECKS]
         for v in ("reproduced", "not reproduced", "not settled", "not measured"):

@@ -1,3 +1,5 @@
+import glob
+
 # The readings along the flux: every committed run of each rule read alone against its plug speed
 # (figures/flux.py), drawn as Fig. S4 (figures/figS4_flux.py); and the headline readings seed by
 # seed (figures/seeds.py).
@@ -8,11 +10,19 @@ localrules:
     seeds_committed,
 
 
+def flux_dirs(w):
+    """The committed folders a rule's Fig. S4 reads: its long runs, and under the line the 2D
+    chutes along the flux (paper/data/flux2d/<variant>/)."""
+    extra = sorted(glob.glob("paper/data/flux2d/*/")) if w.committed == "committed" else []
+    return [committed_dir(w)] + [d.rstrip("/") for d in extra]
+
+
 rule flux_committed:
     input:
         runs=lambda w: [ancient(f"{committed_dir(w)}/{r}_s{s}.h5")
                         for r in present(LONG, list(HEADLINE_RUNS) + scales.sweep_runs(LONG))
-                        for s in seeds(r, LONG)],
+                        for s in seeds(r, LONG)]
+        + [ancient(p) for d in flux_dirs(w)[1:] for p in sorted(glob.glob(f"{d}/*.h5"))],
         script="figures/flux.py",
         summary="figures/rules_summary.py",
         measure="figures/measure.py",
@@ -24,11 +34,11 @@ rule flux_committed:
         "results/{committed}/logs/flux.log",
     params:
         py=PY,
-        data=committed_dir,
+        dirs=lambda w: " ".join(flux_dirs(w)),
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs {params.data} --out {output} > {log} 2>&1"
+        "{params.py} {input.script} --runs {params.dirs} --out {output} > {log} 2>&1"
 
 
 rule figure_flux:
