@@ -93,3 +93,30 @@ def main():
 
 if __name__ == "__main__":
     main()
+
+
+def inside(rows, key, lo, hi):
+    """The plug speeds |v_y| over which a reading lies in [lo, hi] along one series of runs
+    (sorted by |v_y|; linear in log |v_y| between neighbours): [(v_from, v_to)], the ends
+    open (None) where the series ends inside."""
+    pts = sorted((abs(r["plug_vy"]), r[key]) for r in rows
+                 if isinstance(r.get(key), (int, float)) and math.isfinite(r[key]))
+    out, start = [], None
+    for k, (v, x) in enumerate(pts):
+        ok = lo <= x <= hi
+        if k == 0:
+            start = None if ok else False
+            continue
+        v0, x0 = pts[k - 1]
+        was = lo <= x0 <= hi
+        if ok != was:  # the bound crossed between the two points
+            b = lo if (x < lo) != (x0 < lo) else hi
+            cross = math.exp(math.log(v0) + (b - x0) / (x - x0) * (math.log(v) - math.log(v0)))
+            if ok:
+                start = cross
+            else:
+                out.append((start, cross))
+                start = False
+    if pts and lo <= pts[-1][1] <= hi:
+        out.append((start, None))
+    return [(None if a is False else a, b) for a, b in out]

@@ -1,5 +1,6 @@
 # Shared by the files of rules/ - the interpreter, the scale, the variant, the runs of a figure, the
 # committed long runs of a figure.
+import glob
 import sys
 
 sys.path.insert(0, str(Path(workflow.basedir) / "rules"))

@@ -71,3 +71,22 @@ rule reduce_data_capped:
     shell:
         "(mkdir -p paper/data/capped && for f in {input.runs}; do {params.py} {input.script} $f "
         "paper/data/capped/$(basename $f) || exit 1; done) > {log} 2>&1"
+
+
+# The 2D runs at the letter's length against the committed ones (figures/length.py).
+rule length_table:
+    input:
+        runs=ancient(sorted(glob.glob("paper/data/length/*/*.h5"))),
+        script="figures/length.py",
+        measure="figures/measure.py",
+        checks=CHECK_SCRIPTS,
+    output:
+        "paper/generated/length_table.tex",
+    log:
+        "results/committed/logs/length_table.log",
+    params:
+        py=PY,
+    conda:
+        CONDA
+    shell:
+        "{params.py} {input.script} --tex {output} > {log} 2>&1"

@@ -1,5 +1,3 @@
-import glob
-
 # The readings along the flux: every committed run of each rule read alone against its plug speed
 # (figures/flux.py), drawn as Fig. S4 (figures/figS4_flux.py); and the headline readings seed by
 # seed (figures/seeds.py).
@@ -8,6 +6,7 @@ localrules:
     flux_committed,
     figure_flux,
     seeds_committed,
+    length_table,
 
 
 def flux_dirs(w):
@@ -50,6 +49,7 @@ rule figure_flux:
     output:
         pdf="results/committed/figures/figS4.pdf",
         png="results/committed/figures/figS4.png",
+        tex="paper/generated/flux.tex",
     log:
         "results/committed/logs/figS4.log",
     params:
@@ -58,7 +58,7 @@ rule figure_flux:
         CONDA
     shell:
         "{params.py} {input.script} --line {input.line} --capped {input.capped} "
-        "--out results/committed/figures/figS4 > {log} 2>&1"
+        "--out results/committed/figures/figS4 --tex {output.tex} > {log} 2>&1"
 
 
 # The headline readings seed by seed, with Student-t intervals.

@@ -60,6 +60,7 @@ rule paper:
         claims_figure=rules.figure_claims.output.pdf,
         size_study=rules.figure_size.output,
         flux_figure=rules.figure_flux.output,
+        length=rules.length_table.output,
     output:
         "paper/main.pdf",
     log:
