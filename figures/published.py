@@ -51,28 +51,31 @@ IMPULSE_TAIL_MIN = 200
 # (outside with cubes at rest, inside in both drifting sets). The last two reproduce on the
 # committed set and so carry no deviation here.
 GLASS_TAIL = ("N(tau) in the glass has no extended power-law range: its local slope steepens "
-              "continuously, from 0.4-0.9 near tau = 3e-3 through 1.1-1.7 at 0.01 to 3.1-3.7 "
+              "continuously, from 0.5-0.9 near tau = 3e-3 through 1.1-1.6 at 0.01 to 3.1-3.4 "
               "near tau = 0.1 (the three geometries); the KS-chosen tail starts at tau = "
-              "0.045-0.079, spans 1.0-1.15 decades and gives ")
+              "0.050-0.079, spans 1.0-1.2 decades and gives ")
 CURVED = ("N(tau) is curved: alpha(tau) rises through the window, by {d} across it, so the "
           "window's exponent is an average of a changing slope")
 MONO3D = ("the 8a x 8a monodisperse column (2,700 spheres, one seed, 180 time units) did not "
           "crystallize by the pre-registered rule: phi = 0.587 in its dense region, below 0.64 "
           "(bond order finds about half of it ordered near the floor, figures/order.py)")
-GLASS3D = "region h = 50, nearest the middle of the detected glass 21-127a"
+GLASS3D = "region h = 100, nearest the middle of the detected glass 23-137a"
+S5 = "five seeds, 95% t-interval"
 DEVIATIONS = {
-    "alpha_window_disks": "measured alpha = 2.16 +- 0.01 over tau in [0.01, 0.1] (2,800 disks, "
-                          "two seeds x 10 blocks, 1,500 time units); " +
-                          CURVED.format(d="0.77 +- 0.03") + "; the window [3, 30] <tau> gives "
-                          "2.72 +- 0.01",
-    "alpha_window_spheres2d": "measured alpha = 2.35 +- 0.01 over tau in [0.01, 0.1] (2,700 "
-                              "spheres, two seeds x 10 blocks, 1,500 time units); " +
-                              CURVED.format(d="0.94 +- 0.03") + "; the window [3, 30] <tau> "
-                              "gives 2.89 +- 0.02",
-    "alpha_window_spheres3d": "measured alpha = 2.03 +- 0.02 over tau in [0.01, 0.1] (10,800 "
-                              "spheres, 16a x 16a, two seeds x 10 blocks, 180 time units; "
-                              + GLASS3D + "); " + CURVED.format(d="1.36 +- 0.03") +
-                              "; the window [3, 30] <tau> gives 3.44 +- 0.02",
+    "alpha_window_disks": ("measured alpha = 2.154 [2.139, 2.168] over tau in [0.01, 0.1] ("
+                           + S5 + "; "
+                           "2,800 disks, 1,500 time units); " + CURVED.format(d="0.78 +- 0.02") +
+                           "; the window [3, 30] <tau> gives 2.71 +- 0.01"),
+    "alpha_window_spheres2d": ("measured alpha = 2.357 [2.345, 2.369] over tau in [0.01, 0.1] ("
+                               + S5 +
+                               "; 2,700 spheres, 1,500 time units); " +
+                               CURVED.format(d="0.92 +- 0.02") + "; the window [3, 30] <tau> "
+                               "gives 2.90 +- 0.01"),
+    "alpha_window_spheres3d": ("measured alpha = 2.035 [2.011, 2.060] over tau in [0.01, 0.1] ("
+                               + S5 +
+                               "; 10,800 spheres, 16a x 16a, 180 time units; " + GLASS3D + "); "
+                               + CURVED.format(d="1.16 +- 0.03") + "; the window [3, 30] <tau> "
+                               "gives 3.28 +- 0.02"),
     "alpha_window_crystal_disks": "measured alpha = 2.13 +- 0.01 over tau in [0.01, 0.1] (2,800 "
                                   "disks, one seed x 10 blocks, phi = 0.84 in the column); " +
                                   CURVED.format(d="1.06 +- 0.03") + "; the KS-chosen tail "
@@ -82,20 +85,20 @@ DEVIATIONS = {
                                       "make a run cost about two core-hours)",
     "alpha_window_crystal_spheres3d": "measured alpha = 1.72 +- 0.02 over tau in [0.01, 0.1] (one "
                                       "seed x 10 blocks), but " + MONO3D,
-    "power_law_decade_disks": "no decade above <tau> holds one slope: the best, tau in "
-                              "[0.040, 0.40], changes alpha by 0.93 +- 0.10 (2.83 to 3.76)",
-    "power_law_decade_spheres2d": "no decade above <tau> holds one slope: the best, tau in "
-                                  "[0.032, 0.32], changes alpha by 0.62 +- 0.07 (2.99 to 3.62)",
-    "power_law_decade_spheres3d": "no decade above <tau> holds one slope: the best, tau in "
-                                  "[0.028, 0.28], changes alpha by 1.45 +- 0.10 (2.78 to 4.23)",
-    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.53 +- 0.12 (disks, tau in [0.079, 0.79], two "
+    "power_law_decade_disks": ("no decade above <tau> holds one slope: the best, tau in "
+                               "[0.045, 0.45], changes alpha by 0.95 +- 0.08 (2.92 to 3.87)"),
+    "power_law_decade_spheres2d": ("no decade above <tau> holds one slope: the best, tau in "
+                                   "[0.045, 0.45], changes alpha by 0.81 +- 0.09 (3.20 to 4.01)"),
+    "power_law_decade_spheres3d": ("no decade above <tau> holds one slope: the best, tau in "
+                                   "[0.045, 0.45], changes alpha by 1.54 +- 0.08 (3.14 to 4.69)"),
+    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.54 +- 0.11 (disks, tau in [0.079, 0.79], five "
                          "seeds x 10 blocks); the local slope passes -2.85 near tau = 0.067",
-    "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.37 +- 0.05 (spheres in 2D, tau in [0.045, "
-                             "0.63], two seeds x 10 blocks); the local slope passes -2.85 near "
+    "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.42 +- 0.15 (spheres in 2D, tau in [0.050, "
+                             "0.79], five seeds x 10 blocks); the local slope passes -2.85 near "
                              "tau = 0.047",
-    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 3.84 +- 0.21 (spheres in 3D, 16a wide, tau in "
-                             "[0.056, 0.79], two seeds x 10 blocks, 180 time units, " + GLASS3D +
-                             "); the local slope passes -2.85 near tau = 0.053",
+    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 3.91 +- 0.12 (spheres in 3D, 16a wide, tau in "
+                             "[0.071, 0.71], five seeds x 10 blocks, 180 time units, " + GLASS3D +
+                             "); the local slope passes -2.85 near tau = 0.060",
     "alpha_crystal_disks": "measured alpha = 3.68 +- 0.17 (KS-chosen tail, tau in [0.063, 0.71], "
                            "2,800 disks, one seed x 10 blocks, phi = 0.84 in the column), below "
                            "the tolerance; not settled by our data: the run with cubes at rest "
@@ -109,58 +112,51 @@ DEVIATIONS = {
     "alpha_crystal_spheres2d": "not measured: monodisperse spheres in 2D are left out of the long "
                                "scale (front/back-wall hits in the 0.002a gap make a run cost "
                                "about two core-hours)",
-    "alpha_cutoff_spheres2d": "measured alpha = 2.28 +- 0.03 (reading A over tau in [0.01, 0.1], "
-                              "2,700 spheres, two seeds, 1,500 time units; error asymptotic "
-                              "only, the (tau, |J|) table is summed over time blocks) at J_c = "
-                              "1.5, the stored cut-off nearest the tail's start 1.41; the "
-                              "KS-chosen tail (tau in [0.045, 0.45]) gives 2.96 +- 0.10: "
-                              "high-impulse collisions keep a steep tail, no 1.5 law",
-    "alpha_cutoff_b_spheres2d": "measured alpha = 0.73 +- 0.02 (reading B over tau in [0.01, 0.1], "
-                                "two seeds x 10 blocks) at J_c = 1.5: the window lies below the "
-                                "mean interval between retained collisions (<tau> = 0.14), on "
-                                "the rising side of N(tau); the KS-chosen tail (tau > 0.63) "
-                                "gives 2.89 +- 0.17; no 1.5 law",
-    "impulse_shape_spheres2d": "the exponential tail is there (preferred over a power law; from "
-                               "|J| = 1.41, scale 0.327, passing the KS test), but there is no "
-                               "low-|J| upturn: below a tenth of the mode (0.53) P(|J|) falls as "
-                               "|J|^0.95 (beta = -0.95 +- 0.05, 1,572 collisions) towards small "
-                               "|J|",
+    "alpha_cutoff_spheres2d": ("measured alpha = 2.28 +- 0.02 (reading A over tau in [0.01, 0.1], "
+                               "2,700 spheres, five seeds, 1,500 time units; error asymptotic "
+                               "only, the (tau, |J|) table is summed over time blocks) at J_c = "
+                               "1.5, the stored cut-off nearest the tail's start 1.41; the "
+                               "KS-chosen tail gives 3.04: high-impulse collisions keep a steep "
+                               "tail, no 1.5 law"),
+    "alpha_cutoff_b_spheres2d": ("measured alpha = 0.75 +- 0.01 (reading B over tau in [0.01, "
+                                 "0.1], "
+                                 "five seeds x 10 blocks) at J_c = 1.5: the window lies below "
+                                 "the mean interval between retained collisions (<tau> = 0.15), "
+                                 "on the rising side of N(tau); the KS-chosen tail gives 2.91; "
+                                 "no 1.5 law"),
+    "impulse_shape_spheres2d": ("the exponential tail is there (preferred over a power law; from "
+                                "|J| = 1.41, scale 0.328), but there is no low-|J| upturn: below "
+                                "a tenth of the mode (0.47) P(|J|) falls as |J|^1.00 (beta = -1.00 "
+                                "+- 0.04, 3,159 collisions) towards small |J|"),
     "slope_dv_vy": "measured slope 0.775 +- 0.021 over the six sweep points with a glass (p = "
                    "0.6-0.995, |v_y| = 0.27-1.73, 0.8 decades; dv of all components; 0.75 for "
                    "dv_y) in an 8a x 8a chute (2,700 spheres), 150 time units each, one seed "
                    "per p; over all nine points 0.81 +- 0.01 (0.82 for dv_y). The error is the "
                    "fit's (one run per point)",
-    "phi_glass_poly15": "measured phi = 0.580 +- 0.0001 (two seeds, 16a x 16a, 10,800 spheres, "
-                        "180 time units) over the glass 21-127a, and flat (dphi/dy = -6e-5 per "
-                        "a): flat as published, but 0.01 below the tolerance (0.5797 and 0.5793 "
-                        "in the two other realizations, whose glass reached 211a: here phi dips "
-                        "to 0.5728 at 141-165a, 0.0006 below the glass rule's threshold, and "
-                        "the rule's plateau ends there). Shown: the same scenes and seeds under "
-                        "the capped re-entry, whose plug falls 2.6 times slower (v_y -2.15 "
-                        "against -5.64), give phi = 0.605 +- 0.00003, inside (paper/data/capped/); "
-                        "the faster-fed glass packs more loosely. The size study (Fig. S3) "
-                        "shows that phi also grows with the width",
+    "phi_glass_poly15": ("measured phi = 0.5802 [0.5798, 0.5807] (" + S5 + "; 16a x 16a, 10,800 "
+                         "spheres, 180 time units) over the glass 23-137a, and flat: flat as "
+                         "published, but 0.01 below the tolerance. Shown: the same scenes and "
+                         "seeds under the capped re-entry, whose plug falls 2.6 times slower, "
+                         "give 0.6047 [0.6046, 0.6049], inside (paper/data/capped/): the "
+                         "faster-fed glass packs more loosely. The size study (Fig. S3) shows "
+                         "that phi also grows with the width"),
     "phi_bulk_poly01": "the 1% polydisperse column (2,700 spheres, 8a x 8a, one seed, 300 time "
                        "units, its glass 17-95a) stays a glass: smallest bulk phi 0.580; no "
                        "crystal above 0.64",
-    "freefall_accel": "measured -0.812 +- 0.006 g at 16a width (two seeds, 25 slabs with phi < "
-                      "0.25 above the column): with the corrected sieve the grains above the "
-                      "column fall as a dense stream fed at the sieve's flux, not in dilute free "
-                      "fall (docs/model.md: phi 0.3-0.5 over the column, -0.5 to -1.0 g in the "
-                      "disks chute); collisions in the stream and with the lossy side walls "
-                      "brake it. The widths and reflecting walls run with the earlier sieve "
-                      "have not been rerun",
-    "wall_weight_local": "measured f_wall = 1.022 +- 0.001 (two seeds, one degree of freedom) "
-                         "over h = 50 and 100 (1.02, 1.03), the paper's heights inside the "
-                         "detected glass (21-127a): the shear gradient d_x P_xy (-0.147, "
-                         "-0.152) carries all of the weight and a little more, as P_yy grows "
-                         "upwards (d_y P_yy = +0.003, +0.004 per a); the measured balance "
-                         "closes to 1.05 (1.04-1.07 per height). In the two other realizations "
-                         "the glass reached 211a and h = 150, 200 were read too: 1.15 and 1.16 "
-                         "(h = 200, 11a below the top of the glass, 1.52-1.54, where P_yy grows "
-                         "steeply upwards); their h = 50 and 100 alone give 1.015 and 1.018. "
-                         "Above the tolerance in every realization; why P_yy grows upwards in "
-                         "the glass is not known",
+    "freefall_accel": ("measured -0.808 [-0.816, -0.800] g at 16a width (" + S5 + "; 26 slabs "
+                       "with phi < 0.25 above the column): the grains above the column fall as "
+                       "a dense stream fed at the sieve's flux, not in dilute free fall; "
+                       "collisions in the stream and with the lossy side walls brake it "
+                       "(Fig. S4: -0.61 to -0.95 g along the sweep, the slower the plug the "
+                       "nearer -1 g)"),
+    "wall_weight_local": ("measured f_wall = 1.018 [1.014, 1.023] (" + S5 + ") over h = 50 and "
+                          "100, the paper's heights inside the detected glass (23-137a); the "
+                          "stress balance closes to 1.06 there. Shown: P_yy peaks at 8.6 at "
+                          "235a, the top of the column, where the stream's momentum flux rho "
+                          "v_y^2 drops from 12.1 to 4.3 in the plug: a load of 7.8 on the "
+                          "column that the walls carry with the weight, so d_y P_yy > 0 in the "
+                          "glass and f_wall > 1"),
+
 }
 
 GEOMETRY_NAMES = dict(disks="disks", spheres2d="spheres in 2D", spheres3d="spheres in 3D")
@@ -264,7 +260,7 @@ CAUSE = {
     "phi_glass_poly15": SHOWN,       # the capped re-entry's slower plug gives 0.605 (same scenes)
     "phi_bulk_poly01": SUSPECTED,    # too narrow or too short to crystallize
     "freefall_accel": SUSPECTED,     # a dense stream above the column (disks runs, docs/model.md)
-    "wall_weight_local": UNKNOWN,    # d_y P_yy > 0 in the glass is measured, its cause is not
+    "wall_weight_local": SHOWN,      # the stream's momentum loads the column's top
 }
 
 # What each row measures: its unit, the run it is measured on (for the run size, length and

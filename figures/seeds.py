@@ -51,6 +51,10 @@ def seed_numbers(files):
             measure.fig1(d, n)
             measure.fig2(d, n)
             prof = cp.profile(d, "spheres3d_poly15")
+            # the layer is counted in slabs: its resolution dy / sqrt(12) stands for its error
+            fl = n.out["checks"].get("fluid_layer")
+            if fl and fl["value"] is not None:
+                fl["err"] = prof["dy"] / math.sqrt(12.0)
             n.out["pressure_shifted"] = [cp.pressure_jamming(prof, cp.PHI_C + s)[0]
                                          for s in (-PHI_C_SHIFT, PHI_C_SHIFT)]
         for g in measure.GEOMETRIES:
