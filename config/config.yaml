@@ -152,6 +152,14 @@ variants:
     runs: [spheres2d_poly15]
     set: ['restitution={ law = "constant", mu = 0.9, tc = 1e-4 }']
     settings: {duration2d: 750.0}
+  # the like-for-like baseline of the claim_mu* runs: Eq. 2 as committed, with the TC model at the
+  # same tc, 750 time units, cubes at rest as in their binary (run.drift came later); seed 1 only
+  # (one run under 5 minutes of one core here)
+  claim_eq2tc:
+    runs: [spheres2d_poly15]
+    set: ['restitution={ law = "velocity-dependent", mu0 = 0.9, v0 = 1.4142135623730951, tc = 1e-4 }',
+          run.drift=false]
+    settings: {duration2d: 750.0, seeds: [1]}
   claim_poly075:
     runs: [disks_poly15, spheres2d_poly15]
     set: [grains.polydispersity=0.075]
@@ -173,8 +181,8 @@ variants:
     settings: {width3d: 32.0, seeds3d: [1], duration3d: 60.0}
 
 # The variants `snakemake --cores 2 claims` runs at the long scale (reduced into paper/data/claims/).
-claims: [claim_mu05, claim_mu07, claim_mu09, claim_poly075, claim_poly26, claim_width08,
-         claim_width24, claim_width32]
+claims: [claim_eq2tc, claim_mu05, claim_mu07, claim_mu09, claim_poly075, claim_poly26,
+         claim_width08, claim_width24, claim_width32]
 
 # Cluster resources of the simulation runs (rule `run`). runtime (minutes, per attempt; a retry
 # asks for `attempt` times as much) = margin x the planner's prediction (figures/analysis/cost.py,
