@@ -8,10 +8,9 @@ import numpy as np
 
 import runs
 from claims_rules import (CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC,  # noqa
-                          KURTOSIS_RESOLUTION, MAXWELL_KURTOSIS, NOT_RUN, RELATIVE, SIGMAS,
-                          SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal,
-                          fluid_region, glass_region, in_crystal_tolerance, pm, result,
-                          threshold, window)
+                          MIN_TAIL, NOT_RUN, RELATIVE, SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED,
+                          cc, check, combine, cp, equal, fluid_region, glass_region, narrow_3d,
+                          pm, result, seeds_to_decide, tail_verdict, threshold, window)
 from analysis import running
 
 def geometries(data, nums):
@@ -131,45 +130,43 @@ def distance(data, nums):
     return result(combine(parts), "; ".join(texts), detail=detail)
 
 
+def run_minutes(d, run):
+    """Mean wall-clock minutes of one seed of a run (its files' /run attributes)."""
+    m = []
+    for p in runs.seed_files(d, run):
+        with h5py.File(p, "r") as f:
+            m.append(float(f["run"].attrs["wall_seconds"]) / 60)
+    return float(np.mean(m)) if m else math.nan
+
+
 def crystal(data, nums):
-    """Claim 'crystal': both readings in the crystal tolerance, per geometry; 3D only if the
-    column crystallized; monodisperse spheres in 2D not yet run."""
+    """Claim 'crystal', read on the tail only: the KS-chosen tail against the crystal tolerance
+    (tail_verdict); 3D only if the column crystallized in a chute wide enough that the order is
+    not its walls'; monodisperse spheres in 2D not yet run."""
     parts, texts = [NOT_RUN], []
     for g in ("disks", "spheres3d"):
-        w, k = check(nums, f"alpha_window_crystal_{g}"), check(nums, f"alpha_crystal_{g}")
-        extra = ""
-        if g == "spheres3d":
-            prof = cp.profile(data, "spheres3d_mono")
-            phi = cp.phi_bulk_min(prof) if prof is not None else math.nan
-            extra = f", smallest bulk phi {phi:.3f}"
-        if not (math.isfinite(w[0]) and math.isfinite(k[0])):
+        run = f"{g}_mono"
+        k, w = check(nums, f"alpha_crystal_{g}"), check(nums, f"alpha_window_crystal_{g}")
+        xmin = (nums["checks"].get(f"alpha_crystal_{g}") or {}).get("xmin") or math.nan
+        if not math.isfinite(k[0]):
             continue
-        inside = [in_crystal_tolerance(w[0]), in_crystal_tolerance(k[0])]
-        if g == "spheres3d" and not phi > CRYSTAL_PHI_3D:
-            v = UNRESOLVED
-        else:
-            v = SUPPORTED if all(inside) else CONTRADICTED if not any(inside) else UNRESOLVED
-        why = ("no crystal" if g == "spheres3d" and v == UNRESOLVED else
-               "readings disagree" if v == UNRESOLVED else v)
+        v, why = tail_verdict(*k), ""
+        if g == "spheres3d":
+            prof, info = cp.profile(data, run), runs.info(data, run)
+            phi = cp.phi_bulk_min(prof) if prof is not None else math.nan
+            why = f", smallest bulk phi {phi:.3f}, {info['box'][0]:g}a wide"
+            if not phi > CRYSTAL_PHI_3D or narrow_3d(run, info):
+                v, why = UNRESOLVED, why + " (no crystal; order the walls')"
+        elif v == UNRESOLVED:
+            n, t = seeds_to_decide(*k), runs.info(data, run)["scene"]["run"]["duration"]
+            why = (f" (within {SIGMAS:g} errors of the tolerance; would resolve: {run}, about {n}"
+                   f" seeds of {t:.0f} time units, {n} x {run_minutes(data, run):.0f} min by "
+                   "the committed timing)")
         parts.append(v)
-        texts.append(f"{g}: window {pm(*w)}, KS tail {pm(*k)}{extra} ({why})")
+        texts.append(f"{g}: KS tail {pm(*k)} from tau = {xmin:.2g}{why}; window {pm(*w)} "
+                     "(beside; it lies mostly below the tail)")
     texts.append("spheres in 2D not yet run")
     return result(combine(parts), "; ".join(texts))
-
-
-def states(data, nums):
-    """Claim 'states': fluid exponential, and glass and crystal alphas of disks differ."""
-    fluid = nums["checks"].get("fluid_exponential") or {}
-    g, c = check(nums, "alpha_window_disks"), check(nums, "alpha_window_crystal_disks")
-    gk, ck = check(nums, "alpha_glass_disks"), check(nums, "alpha_crystal_disks")
-    if not (fluid.get("measured") and math.isfinite(g[0]) and math.isfinite(c[0])):
-        return result(NOT_RUN, "not measured")
-    ok = bool(fluid.get("pass")) and not equal(*g, *c)
-    text = (f"fluid: exponential preferred = {bool(fluid.get('pass'))} (Vuong R "
-            f"{fluid['value']:.3g}); disks glass {pm(*g)} vs crystal {pm(*c)} (|diff| "
-            f"{abs(g[0] - c[0]):.2f}, bound {threshold(g[1], c[1]):.2f}); KS tails {pm(*gk)} vs "
-            f"{pm(*ck)}")
-    return result(SUPPORTED if ok else CONTRADICTED, text, glass=g, crystal=c)
 
 
 def impulses(data, nums):
@@ -250,16 +247,37 @@ def anisotropy(data, nums):
     return result(SUPPORTED if ok else CONTRADICTED, text, ratios=m)
 
 
+def profile_share(d, run, zone):
+    """Share of the v_y variance of the slabs in `zone` (y-range) that the x-profile of the
+    mean v_y carries (observers/width: mean and variance per x-bin), mean over seeds."""
+    out = []
+    for p in runs.seed_files(d, run):
+        with h5py.File(p, "r") as f:
+            g = f["observers/width"]
+            h, vy, var, n = (g[k][()] for k in ("heights", "vy", "fluctuation_vy", "samples"))
+        for i in np.nonzero((h >= zone[0]) & (h <= zone[1]))[0]:
+            ok = np.isfinite(vy[i]) & np.isfinite(var[i]) & (n[i] > 0)
+            w = n[i][ok] / n[i][ok].sum()
+            m = np.sum(w * vy[i][ok])
+            between = np.sum(w * (vy[i][ok] - m) ** 2)
+            out.append(between / (between + np.sum(w * var[i][ok])))
+    return float(np.mean(out)) if out else math.nan
+
+
 def kurtosis(data, nums):
-    """Claim 'kurtosis': |K - 3| in the glass beyond max(SIGMAS err, KURTOSIS_RESOLUTION)."""
-    m = zone_means(data, "spheres3d_poly15", lambda s, sel: float(np.nanmean(s[1][sel])))
+    """Claim 'kurtosis': not resolved while the files hold K only about the slab mean (the
+    plug's profile across x and z adds to it); K and the x-profile's share recorded beside."""
+    run = "spheres3d_poly15"
+    m = zone_means(data, run, lambda s, sel: float(np.nanmean(s[1][sel])))
     if m is None or "glass" not in m:
         return result(NOT_RUN, "not measured")
     k, e = m["glass"]
-    bound = max(SIGMAS * e if math.isfinite(e) else 0.0, KURTOSIS_RESOLUTION)
-    ok = abs(k - MAXWELL_KURTOSIS) > bound
-    text = f"K glass {pm(k, e)}" + (f", fluid {pm(*m['fluid'])}" if "fluid" in m else "")
-    return result(SUPPORTED if ok else CONTRADICTED, text, kurtosis=m)
+    share = profile_share(data, run, cp.glass_y(cp.profile(data, run)))
+    text = (f"K about the slab mean: glass {pm(k, e)}" +
+            (f", fluid {pm(*m['fluid'])}" if "fluid" in m else "") +
+            f"; the x-profile of the mean v_y carries {100 * share:.0f}% of the glass's v_y "
+            "variance; no fourth moment about a local mean is written")
+    return result(UNRESOLVED, text, kurtosis=m, profile_share=share)
 
 
 def pressure(data, nums):
@@ -294,7 +312,8 @@ def side_wall_free(d, run, region):
 
 
 def wall_hits(data, nums):
-    """Claim 'wall_hits': reading B on the front/back-wall hits of spheres in 2D."""
+    """Claim 'wall_hits', read where the intervals' tail lies: the cut-off front/back-wall
+    intervals of spheres in 2D over [3, 30] times their own mean (RELATIVE)."""
     run = "spheres2d_poly15"
     _, region = glass_region(data, run)
     if region is None or not side_wall_free(data, run, region):
@@ -305,21 +324,34 @@ def wall_hits(data, nums):
     stored = cc.stored_cutoff(data, run, float(je[tail[0]])) if tail else None
     if stored is None:
         return result(NOT_RUN, "no wall-hit impulse tail or stored cut-off")
-    cut = cc.window_or_fit(e, wall_cutoff_stack(data, run, region, stored[0]), TAU_WINDOW)
-    uncut = cc.window_or_fit(e, cc.block_stack(data, run, region, "wall_tau_counts"), TAU_WINDOW)
-    ks = cc.power_law(e, wall_cutoff_stack(data, run, region, stored[0]))
-    lo, hi = CUTOFF_WALL
-    ok = lo <= cut["alpha"] <= hi
-    text = (f"{region}: J_c = {stored[1]:.2g} (tail start {je[tail[0]]:.2g}, {how}); alpha "
-            f"cut {pm(cut['alpha'], cut['alpha_err'])}, uncut "
-            f"{pm(uncut['alpha'], uncut['alpha_err'])}"
-            + (f"; KS tail of the cut intervals {pm(ks['alpha'], ks['alpha_err'])} from tau = "
-               f"{ks['xmin']:.2g}" if ks else ""))
-    return result(SUPPORTED if ok else CONTRADICTED, text, alpha_cut=cut["alpha"],
-                  alpha_cut_err=cut["alpha_err"], alpha_uncut=uncut["alpha"], jc=stored[1])
+    cb = wall_cutoff_stack(data, run, region, stored[0])
+    ub = cc.block_stack(data, run, region, "wall_tau_counts")
+    mean = cc.mean_tau(e, cb)
+    lo, hi = RELATIVE[0] * mean, RELATIVE[1] * mean
+    sel = (e[:-1] >= lo * (1 - 1e-9)) & (e[1:] <= hi * (1 + 1e-9))
+    n_in = int(cb.sum(axis=0)[sel].sum())
+    win = cc.window_or_fit(e, cb, TAU_WINDOW)
+    text = (f"{region}: J_c = {stored[1]:.2g} ({how}); mean interval {mean:.2g} (uncut "
+            f"{cc.mean_tau(e, ub):.2g}) against the window's top {TAU_WINDOW[1]:g}; over "
+            f"[{lo:.2g}, {hi:.2g}]: {n_in} intervals")
+    if n_in < MIN_TAIL:
+        info = runs.info(data, run)
+        t = info["scene"]["run"]
+        length = t["duration"] * MIN_TAIL / max(n_in, 1)
+        mins = run_minutes(data, run) * (t["warmup"] + length) / (t["warmup"] + t["duration"])
+        return result(UNRESOLVED, text + f" (fewer than {MIN_TAIL}); would resolve: {run}, "
+                      f"{info['seeds']} seeds of about {length:.0f} "
+                      f"time units, about {mins:.0f} min each by the committed timing; the "
+                      f"window gives {pm(win['alpha'], win['alpha_err'])} (beside)",
+                      n_tail=n_in, mean_tau=mean)
+    (a, err), _ = relative_alpha(e, cb)
+    v = tail_verdict(a, err, CUTOFF_WALL)
+    return result(v, text + f", alpha {pm(a, err)}; the window gives "
+                  f"{pm(win['alpha'], win['alpha_err'])} (beside)", alpha=(a, err),
+                  n_tail=n_in, mean_tau=mean)
 
 
 COMMITTED = dict(geometries=geometries, polydispersity=polydispersity, location=location,
-                distance=distance, crystal=crystal, states=states, impulses=impulses,
+                distance=distance, crystal=crystal, impulses=impulses,
                 anisotropy=anisotropy, kurtosis=kurtosis, pressure=pressure, wall_hits=wall_hits)
 

@@ -13,9 +13,10 @@ import order as bond_order
 import runs
 from claims_committed import polydispersity as poly_committed
 from claims_committed import region_bands
-from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, DISORDERED, NOT_RUN, ORDER, ORDER_HALF,
-                          ORDERED, SUPPORTED, UNRESOLVED, combine, equal, glass_region,
-                          in_crystal_tolerance, pm, result, threshold, window)
+from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN,
+                          ORDER, ORDER_HALF, ORDERED, SUPPORTED, UNRESOLVED, cc, combine, equal,
+                          glass_region, narrow_3d, one_seed, pm, result, tail_verdict,
+                          threshold, window)
 from published import ALPHA_GLASS
 
 MU = {"claim_mu05": 0.5, "claim_mu07": 0.7, "claim_mu09": 0.9}
@@ -35,23 +36,35 @@ def glass_alpha(d, run):
     return window(d, run, region) if region else (math.nan, math.nan)
 
 
+BASELINE = "claim_eq2tc"  # Eq. 2 with the TC model at the mu variants' tc and length
+
+
 def restitution(data, nums):
-    """Claim 'restitution': constant mu = 0.5, 0.7, 0.9 against Eq. 2 (spheres in 2D)."""
+    """Claim 'restitution': constant mu = 0.5, 0.7, 0.9 against Eq. 2 run like them (TC model,
+    750 time units), seed 1 of each; the committed Eq. 2 runs (no TC, 1500) beside."""
     run = "spheres2d_poly15"
-    base = glass_alpha(data, run)
-    parts, texts, detail = [], [f"Eq. 2 {pm(*base)}"], {}
+    committed = glass_alpha(data, run)
+    bd = variant_dir(data, BASELINE)
+    if not has(bd, run):
+        return result(NOT_RUN, f"{BASELINE} not yet run; committed Eq. 2 {pm(*committed)}")
+    with one_seed(bd, run) as b:
+        base = glass_alpha(b, run)
+    parts, texts, detail = [], [f"seed 1: Eq. 2 with TC {pm(*base)}"], {}
     for v, mu in MU.items():
         d = variant_dir(data, v)
-        if not has(d, run):
-            parts.append(NOT_RUN)
-            texts.append(f"mu = {mu} not yet run")
-            continue
-        a = glass_alpha(d, run)
+        with one_seed(d, run) as s1:
+            if not has(s1, run):
+                parts.append(NOT_RUN)
+                texts.append(f"mu = {mu} not yet run")
+                continue
+            a = glass_alpha(s1, run)
         detail[mu] = a
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
         texts.append(f"mu = {mu} {pm(*a)} (diff {a[0] - base[0]:+.2f}, bound "
                      f"{threshold(a[1], base[1]):.2f})")
-    return result(combine(parts), "; ".join(texts), alpha_eq2=base, alpha_mu=detail)
+    texts.append(f"beside: committed Eq. 2 (no TC, 1500 time units, 2 seeds) {pm(*committed)}")
+    return result(combine(parts), "; ".join(texts), alpha_eq2=base, alpha_mu=detail,
+                  alpha_committed=committed)
 
 
 def polydispersity(data, nums):
@@ -140,43 +153,56 @@ def glass_order(d, run):
     return float(np.mean([f for f, _ in o.values()])), len(o)
 
 
-# (claim variant or None for the committed runs, run) of the claim 'order': every glass reported
+# (claim variant or None for the committed runs, run) of the claims 'order' and 'states'
 ORDER_RUNS = [(None, r) for r in ("disks_mono", "disks_poly15", "spheres2d_poly15",
                                   "spheres3d_mono", "spheres3d_poly01", "spheres3d_poly15")] + [
     ("claim_poly075", "disks_poly15"), ("claim_poly075", "spheres2d_poly15"),
-    ("claim_poly26", "disks_poly15"), ("claim_mu05", "spheres2d_poly15"),
+    ("claim_poly26", "disks_poly15"), ("claim_eq2tc", "spheres2d_poly15"),
+    ("claim_mu05", "spheres2d_poly15"),
     ("claim_mu07", "spheres2d_poly15"), ("claim_mu09", "spheres2d_poly15"),
     ("claim_width08", "spheres3d_poly15"), ("claim_width24", "spheres3d_poly15"),
     ("claim_width32", "spheres3d_poly15")]
 
 
+def tail_alpha(d, run, regions):
+    """(mean, rms error) of the KS-chosen tail exponents of `regions` (NaN where unfitted)."""
+    fits = [cc.tau_power_law(d, run, k) for k in regions]
+    fits = [f for f in fits if f]
+    if not fits:
+        return math.nan, math.nan
+    return (float(np.mean([f["alpha"] for f in fits])),
+            float(np.sqrt(np.mean([f["alpha_err"] ** 2 for f in fits]))))
+
+
 def order_one(d, run):
-    """(verdict, text, detail) of the claim 'order' in one run."""
+    """(verdict, text, detail) of the claim 'order' in one run, read on the tails."""
     o = region_order(d, run)
     if o is None:
         return NOT_RUN, f"{run}: no snapshot", None
-    al = {k: window(d, run, k) for k in o}
-    ordered = [k for k in o if o[k][0] > ORDERED and math.isfinite(al[k][0])]
-    disordered = [k for k in o if o[k][0] < DISORDERED and math.isfinite(al[k][0])]
-    mean_of = lambda ks: (float(np.mean([al[k][0] for k in ks])),  # noqa: E731
-                          float(np.sqrt(np.mean([al[k][1] ** 2 for k in ks]))))
     glass = float(np.mean([f for f, _ in o.values()])) if o else math.nan
     text = f"{run}: glass ordered {glass:.2f}"
+    info = runs.info(d, run)
+    if narrow_3d(run, info):
+        return UNRESOLVED, text + f" ({info['box'][0]:g}a wide: order the walls')", o
+    ordered = [k for k in o if o[k][0] > ORDERED]
+    disordered = [k for k in o if o[k][0] < DISORDERED]
     if not ordered:
         return UNRESOLVED, text + " (no ordered region)", o
-    a = mean_of(ordered)
-    text += f"; ordered regions ({', '.join(ordered)}) alpha {pm(*a)}"
-    if not in_crystal_tolerance(a[0]):
-        return CONTRADICTED, text, o
+    a = tail_alpha(d, run, ordered)
+    v = tail_verdict(*a)
+    text += f"; ordered regions ({', '.join(ordered)}) KS tail {pm(*a)}"
+    if v != SUPPORTED:
+        return v, text, o
     if not disordered:
         return UNRESOLVED, text + " (no disordered region)", o
-    b = mean_of(disordered)
+    b = tail_alpha(d, run, disordered)
     text += f", disordered ({', '.join(disordered)}) {pm(*b)}"
     return (CONTRADICTED if equal(*a, *b) else SUPPORTED), text, o
 
 
 def order(data, nums):
-    """Claim 'order': per run, alpha where the grains are ordered against where they are not."""
+    """Claim 'order': per run, the tail exponent where the grains are ordered against the crystal
+    tolerance and against where they are not."""
     parts, texts, detail = [], [], {}
     for variant, run in ORDER_RUNS:
         d = variant_dir(data, variant) if variant else data
@@ -190,5 +216,48 @@ def order(data, nums):
                   tolerance=ALPHA_CRYSTAL["tolerance"])
 
 
+def is_crystal(d, run, frac):
+    """Ordered glass; in 3D also above CRYSTAL_PHI_3D in a chute not narrow (narrow_3d)."""
+    if not frac > ORDERED:
+        return False
+    if not run.startswith("spheres3d"):
+        return True
+    prof = cp.profile(d, run)
+    return cp.phi_bulk_min(prof) > CRYSTAL_PHI_3D and not narrow_3d(run, runs.info(d, run))
+
+
+def states(data, nums):
+    """Claim 'states': the fluid exponential, and in one geometry a disordered glass and a
+    crystal (bond order) whose KS tails differ; not resolved where no geometry has both."""
+    fluid = nums["checks"].get("fluid_exponential") or {}
+    if not fluid.get("measured"):
+        return result(NOT_RUN, "not measured")
+    found = {}
+    for variant, run in ORDER_RUNS:
+        d = variant_dir(data, variant) if variant else data
+        if variant and not has(d, run):
+            continue
+        frac, _ = glass_order(d, run)
+        g = run.split("_")[0]
+        kind = ("glass" if frac < DISORDERED and "mono" not in run else
+                "crystal" if is_crystal(d, run, frac) else None)
+        low = found.setdefault(g, {}).get("least")
+        if low is None or frac < low[1]:
+            found[g]["least"] = (f"{variant + '/' if variant else ''}{run}", frac)
+        if kind:
+            found[g].setdefault(kind, (d, run))
+    text = [f"fluid: exponential preferred = {bool(fluid.get('pass'))}"]
+    parts = [] if fluid.get("pass") else [CONTRADICTED]
+    for g, f in found.items():
+        text.append(f"{g}: least ordered glass {f['least'][0]} ({f['least'][1]:.2f})"
+                    + ("" if "crystal" in f else ", no crystal"))
+        if "glass" in f and "crystal" in f:
+            a, b = (tail_alpha(dd, r, [glass_region(dd, r)[1]]) for dd, r in
+                    (f["glass"], f["crystal"]))
+            parts.append(CONTRADICTED if equal(*a, *b) else SUPPORTED)
+            text[-1] += f"; KS tails glass {pm(*a)}, crystal {pm(*b)}"
+    return result(combine(parts or [UNRESOLVED]), "; ".join(text), geometries=found)
+
+
 EXPERIMENTS = dict(restitution=restitution, polydispersity=polydispersity,
-                   poly_reading=poly_reading, order=order)
+                   poly_reading=poly_reading, order=order, states=states)

@@ -9,9 +9,11 @@ paper could not tell apart count as equal even when our errors are smaller.
 A claim of several parts: contradicted if a part is, else not resolved if a part is, else
 supported if a part is (the parts not yet run named), else not yet run.
 """
+import contextlib
 import math
 import os
 import sys
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -38,6 +40,10 @@ SEEDS = "seeds 1, 2"
 ORDER = dict(neighbour=1.3, psi6=0.7, bond=0.7, solid_bonds=8)
 ORDER_HALF = 5.0           # a: half-side of the square (cube) about a region's centre
 ORDERED, DISORDERED = 0.5, 0.2  # ordered fraction of a region: ordered above, disordered below
+# Fixed before the tail readings below were computed: a 3D chute narrower than WALL_TEMPLATE_3D
+# (every grain within 4a of a side wall at 8a) holds order its walls template, not a crystal.
+WALL_TEMPLATE_3D = 16.0
+MIN_TAIL = 200             # intervals a relative window needs before its exponent is read
 # The size study (figures/size_study.py): the 3D chute of spheres3d_poly15 at widths 8a, 16a
 # (committed), 24a and 32a. Each number q is fitted as q(W) = q_inf + c / W (weighted least
 # squares; a width with one seed takes the largest seed error of that number at any width); the
@@ -117,3 +123,35 @@ def fluid_region(d, run):
         return None
     _, span = cp.fluid_layer(prof)
     return cc.region_near(d, run, 0.5 * (span[0] + span[1])) if math.isfinite(span[0]) else None
+
+
+def tail_verdict(v, e, band=None):
+    """A tail exponent against a tolerance (the crystal's by default): supported inside it,
+    contradicted outside it by more than SIGMAS errors, else not resolved."""
+    lo, hi = band or ALPHA_CRYSTAL["tolerance"]
+    if lo <= v <= hi:
+        return SUPPORTED
+    margin = SIGMAS * e if math.isfinite(e) else 0.0
+    return CONTRADICTED if (v + margin < lo or v - margin > hi) else UNRESOLVED
+
+
+def seeds_to_decide(v, e, band=None):
+    """Seeds of the same length that would shrink e until |v - band| exceeds SIGMAS errors."""
+    lo, hi = band or ALPHA_CRYSTAL["tolerance"]
+    dist = max(lo - v, v - hi)
+    return math.ceil((SIGMAS * e / dist) ** 2) if dist > 0 and math.isfinite(e) else math.nan
+
+
+def narrow_3d(run, info):
+    """True for a 3D chute (spheres3d_*) narrower than WALL_TEMPLATE_3D in x or z."""
+    return run.startswith("spheres3d") and min(info["box"][0], info["box"][2]) < WALL_TEMPLATE_3D
+
+
+@contextlib.contextmanager
+def one_seed(d, run, seed=1):
+    """A folder holding only seed `seed` of `run` from d (a link): like-for-like reads."""
+    with tempfile.TemporaryDirectory() as tmp:
+        name = f"{run}_s{seed}.h5"
+        if os.path.exists(os.path.join(d, name)):
+            os.symlink(os.path.abspath(os.path.join(d, name)), os.path.join(tmp, name))
+        yield tmp

@@ -74,6 +74,8 @@ def resolve_text(c):
     for run, settings, n, note in c.get("resolve", []):
         m, notes = planner_minutes(run, settings)
         size = f" at {settings['width3d']:g}a" if "width3d" in settings else ""
+        s = dict(scales.settings(run, "long", 1), **settings)
+        size += f", {s['warmup']:g} + {s['duration']:g} time units"
         out.append(f"{run}{size}, {n} seed{'s' if n > 1 else ''}: " +
                    (f"planner {n} x {m:.0f} min" if m is not None else "planner: no estimate")
                    + "".join(f" ({x})" for x in notes + ([note] if note else [])))
