@@ -31,15 +31,23 @@ def band(ax, lo, hi, text):
             color="0.4", va="bottom")
 
 
+def seed1_alpha(d, run="spheres2d_poly15"):
+    with ce.one_seed(d, run) as s1:
+        return ce.glass_alpha(s1, run) if ce.has(s1, run) else None
+
+
 def restitution_panel(ax, data):
-    base = ce.glass_alpha(data, "spheres2d_poly15")
-    ax.axhspan(base[0] - 0.12, base[0] + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
-    ax.axhline(base[0], color=style.COLOURS[1], lw=0.8, label="Eq. 2 (committed)")
-    pts = [(mu, ce.glass_alpha(ce.variant_dir(data, v), "spheres2d_poly15"))
-           for v, mu in ce.MU.items() if ce.has(ce.variant_dir(data, v), "spheres2d_poly15")]
+    """Seed 1 of each constant mu against seed 1 of Eq. 2 run like them (claim_eq2tc)."""
+    committed = ce.glass_alpha(data, "spheres2d_poly15")
+    base = seed1_alpha(ce.variant_dir(data, ce.BASELINE))
+    ax.axhline(committed[0], color="0.4", lw=0.8, ls="--", label="Eq. 2, committed (no TC)")
+    if base:
+        ax.axhspan(base[0] - 0.12, base[0] + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
+        ax.axhline(base[0], color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
+    pts = [(mu, a) for v, mu in ce.MU.items() if (a := seed1_alpha(ce.variant_dir(data, v)))]
     if pts:
         ax.errorbar([m for m, _ in pts], [a for _, (a, _) in pts], [e for _, (_, e) in pts],
-                    ls="none", **style.series(0), label=r"constant $\mu$")
+                    ls="none", **style.series(0), label=r"constant $\mu$ (seed 1)")
     else:
         style.note(ax, "constant-mu runs not yet made")
     band(ax, *ALPHA_GLASS["tolerance"], "letter: 2.81")
