@@ -225,9 +225,12 @@ def evaluate(data, nums, keys=None):
 # Claims the committed runs do not support, with the values measured on paper/data/ (the
 # table recomputes them; tests/test_claims.py keeps each a strict xfail with this reason).
 NOT_SUPPORTED = {
-    "geometries": "contradicted: alpha over tau in [0.01, 0.1] = 2.16 +- 0.01 (disks), 2.35 +- "
-                  "0.01 (spheres in 2D), 2.03 +- 0.02 (spheres in 3D, 16a wide): spread 0.32, "
-                  "bound 0.12; the KS tails 3.53, 3.37, 3.84 differ too",
+    "geometries": "contradicted: alpha over tau in [0.01, 0.1] = 2.15 +- 0.01 (disks), 2.36 +- "
+                  "0.01 (spheres in 2D), 2.01 +- 0.01 (spheres in 3D, 16a wide; five seeds "
+                  "each): spread 0.35, bound 0.12; the KS tails 3.54, 3.42, 3.91 differ too",
+    "distance": "contradicted in 3D on five seeds: over [3, 30] <tau> tau gives 3.28 +- 0.02 and "
+                "the distance 3.12 +- 0.03 (spheres in 3D, 16a); disks 2.71 against 2.68, "
+                "spheres in 2D 2.90 against 2.88 agree (with two seeds all three agreed)",
     "polydispersity": "not resolved at this size: (a) holds, 7.5% against 15% is 2.22 +- 0.01 "
                       "against 2.16 +- 0.01 (disks) and 2.31 +- 0.01 against 2.35 +- 0.01 "
                       "(spheres in 2D), bound 0.12; (b) 1% 1.76 +- 0.03 against monodisperse "
