@@ -63,10 +63,12 @@ struct RunSpec {
   bool operator==(const RunSpec&) const = default;
 };
 
-// [observe.profiles]: slabs of height dy along y, sampled every `every` after warm-up.
+// [observe.profiles]: slabs of height dy along y, sampled every `every` after warm-up; with
+// block > 0 also phi and v_y per time block of that length (0: none).
 struct ProfilesSpec {
   double dy = 2.0;
   double every = 0.1;
+  double block = 0.0;
   bool operator==(const ProfilesSpec&) const = default;
 };
 

@@ -60,9 +60,12 @@ void wall(std::ostream& out, std::string_view face, const WallSpec& w) {
 }
 
 void observe(std::ostream& out, const ObserveSpec& o) {
-  if (const auto& p = o.profiles)
-    section(out, "observe.profiles",
-            {{"dy", format_number(p->dy)}, {"every", format_number(p->every)}});
+  if (const auto& p = o.profiles) {
+    Entries e{{"dy", format_number(p->dy)}, {"every", format_number(p->every)}};
+    // block = 0 (none) is not written: a scene without blocks resolves without the key.
+    if (p->block > 0.0) e.emplace_back("block", format_number(p->block));
+    section(out, "observe.profiles", e);
+  }
   if (const auto& w = o.width)
     section(out, "observe.width",
             {{"heights", list(w->heights)},

@@ -57,6 +57,13 @@ ProfilesSpec read_profiles(SceneReader r, const Scene& s) {
   p.every = r.number("every", p.every, positive);
   binned(r, "dy", std::ceil(s.box[1] / p.dy));
   sampled(r, p.every);
+  p.block = r.number("block", p.block, non_negative);
+  if (p.block > 0.0) {
+    if (p.block < p.every)
+      r.fail("block", "must be 0 or >= every = " + format_plain(p.every) + ", got " +
+                          format_plain(p.block) + ": a shorter block holds no sample");
+    binned(r, "block", std::ceil(s.run.duration / p.block - 1e-9) * std::ceil(s.box[1] / p.dy));
+  }
   r.finish();
   return p;
 }

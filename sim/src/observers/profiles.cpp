@@ -17,11 +17,38 @@ Profiles<D>::Profiles(const ProfilesSpec& spec, const Window<D>& w)
   periodic_ = w.world.inv_period[1] != 0.0;
   m_.assign(nslab_, SlabMoments<D>{});
   coll_.assign(static_cast<std::size_t>(nslab_) * D * D, 0.0);
+  if (spec.block < 0.0) throw InputError("observe.profiles: block must be >= 0");
+  if (spec.block > 0.0) {
+    const std::vector<double> t = sample_times();
+    blocks_.emplace(spec.block, t0_, t.empty() ? T_ : t.back() - t0_, nslab_);
+  }
 }
 
 template <int D>
-void Profiles<D>::sample(double, const State<D>& s) {
+std::vector<double> Profiles<D>::slab_volumes() const {
+  std::vector<double> V(nslab_);
+  for (int k = 0; k < nslab_; ++k)
+    V[k] = ((k + 1 == nslab_ ? Ly_ : (k + 1) * dy_) - k * dy_) * area_;
+  return V;
+}
+
+template <int D>
+std::vector<double> Profiles<D>::shifts_y() const {
+  std::vector<double> s(nslab_);
+  for (int k = 0; k < nslab_; ++k) s[k] = m_[k].shift[1];
+  return s;
+}
+
+template <int D>
+std::optional<ProfileBlocksResult> Profiles<D>::blocks_result() const {
+  if (!blocks_) return std::nullopt;
+  return blocks_->result(slab_volumes(), shifts_y());
+}
+
+template <int D>
+void Profiles<D>::sample(double t, const State<D>& s) {
   ++n_samples_;
+  if (blocks_) blocks_->start_sample(t);
   for (int i = 0; i < s.size(); ++i) {
     if (!s.in_box(i)) continue;  // waiting above the lid
     const double y = s.r[i][1], R = s.radius[i], V = grain_volume<D>(R), m = s.mass[i];
@@ -48,6 +75,7 @@ void Profiles<D>::sample(double, const State<D>& s) {
           M.m3y += mw * cy2 * c[1];
           M.m4y += mw * cy2 * cy2;
           ++M.count;
+          if (blocks_) blocks_->add(k, mw, vol, c[1]);
         });
   }
 }
@@ -84,9 +112,10 @@ ProfilesResult Profiles<D>::result() const {
   r.pressure_collisional.assign(n * DD, 0.0);
   r.pressure.resize(n * DD);
   const double ns = static_cast<double>(n_samples_);
+  const std::vector<double> volumes = slab_volumes();
   for (int k = 0; k < n; ++k) {
     const SlabMoments<D>& M = m_[k];
-    const double lo = k * dy_, hi = k + 1 == n ? Ly_ : (k + 1) * dy_, V = (hi - lo) * area_;
+    const double lo = k * dy_, hi = k + 1 == n ? Ly_ : (k + 1) * dy_, V = volumes[k];
     r.y[k] = 0.5 * (lo + hi);
     r.phi[k] = n_samples_ > 0 ? M.vol / (V * ns) : nan;
     r.samples[k] = M.count;
@@ -164,6 +193,10 @@ void Profiles<D>::write(H5Writer& w, const std::string& g) const {
   w.attr(g, "t0", t0_);
   w.attr(g, "T", T_);
   w.attr(g, "n_samples", n_samples_);
+  if (blocks_) {
+    w.attr(g, "block", blocks_->length());
+    blocks_->write(w, g, axes[0], slab_volumes(), shifts_y());
+  }
 }
 
 template <int D>
@@ -179,6 +212,7 @@ void Profiles<D>::save(H5Writer& w, const std::string& g) const {
   w.dataset(g + "/flags", flags, {flags.size()}, "1");
   w.dataset(g + "/collisional", coll_, {coll_.size()}, "1");
   w.attr(g, "n_samples", n_samples_);
+  if (blocks_) blocks_->save(w, g);
 }
 
 template <int D>
@@ -196,6 +230,7 @@ void Profiles<D>::load(const H5Reader& r, const std::string& g) {
     m_[s].count = flags[2 * s + 1];
   }
   n_samples_ = r.attr_int64(g, "n_samples");
+  if (blocks_) blocks_->load(r, g);
 }
 
 template class Profiles<2>;

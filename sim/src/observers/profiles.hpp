@@ -1,14 +1,16 @@
 // Slab profiles along y: phi = sum V_in/V_slab, u = <v>, dv_a^2 = <v_a^2> - <v_a>^2 (weights m
 // V_in/V), P_ab = sum m w c_a c_b/(V_slab N_s) + sum_coll f r_ij,a J_i,b/(V_slab T), a_y = u_y
-// du_y/dy.
+// du_y/dy; with a block length, phi and u_y per time block too (profile_blocks.hpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "observers/observer.hpp"
+#include "observers/profile_blocks.hpp"
 
 namespace chute {
 
@@ -125,14 +127,19 @@ class Profiles : public Observer<D> {
   void save(H5Writer& w, const std::string& group) const override;
   void load(const H5Reader& r, const std::string& group) override;
   ProfilesResult result() const;
+  std::optional<ProfileBlocksResult> blocks_result() const;  // none without a block length
 
  private:
+  std::vector<double> slab_volumes() const;
+  std::vector<double> shifts_y() const;
+
   double dy_, every_, t0_, T_, Ly_, area_ = 1.0;
   int nslab_;
   bool periodic_;
   std::vector<SlabMoments<D>> m_;
   std::vector<double> coll_;  // sum f r_ij,a J_i,b, nslab x D x D
   std::int64_t n_samples_ = 0;
+  std::optional<ProfileBlocks> blocks_;
 };
 
 }  // namespace chute
