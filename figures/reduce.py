@@ -3,7 +3,8 @@
     /usr/bin/python3 figures/reduce.py RUN.h5 OUT.h5
 
 Kept: the root attributes (the layout version `format` included, when the run has it), /run
-(attributes, the resolved scene included), /faces, /observers/profiles, /observers/width,
+(attributes, the resolved scene included), /faces, /observers/profiles (with its time blocks,
+/observers/profiles/blocks, when the run has them), /observers/width,
 /observers/collision_times with every dataset except that the (tau, |J|) table is summed over
 the time blocks (attribute `summed_over_blocks` = 1), and the last snapshot of
 /observers/snapshots as /snapshot (without the XDMF sidecar's velocity_xyz); a run without

@@ -105,13 +105,29 @@ def mean_err(stack):
 
 
 def observer(runs_dir, run, name):
-    """{dataset: (mean over seeds, standard error)} of /observers/<name>; None if absent."""
+    """{dataset: (mean over seeds, standard error)} of the datasets of /observers/<name> (not
+    its subgroups, such as the profiles' blocks); None if absent."""
     per = []
     for p in seed_files(runs_dir, run):
         with h5py.File(p, "r") as f:
             if f"observers/{name}" in f:
-                per.append({k: v[()] for k, v in f[f"observers/{name}"].items()})
+                per.append({k: v[()] for k, v in f[f"observers/{name}"].items()
+                            if isinstance(v, h5py.Dataset)})
     return {k: mean_err([d[k] for d in per]) for k in per[0]} if per else None
+
+
+def profile_blocks(path):
+    """The slab profiles of one run or reduced file in time blocks (docs/output.md,
+    /observers/profiles/blocks): {t, phi, vy, mass, samples, n_samples} (rows the blocks, columns
+    the slabs), y (slab centres), block, dy, t0, T; None when the run has no blocks."""
+    with h5py.File(path, "r") as f:
+        g = f.get("observers/profiles")
+        if g is None or "blocks" not in g:
+            return None
+        out = {k: v[()] for k, v in g["blocks"].items()}
+        out["y"] = g["y"][()]
+        out.update({k: float(g.attrs[k]) for k in ("block", "dy", "t0", "T")})
+    return out
 
 
 def edges(runs_dir, run, name):
