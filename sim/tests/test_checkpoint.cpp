@@ -248,6 +248,27 @@ TEST_P(Checkpoint, CappedReentryKilledAndResumedGivesTheUninterruptedFile) {
   expect_same_as_reference();
 }
 
+// With profiles in time blocks (of 1.5: the checkpoint at t = 6 falls inside the block (5.5, 7],
+// and the last of the 6 blocks is shorter) a run killed after that checkpoint resumes to the
+// uninterrupted file, blocks included.
+TEST_P(Checkpoint, ProfileBlocksKilledAndResumedGiveTheUninterruptedFile) {
+  const std::vector<std::string> blocks = {"--set", "observe.profiles.block=1.5"};
+  auto with = [&](std::vector<std::string> args) {
+    args.insert(args.end(), blocks.begin(), blocks.end());
+    return args;
+  };
+  ASSERT_EQ(run(with({"-o", "ref.h5"})).status, 0);
+  std::vector<hsize_t> dims;
+  read_doubles(path("ref.h5"), "/observers/profiles/blocks/phi", &dims);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{6, GetParam() == 2 ? 30u : 20u}));  // L_y / dy slabs
+  const Outcome killed = run(with({"-o", "out.h5"}), "CHUTE_TEST_KILL_BEFORE_RENAME=7");
+  ASSERT_EQ(killed.status, -SIGKILL) << killed.err;
+  EXPECT_EQ(H5Reader(path("out.h5.ckpt")).attr_double("/engine", "origin"), 6.0);
+  const Outcome r = run(with({"-o", "out.h5", "--resume"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_same_as_reference();
+}
+
 // Without a checkpoint, --resume runs from the start.
 TEST_P(Checkpoint, ResumeWithoutCheckpointRunsFromTheStart) {
   reference();

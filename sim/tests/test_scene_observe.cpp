@@ -52,6 +52,21 @@ TEST_F(SceneTest, ObserveDefaultsAndAbsence) {
   EXPECT_FALSE(s.observe.snapshots);
 }
 
+// A profiles block length is kept, resolved and read back; 0 (the default) leaves it out.
+TEST_F(SceneTest, ProfilesBlockIsResolvedOnlyWhenSet) {
+  const std::string path = write("observe.toml", observe_scene);
+  const Scene s = parse_scene(path, {"observe.profiles.block=2.5"});
+  EXPECT_TRUE(*s.observe.profiles == (chute::ProfilesSpec{.dy = 1.5, .every = 0.5, .block = 2.5}));
+  EXPECT_NE(s.resolved_toml.find("block = 2.5\n"), std::string::npos) << s.resolved_toml;
+  EXPECT_TRUE(parse_scene(write("resolved.toml", s.resolved_toml)).observe == s.observe);
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{}, std::vector<std::string>{"observe.profiles.block=0"}}) {
+    const Scene none = parse_scene(path, sets);
+    EXPECT_EQ(none.observe.profiles->block, 0.0);
+    EXPECT_EQ(none.resolved_toml.find("block ="), std::string::npos) << none.resolved_toml;
+  }
+}
+
 TEST_F(SceneTest, ObserveErrorsNameKeyAndReason) {
   const std::string path = write("observe.toml", observe_scene);
   const auto has = [&](const std::vector<std::string>& sets, const std::string& what) {
@@ -70,6 +85,10 @@ TEST_F(SceneTest, ObserveErrorsNameKeyAndReason) {
       "[[observe.collision_times.region]] tables");
   has({"observe.snapshots.times=[]"}, "must have at least 1 entry, got 0");
   has({"observe.profiles.every=0"}, "key 'observe.profiles.every': must be > 0");
+  has({"observe.profiles.block=-1"}, "key 'observe.profiles.block': must be >= 0, got -1");
+  has({"observe.profiles.block=true"}, "key 'observe.profiles.block': must be a number, got true");
+  has({"observe.profiles.block=0.25"},
+      "key 'observe.profiles.block': must be 0 or >= every = 0.5, got 0.25");
   has({"observe.collision_times.linear_bins=0"}, "must be in [1, 1000000], got 0");
   has({"observe=3"}, "key 'observe': must be a table, got 3");
   const std::string plain = write("plain.toml",
@@ -105,6 +124,10 @@ TEST_F(SceneTest, ObserveRefusesReservedNamesAndTooMuchWork) {
   has("observe.profiles.every=1e-300", "key 'observe.profiles.every': must be >= 0.01");
   has("observe.width.every=1e-6", "key 'observe.width.every': must be >= 0.01");
   has("observe.profiles.dy=1e-5", "key 'observe.profiles.dy': 4e+07 bins, more than 1e6");
+  EXPECT_NE(error_of(path, {"observe.profiles.block=0.5", "run.duration=1e5"})
+                .find("key 'observe.profiles.block': 5.34e+07 bins, more than 1e6"),
+            std::string::npos)
+      << error_of(path, {"observe.profiles.block=0.5", "run.duration=1e5"});
   has("observe.collision_times.per_decade=1000",
       "key 'observe.collision_times.per_decade': the histograms would hold");
 }
