@@ -1,7 +1,7 @@
 // Profiles in time blocks ([observe.profiles] block): a rigid lattice in free fall has phi = pi/4
 // (pi/6) in every block and v_y,j = -g <t>_j; on a chute, the N_j-weighted block means of phi
 // and the (N_j M_j)-weighted ones of v_y are the whole-window profiles; without `block` the file
-// holds no blocks; a negative block is refused (exit 2, the key named).
+// holds no blocks; a negative, non-number or too short block is refused (exit 2, the key named).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -155,8 +155,8 @@ TEST_F(ProfileBlocksCli, BlockMeansAreTheWholeWindow3D) {
 
 // Without `block` (or with block = 0) nothing of the blocks is written, nor in the resolved scene.
 TEST_F(ProfileBlocksCli, NoBlockWritesNoBlocks) {
-  for (const std::string block : {"", "0"}) {
-    run_chute(2, block);
+  for (const auto& [d, block] : {std::pair{2, ""}, std::pair{3, ""}, std::pair{2, "0"}}) {
+    run_chute(d, block);
     const std::string file = path("out.h5");
     EXPECT_TRUE(has_object(file, "/observers/profiles/phi"));
     EXPECT_FALSE(has_object(file, "/observers/profiles/blocks")) << block;
