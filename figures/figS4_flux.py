@@ -5,7 +5,8 @@ rule (figures/flux.py), with the letter's tolerance as a grey band.
         --capped results/committed/capped/numbers/flux.json --out results/committed/figures/figS4 \
         [--tex paper/generated/flux.tex]
 
-Colour: the geometry (3D spheres: the 8a sweep over p joined by a line, the 16a runs alone);
+Colour: the geometry (3D spheres: the 8a sweep over p joined by a line, the 16a runs alone; the
+2D chutes over p joined by a dashed line);
 filled: the waiting line, open: the capped re-entry. Abscissa: |v_y| of the plug over
 h = 50-200 (the sieve's outcome of figures/rules_summary.py). --tex writes, for each rule's 3D
 sweep, the plug speeds over which each reading lies inside its tolerance (flux.inside), their
@@ -55,9 +56,10 @@ def draw(ax, rows, key, filled):
         if sweep:
             ax.plot([abs(r["plug_vy"]) for r in sweep], [value(r, key) for r in sweep], "-o",
                     color=c, mfc=face, ms=3, lw=0.6)
-        if alone:
+        if alone:  # the 2D chutes along the flux joined by a dashed line
+            alone.sort(key=lambda r: abs(r["plug_vy"]))
             ax.plot([abs(r["plug_vy"]) for r in alone], [value(r, key) for r in alone], "s",
-                    color=c, mfc=face, ms=4, ls="none")
+                    color=c, mfc=face, ms=4, lw=0.6, ls="--" if g != "spheres3d" else "none")
 
 
 def span_text(spans):

@@ -97,26 +97,28 @@ if __name__ == "__main__":
 
 def inside(rows, key, lo, hi):
     """The plug speeds |v_y| over which a reading lies in [lo, hi] along one series of runs
-    (sorted by |v_y|; linear in log |v_y| between neighbours): [(v_from, v_to)], the ends
-    open (None) where the series ends inside."""
-    pts = sorted((abs(r["plug_vy"]), r[key]) for r in rows
+    (sorted by |v_y|; linear in log |v_y| between neighbours): [(v_from, v_to)], an end None
+    where the series ends inside."""
+    pts = sorted((math.log(abs(r["plug_vy"])), r[key]) for r in rows
                  if isinstance(r.get(key), (int, float)) and math.isfinite(r[key]))
-    out, start = [], None
-    for k, (v, x) in enumerate(pts):
-        ok = lo <= x <= hi
-        if k == 0:
-            start = None if ok else False
+    if len(pts) == 1:
+        return [(None, None)] if lo <= pts[0][1] <= hi else []
+    pieces = []  # the part of each segment inside the band, in log |v_y|
+    for (u0, x0), (u1, x1) in zip(pts, pts[1:]):
+        if x1 == x0:
+            if lo <= x0 <= hi:
+                pieces.append((u0, u1))
             continue
-        v0, x0 = pts[k - 1]
-        was = lo <= x0 <= hi
-        if ok != was:  # the bound crossed between the two points
-            b = lo if (x < lo) != (x0 < lo) else hi
-            cross = math.exp(math.log(v0) + (b - x0) / (x - x0) * (math.log(v) - math.log(v0)))
-            if ok:
-                start = cross
-            else:
-                out.append((start, cross))
-                start = False
-    if pts and lo <= pts[-1][1] <= hi:
-        out.append((start, None))
-    return [(None if a is False else a, b) for a, b in out]
+        s0, s1 = sorted(((lo - x0) / (x1 - x0), (hi - x0) / (x1 - x0)))
+        s0, s1 = max(s0, 0.0), min(s1, 1.0)
+        if s0 <= s1:
+            pieces.append((u0 + s0 * (u1 - u0), u0 + s1 * (u1 - u0)))
+    spans = []
+    for a, b in pieces:
+        if spans and abs(a - spans[-1][1]) < 1e-12:
+            spans[-1] = (spans[-1][0], b)
+        else:
+            spans.append((a, b))
+    first, last = pts[0][0], pts[-1][0]
+    return [(None if abs(a - first) < 1e-12 else math.exp(a),
+             None if abs(b - last) < 1e-12 else math.exp(b)) for a, b in spans]

@@ -56,3 +56,11 @@ def test_a_committed_run_read_alone():
     assert r["flux_density"] * 16.0 * 16.0 == pytest.approx(r["flux"])
     assert 0.5 < r["phi_glass"] < 0.65 and 0.5 < r["wall_weight"] <= 1.0
     assert math.isfinite(r["alpha_window"])
+
+
+def test_inside_finds_a_band_crossed_between_two_points():
+    # 2.6 -> 3.0 between |v_y| = 1 and 10 (reading falls with speed reversed here): the band
+    # [2.75, 2.87] is crossed inside the one segment, at 10^0.375 and 10^0.675
+    spans = flux.inside(series([(1, 2.6), (10, 3.0)]), "x", 2.75, 2.87)
+    assert len(spans) == 1
+    assert spans[0][0] == pytest.approx(10 ** 0.375) and spans[0][1] == pytest.approx(10 ** 0.675)
