@@ -133,8 +133,18 @@ claim & experiment & measured & verdict \\
 TAIL = "\\bottomrule\n\\end{tabular}\n\\end{table*}\n"
 
 
+CONTINUED = (r"""\begin{table*}
+\caption{Table~\ref{tab:claims}, continued.}
+\label{tab:claims-b}
+""" + HEAD[HEAD.index(r"\scriptsize"):])
+
+
 def table(data, claims, results):
-    return HEAD + "\n".join(row(data, claims, k, results[k]) for k in claims) + "\n" + TAIL
+    """Two floats, so that each fits a page (the first claims have the longer rows)."""
+    rows = [row(data, claims, k, results[k]) for k in claims]
+    half = len(rows) // 2 - 1
+    return (HEAD + "\n".join(rows[:half]) + "\n" + TAIL + "\n" + CONTINUED
+            + "\n".join(rows[half:]) + "\n" + TAIL)
 
 
 def summary(claims, results):

@@ -9,8 +9,9 @@ Colour: the geometry (3D spheres: the 8a sweep over p joined by a line, the 16a 
 2D chutes over p joined by a dashed line);
 filled: the waiting line, open: the capped re-entry. Abscissa: |v_y| of the plug over
 h = 50-200 (the sieve's outcome of figures/rules_summary.py). --tex writes, for each rule's 3D
-sweep, the plug speeds over which each reading lies inside its tolerance (flux.inside), their
-intersection, and the speed at which the window exponent reaches the published 2.81:
+sweep (and for the window exponent and the free fall, its 2D chutes along p), the plug speeds
+over which each reading lies inside its tolerance (flux.inside), their intersection, and the
+speed at which the window exponent reaches the published 2.81:
 \\info@flux_<rule>_<reading>, \\info@flux_<rule>_all, \\info@flux_<rule>_alpha281.
 """
 import argparse
@@ -102,6 +103,15 @@ def tex(rules):
                            f"{{{span_text(spans[key])}}}\n")
         out.append(f"\\expandafter\\def\\csname info@flux_{rule}_all\\endcsname"
                    f"{{{span_text(intersect(spans.values()))}}}\n")
+        for g in ("disks", "spheres2d"):  # the 2D chutes along p: \info@flux_<rule>_<g>_<key>
+            mine = [r for r in rows if r["geometry"] == g]
+            for key, check in (("alpha_window", "alpha_window_" + g),
+                               ("freefall", "freefall_accel")):
+                spans = flux.inside(mine, key, *CHECKS[check]["tolerance"])
+                series = len({r["p"] for r in mine}) >= 2  # one p is no series
+                text = span_text(spans) if series else "--"
+                out.append(f"\\expandafter\\def\\csname info@flux_{rule}_{g}_{key}\\endcsname"
+                           f"{{{text}}}\n")
         above = flux.inside(sweep, "alpha_window", 2.81, math.inf)
         v281 = above[0][1] if len(above) == 1 and above[0][1] is not None else None
         out.append(f"\\expandafter\\def\\csname info@flux_{rule}_alpha281\\endcsname"

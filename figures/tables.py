@@ -83,7 +83,7 @@ def verdict_cell(key, check, rule, iv=None):
     v, c = verdict(key, check, iv), cause(key, check, rule, iv)
     why = deviation(key, rule)
     if v == "not measured" and why and why[0].startswith("not measured: "):
-        return tex_escape(why[0])  # the reason a check is never measured
+        return tex_escape(why[0].split(" (")[0])  # why a check is never measured, in short
     return v if c == "--" else f"{v} ({c})"
 
 
@@ -91,8 +91,8 @@ def seed_text(iv):
     """mean and its t-interval over the seeds, to the digits of the interval's half-width."""
     half = 0.5 * (iv["hi"] - iv["lo"])
     digits = max(0, 1 - int(math.floor(math.log10(half)))) if half > 0 else 3
-    return (f"${iv['mean']:.{digits}f}$ [{iv['lo']:.{digits}f}, {iv['hi']:.{digits}f}] "
-            f"({iv['n']} seeds)")
+    return (f"${iv['mean']:.{digits}f}$ [{iv['lo']:.{digits}f}, {iv['hi']:.{digits}f}]"
+            f"$^{{{iv['n']}}}$")
 
 
 def cell(c, iv, dof=None):
@@ -229,17 +229,17 @@ def table_tex(scale, fig, long, capped, seeds):
         r" sieve. \emph{Line}: the committed runs of \texttt{paper/data/}, where a blocked grain"
         r" waits above the lid (the sieve reflects $p$); \emph{capped}: the same scenes and seeds"
         r" in \texttt{paper/data/capped/}, where a blocked grain is reflected (the top caps the"
-        r" flux). Each verdict is read against the pre-registered tolerance, the same for both;"
+        r" flux). Each verdict is read against the tolerance fixed in advance;"
         rf" \emph{{{scale}}}: the runs of the figures' scale (line). Errors: block bootstrap and"
         r" seed to seed (one standard error; ``1 dof'': two seeds, one degree of freedom, the"
-        r" error to one digit). The headline readings, marked ``($n$ seeds)'', give the mean over"
-        r" independent seeds and its 95\% Student-$t$ interval (Sec.~\ref{sec:seeds}); their"
+        r" error to one digit). The headline readings, marked $^n$, give the mean over $n$"
+        r" independent seeds and its 95\% Student-$t$ interval in brackets"
+        r" (Sec.~\ref{sec:seeds}); their"
         r" verdict is read on the interval and is ``not settled'' where a bound of the tolerance"
         r" lies inside it. Verdict: reproduced, not reproduced (reported in"
         r" Sec.~\ref{sec:deviations}, with the state of its cause: shown by an experiment,"
-        r" suspected, unknown), not settled, or not measured. The runs of each check (size, grains, length,"
-        r" seeds, the same under both rules) are those of Sec.~\ref{sec:scales}.")
-    head = [r"\scriptsize",
+        r" suspected, unknown), not settled, or not measured. Runs: Sec.~\ref{sec:scales}.")
+    head = [r"\scriptsize", r"\setlength{\tabcolsep}{3pt}",
             r"\begin{tabular}{p{0.21\textwidth}cp{0.07\textwidth}p{0.13\textwidth}"
             r"p{0.08\textwidth}p{0.1\textwidth}p{0.08\textwidth}p{0.1\textwidth}"
             r"p{0.07\textwidth}}",
