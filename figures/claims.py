@@ -269,10 +269,10 @@ NOT_SUPPORTED = {
     "poly_reading": "not resolved at this size: disks with radii in a(1 +- 0.15) give 2.16 +- "
                     "0.01, with a std of 15% 2.14 +- 0.02: equal (bound 0.12), both 11 "
                     "tolerances from 2.81",
-    "wall_hits": "not resolved at this size: the cut front/back-wall intervals (J_c = 3) have a "
-                 "mean of 2.8, far above the window [0.01, 0.1]; over [3, 30] times that mean "
-                 "only 99 intervals fall (fewer than 200; about 3030 time units per seed would "
-                 "give them)",
+    "wall_hits": "contradicted on five seeds: the cut front/back-wall intervals (J_c = 2, the "
+                 "KS rule) have a mean of 0.87, far above the window [0.01, 0.1]; over [3, 30] "
+                 "times that mean 1,316 intervals give alpha = 2.97 +- 0.06, not 1.5 (with two "
+                 "seeds only 99 intervals fell there and the claim was not resolved)",
 }
 
 
