@@ -28,5 +28,6 @@ dependencies:
   - h5py
   - tomli-w            # rules/scenes.py writes the scenes
   - pytest
+  - flake8             # the Python lint (.flake8)
   # paper (texlive-core has no journal classes; a system TeX Live may be needed)
   - texlive-core        # linux-64 and osx only

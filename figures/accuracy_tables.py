@@ -1,7 +1,8 @@
 """The accuracy study's numbers for the paper: macros \\acc{...} (accuracy.tex) and the shortcut
 table (accuracy_table.tex), from the committed record:
 
-    /usr/bin/python3 figures/accuracy_tables.py --study paper/data/accuracy.json --out paper/generated
+    /usr/bin/python3 figures/accuracy_tables.py --study paper/data/accuracy.json \\
+        --out paper/generated
 """
 import argparse
 import json
@@ -70,7 +71,8 @@ def macros(study):
         m[f"w1@{D}"] = f"{e['w1'] * 1e6:.3f}"
         m[f"maxratio@{D}"] = f"{e['max_ratio']:.2f}"
         m[f"fitruns@{D}"] = str(e["runs"])
-    m["perevent@2400"] = f"{(cm.per_event[2]['w0'] + cm.per_event[2]['w1'] * math.log(2400)) * 1e6:.2f}"
+    w = cm.per_event[2]
+    m["perevent@2400"] = f"{(w['w0'] + w['w1'] * math.log(2400)) * 1e6:.2f}"
     nu = cm.nu2
     for w, v in zip(nu["widths"], nu["nu"]):
         m[f"nu@{w:g}"] = f"{v:.0f}"

@@ -13,6 +13,7 @@ from claims_rules import (CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES,
                           pm, result, seeds_to_decide, tail_verdict, threshold, window)
 from analysis import running
 
+
 def geometries(data, nums):
     """Claim 'geometries': the three window exponents, every pair equal."""
     a = {g: check(nums, f"alpha_window_{g}") for g in GEOMETRIES}
@@ -352,6 +353,6 @@ def wall_hits(data, nums):
 
 
 COMMITTED = dict(geometries=geometries, polydispersity=polydispersity, location=location,
-                distance=distance, crystal=crystal, impulses=impulses,
-                anisotropy=anisotropy, kurtosis=kurtosis, pressure=pressure, wall_hits=wall_hits)
-
+                 distance=distance, crystal=crystal, impulses=impulses,
+                 anisotropy=anisotropy, kurtosis=kurtosis, pressure=pressure,
+                 wall_hits=wall_hits)

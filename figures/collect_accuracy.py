@@ -1,6 +1,7 @@
 """Collects the accuracy study (rules/accuracy.py) into one JSON file, the study's committed record:
 
-    /usr/bin/python3 figures/collect_accuracy.py --runs results/accuracy/reduced --out paper/data/accuracy.json
+    /usr/bin/python3 figures/collect_accuracy.py --runs results/accuracy/reduced \\
+        --out paper/data/accuracy.json
 
 For every grid run: its point, seed, grains, simulated and wall-clock time, events, collisions and
 headline values, measured exactly as figures/measure.py measures the long runs:
@@ -10,10 +11,11 @@ headline values, measured exactly as figures/measure.py measures the long runs:
   slope   d ln(delta v) / d ln v_y over the sweep's three p (one value per length and seed)
 The references (paper/data/) are measured the same way, and each grid run over the reference's
 glass (found in the reference's profile, scaled to the run's height), so that every run measures
-the same quantity: a short run's own profile is too noisy to find the glass in. Also kept: the glass-region N(tau) of the
-exact and TC runs (summed over seeds) for the TC distortion panel, and the collision rate per
-grain in each collision-time region (the cost model's events per grain per time unit by region),
-and the events per grain per time unit of every committed long run (paper/data/).
+the same quantity: a short run's own profile is too noisy to find the glass in. Also kept: the
+glass-region N(tau) of the exact and TC runs (summed over seeds) for the TC distortion panel,
+and the collision rate per grain in each collision-time region (the cost model's events per
+grain per time unit by region), and the events per grain per time unit of every committed long
+run (paper/data/).
 """
 import argparse
 import glob
@@ -128,8 +130,8 @@ def tau_glass(d, run, region):
 
 def collect(runs_dir, scratch):
     """The study's record from the reduced grid runs in runs_dir; links go under `scratch`."""
-    ref_d = linked(scratch, design.REFERENCES["disks"], [f"{DISKS}_s{k + 1}.h5"
-                                                for k in range(len(design.REFERENCES["disks"]))])
+    names = [f"{DISKS}_s{k + 1}.h5" for k in range(len(design.REFERENCES["disks"]))]
+    ref_d = linked(scratch, design.REFERENCES["disks"], names)
     ref = headline(ref_d)
     ref_sweep_d = linked(scratch, design.REFERENCES["sweep"],
                          [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
@@ -157,7 +159,8 @@ def collect(runs_dir, scratch):
     sweeps = []
     for T in design.LENGTHS_SWEEP:
         for s in design.SEEDS:
-            files = [os.path.join(runs_dir, f"sweep8_p{p:g}_T{T:g}_s{s}.h5") for p in design.SWEEP_P]
+            files = [os.path.join(runs_dir, f"sweep8_p{p:g}_T{T:g}_s{s}.h5")
+                     for p in design.SWEEP_P]
             d = linked(scratch, files, [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
             sweeps.append(dict(T=T, seed=s, slope=slope(d, glass),
                                wall_seconds=sum(attrs(f)["wall_seconds"] for f in files)))

@@ -101,8 +101,8 @@ def main():
     fig = style.figure("full", 4.3)
     gs = fig.add_gridspec(2, 3, width_ratios=[0.5, 1, 1], wspace=0.4, hspace=0.35,
                           left=0.06, right=0.98, bottom=0.1, top=0.95)
-    a_whole, a_zoom = (fig.add_subplot(c) for c in gs[:, 0].subgridspec(1, 2, wspace=0.3,
-                                                                       width_ratios=[1, 3]))
+    sub = gs[:, 0].subgridspec(1, 2, wspace=0.3, width_ratios=[1, 3])
+    a_whole, a_zoom = (fig.add_subplot(c) for c in sub)
     ax = [fig.add_subplot(gs[i, j]) for i in (0, 1) for j in (1, 2)]
     chute(a_whole, a_zoom, a.runs, "spheres3d_poly01")
     style.label(a_whole, "a")

@@ -88,8 +88,8 @@ def log_panel(ax, a, nums, poly, kind, slope, title):
     for k, (geom, ls, c) in enumerate(GEOMS):
         run = f"{geom}_{poly}"
         reg = runs.region(nums, "glass_region", run, "h100")
-        n, e = runs.counts(a.runs, run, reg, "tau_log_counts"), runs.edges(a.runs, run,
-                                                                          "tau_log_edges")
+        n = runs.counts(a.runs, run, reg, "tau_log_counts")
+        e = runs.edges(a.runs, run, "tau_log_edges")
         if n is None or not n.sum():
             continue
         tau, N = np.sqrt(e[:-1] * e[1:]), runs.density(n, e)

@@ -85,7 +85,8 @@ def above_cutoff(ax, te, je, tj, jc, nums, b_counts=None):
             t = np.geomspace(f["lo"], f["hi"], 50)
             amp = runs.power_law_amplitude(f["n"], f["alpha"], f["lo"], f["hi"])
             ax.loglog(t, amp * t ** -f["alpha"], **dict(style.FIT, ls=ls),
-                      label=rf"{f.get('reading', '')} $\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$")
+                      label=rf"{f.get('reading', '')} "
+                            rf"$\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$")
     if n.sum():
         median = tau[np.searchsorted(np.cumsum(n), 0.5 * n.sum())]
         full = np.isfinite(N)

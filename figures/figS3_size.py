@@ -62,7 +62,8 @@ def tex_table(study):
     return (
         "\\begin{table*}\n\\caption{The size study: the 3D chute's numbers against its width "
         "(measured time per run in $\\sqrt{a/g}$ and seeds: " + lengths + "). Fit: $q_\\infty "
-        "+ c/W$ over the widths with a column, at $W = 32a$; in parentheses: a width that formed no "
+        "+ c/W$ over the widths with a column, at $W = 32a$; in parentheses: a width that "
+        "formed no "
         "column (left out of the fit). Verdict: reproduced at $32a$ (or the fit inside the "
         "tolerance there), or whether the deviation shrinks, grows or stays flat "
         "($|c| \\le 2\\sigma_c$) toward the letter's size.}\n"
@@ -84,8 +85,9 @@ def main():
     for ax, (k, v) in zip(axes, study["numbers"].items()):
         panel(ax, k, v)
     axes[-1].axis("off")
-    axes[-1].text(0.0, 0.5, "points: runs (seed errors)\nopen: no column formed\n(left out of the fit)\n"
-                  "line: $q_\\infty + c/W$\ngrey: the letter's tolerance", fontsize=style.SMALL, va="center")
+    axes[-1].text(0.0, 0.5, "points: runs (seed errors)\nopen: no column formed\n"
+                  "(left out of the fit)\nline: $q_\\infty + c/W$\ngrey: the letter's tolerance",
+                  fontsize=style.SMALL, va="center")
     fig.tight_layout()
     style.save(fig, a.out, "3D chute, committed 16a runs and claim experiments (paper/data)")
     os.makedirs(os.path.dirname(os.path.abspath(a.table)), exist_ok=True)

@@ -97,7 +97,8 @@ def plan(study, scene, targets):
     if sc["D"] == 2:
         lo, hi = cm.per_event[2]["n_range"]
         if not lo <= sc["grains"] <= hi:
-            notes.append(f"{sc['grains']} grains lie outside the measured 2D range {lo:.0f}-{hi:.0f}:"
+            notes.append(f"{sc['grains']} grains lie outside the measured 2D range "
+                         f"{lo:.0f}-{hi:.0f}:"
                          " the cost per event is extrapolated in ln N")
         offsets = cost.size_offsets(study, records)
         near = min(offsets, key=lambda n: abs(math.log(offsets[n]["phi"][2] / sc["grains"])))
@@ -200,7 +201,8 @@ def main(argv=None):
     for t in a.target:
         key, _, val = t.partition("=")
         if key not in cost.RESULTS or not val:
-            ap.error(f"--target {t}: give RESULT=ERROR with RESULT one of {', '.join(cost.RESULTS)}")
+            ap.error(f"--target {t}: give RESULT=ERROR with RESULT one of "
+                     f"{', '.join(cost.RESULTS)}")
         try:
             targets[key] = float(val)
         except ValueError:

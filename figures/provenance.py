@@ -1,7 +1,8 @@
 """Provenance of the workflow's outputs: which code measured which run files, and the article's
 PDF metadata.
 
-    provenance.py record --figure fig1 --scale smoke --label "scale: smoke" --out provenance_fig1.json RUN.h5...
+    provenance.py record --figure fig1 --scale smoke --label "scale: smoke" \\
+        --out provenance_fig1.json RUN.h5...
     provenance.py tex --figures ../results/committed/figures --label "committed long runs" \
         --setup paper/generated/setup.tex --out paper/generated/figures.tex
     provenance.py pdfinfo --out paper/generated/pdfinfo.tex
@@ -100,11 +101,13 @@ def pdf_string(s):
     return "".join(c for c in s if c.isprintable() and c not in "\\(){}%#")
 
 
-FIGURES_TEX = r"""%% Written by figures/provenance.py (rules/paper.smk): the files of Figures 1-5 and their source.
+FIGURES_TEX = r"""%% Written by figures/provenance.py (rules/paper.smk): the files of Figures 1-5
+%% and their source.
 \newcommand{\figfile}[1]{%(dir)s/#1}
 \newcommand{\figlabel}{%(label)s}
 %% \figsource, after \includegraphics in a figure: its \caption starts with the label.
-%% (@ is a letter here; its catcode is restored at the end, as main.tex inputs this under \makeatletter.)
+%% (@ is a letter here; its catcode is restored at the end, as main.tex inputs this under
+%% \makeatletter.)
 \expandafter\edef\csname chute@figat\endcsname{\catcode`\noexpand\@=\the\catcode`\@\relax}
 \makeatletter
 \newcommand{\figsource}{\let\chute@plaincaption\caption

@@ -1,4 +1,5 @@
-"""The published numbers and their pre-registered tolerances (docs/model.md, "Published numbers and tolerances"), in one place.
+"""The published numbers and their pre-registered tolerances (docs/model.md, "Published numbers
+and tolerances"), in one place.
 
 Each check: the figure it belongs to, what is measured, the published value as printed, the
 tolerance as an interval [lo, hi] on the measured value (None for checks that are a yes/no
@@ -91,14 +92,15 @@ DEVIATIONS = {
                                    "[0.045, 0.45], changes alpha by 0.81 +- 0.09 (3.20 to 4.01)"),
     "power_law_decade_spheres3d": ("no decade above <tau> holds one slope: the best, tau in "
                                    "[0.045, 0.45], changes alpha by 1.54 +- 0.08 (3.14 to 4.69)"),
-    "alpha_glass_disks": GLASS_TAIL + "alpha = 3.54 +- 0.11 (disks, tau in [0.079, 0.79], five "
-                         "seeds x 10 blocks); the local slope passes -2.85 near tau = 0.067",
-    "alpha_glass_spheres2d": GLASS_TAIL + "alpha = 3.42 +- 0.15 (spheres in 2D, tau in [0.050, "
-                             "0.79], five seeds x 10 blocks); the local slope passes -2.85 near "
-                             "tau = 0.047",
-    "alpha_glass_spheres3d": GLASS_TAIL + "alpha = 3.91 +- 0.12 (spheres in 3D, 16a wide, tau in "
-                             "[0.071, 0.71], five seeds x 10 blocks, 180 time units, " + GLASS3D +
-                             "); the local slope passes -2.85 near tau = 0.060",
+    "alpha_glass_disks": (GLASS_TAIL + "alpha = 3.54 +- 0.11 (disks, tau in [0.079, 0.79], "
+                          "five seeds x 10 blocks); the local slope passes -2.85 near tau = "
+                          "0.067"),
+    "alpha_glass_spheres2d": (GLASS_TAIL + "alpha = 3.42 +- 0.15 (spheres in 2D, tau in "
+                              "[0.050, 0.79], five seeds x 10 blocks); the local slope passes "
+                              "-2.85 near tau = 0.047"),
+    "alpha_glass_spheres3d": (GLASS_TAIL + "alpha = 3.91 +- 0.12 (spheres in 3D, 16a wide, tau "
+                              "in [0.071, 0.71], five seeds x 10 blocks, 180 time units, "
+                              + GLASS3D + "); the local slope passes -2.85 near tau = 0.060"),
     "alpha_crystal_disks": "measured alpha = 3.68 +- 0.17 (KS-chosen tail, tau in [0.063, 0.71], "
                            "2,800 disks, one seed x 10 blocks, phi = 0.84 in the column), below "
                            "the tolerance; not settled by our data: the run with cubes at rest "
@@ -203,7 +205,8 @@ CHECKS = {
                                      published="1.5", tolerance=(1.4, 1.6),
                                      rule="J_c: start of the exponential tail of P(|J|), nearest "
                                           "stored cut-off"),
-    "impulse_shape_spheres2d": dict(figure="fig5", what="P(|J|): low-|J| upturn and exponential tail",
+    "impulse_shape_spheres2d": dict(figure="fig5",
+                                    what="P(|J|): low-|J| upturn and exponential tail",
                                     published="both present", tolerance=None,
                                     rule="power law with beta > 0 below the mode, and an "
                                          "exponential tail preferred over a power law"),
@@ -290,6 +293,7 @@ for _key, _c in CHECKS.items():
               else "blocks")
 for _key, _why in DEVIATIONS.items():
     CHECKS[_key].update(deviation=_why, cause=CAUSE[_key])
+
 
 def in_tolerance(key, value):
     lo, hi = CHECKS[key]["tolerance"]

@@ -2,7 +2,8 @@
 from the committed 16a runs (paper/data/) and the claim variants claim_width08/24/32
 (paper/data/claims/), each fitted as q(W) = q_inf + c / W; the rule is in claims_rules.py (SIZE_*).
 
-    /usr/bin/python3 figures/size_study.py --data paper/data --out results/committed/numbers/size.json
+    /usr/bin/python3 figures/size_study.py --data paper/data \\
+        --out results/committed/numbers/size.json
 """
 import argparse
 import json

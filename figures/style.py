@@ -2,7 +2,8 @@
 with distinct markers, the names a reader sees for runs, regions and shortcuts, panel labels,
 guide lines.
 
-    import style; fig = style.figure("full", 3.0); ...; style.save(fig, "out/fig4", style.source(numbers))
+    import style; fig = style.figure("full", 3.0); ...
+    style.save(fig, "out/fig4", style.source(numbers))
 
 Widths: one column 3.4 in, the full page 7 in; figures are drawn at print size, and no text is
 smaller than SMALL points. `save` writes PREFIX.pdf (fonts embedded as TrueType, pdf.fonttype 42)

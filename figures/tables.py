@@ -8,9 +8,10 @@
 numbers.tex: \\res@long@KEY, \\res@capped@KEY, \\res@fig@KEY, \\pub@KEY, \\tol@KEY,
 \\verdict@KEY, \\cause@KEY, \\verdict@capped@KEY, \\cause@capped@KEY for every check (long =
 the committed runs of paper/data/, the waiting line; capped = those of paper/data/capped/, the
-capped re-entry; fig = the scale of the figures), \\info@long_KEY_DETAIL and \\info@fig_KEY_DETAIL for the numeric details of each
-check, and \\info@KEY for the scales and costs; table.tex: the published-versus-reproduced
-table; setup.tex: \\scalename and the figures' directory.
+capped re-entry; fig = the scale of the figures), \\info@long_KEY_DETAIL and
+\\info@fig_KEY_DETAIL for the numeric details of each check, and \\info@KEY for the scales
+and costs; table.tex: the published-versus-reproduced table; setup.tex: \\scalename and the
+figures' directory.
 """
 import argparse
 import glob

@@ -62,8 +62,8 @@ def point(warm, T, shortcut=None, warmup=0.0):
 # The grid: name -> point. "disks32x400_T50_paired" is the exact run the shortcuts are set
 # against: the same seed, warm-up and window in time as each shortcut run.
 POINTS = {f"disks32x400_T{T:g}": point("disks32x400", T) for T in LENGTHS_DISKS}
-POINTS.update({f"{w}_T{SHORTCUT_T:g}": point(w, SHORTCUT_T) for w in ("disks16x400", "disks16x200",
-                                                                   "disks64x400")})
+POINTS.update({f"{w}_T{SHORTCUT_T:g}": point(w, SHORTCUT_T)
+               for w in ("disks16x400", "disks16x200", "disks64x400")})
 POINTS.update({f"disks32x400_T{SHORTCUT_T:g}_{c}":
                point("disks32x400", SHORTCUT_T, c, SHORTCUT_WARMUP) for c in SHORTCUTS})
 POINTS[f"disks32x400_T{SHORTCUT_T:g}_paired"] = point("disks32x400", SHORTCUT_T,
@@ -76,6 +76,7 @@ POINTS.update({f"{n}_T{SHORTCUT_T:g}": point(n, SHORTCUT_T) for n in CHECK_SIZES
 def seeds_of(warm):
     """Seeds of a warm state and of the grid points started from it."""
     return CHECK_SEEDS if warm in CHECK_SIZES else SEEDS
+
 
 REFERENCES = {"disks": [f"paper/data/disks_poly15_s{s}.h5" for s in (1, 2)],
               "sweep": [f"paper/data/sweep16_p{p:g}_s1.h5" for p in SWEEP_P]}

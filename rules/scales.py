@@ -22,7 +22,8 @@ def load(path=CONFIG):
         return yaml.safe_load(f)
 
 
-# The scales (sizes, lengths, seeds, checkpoints, skipped runs) and the variants: config/config.yaml.
+# The scales (sizes, lengths, seeds, checkpoints, skipped runs) and the variants:
+# config/config.yaml.
 # The workflow replaces them with its own config (--config, --configfile: use()).
 _config = load()
 SCALES = _config["scales"]
@@ -56,7 +57,6 @@ def use(config):
 # sim/scenes/paper/ with the same name.
 RUNS = ["spheres3d_poly15", "spheres3d_poly01", "spheres3d_mono", "disks_poly15", "disks_mono",
         "spheres2d_poly15", "spheres2d_mono"]
-
 
 
 def is_3d_chute(run):
@@ -130,6 +130,7 @@ def settings(run, scale, seed, variant=None):
     if variant and run not in variant_runs(variant, scale):
         raise ValueError(f"variant {variant} has no run {run} (its runs: "
                          f"{', '.join(variant_runs(variant, scale))})")
+
     def get(key):
         return param(run, scale, key, variant)
     has_checkpoint = "checkpoint" in SCALES[scale] or "checkpoint" in (
@@ -142,7 +143,8 @@ def settings(run, scale, seed, variant=None):
 
 
 def tree_parts(tree):
-    """(scale, variant or None) of a tree of results/: results/<scale>/ or results/<scale>/<variant>/."""
+    """(scale, variant or None) of a tree of results/: results/<scale>/ or
+    results/<scale>/<variant>/."""
     scale, _, variant = tree.partition("/")
     return scale, variant or None
 

@@ -17,7 +17,8 @@ Observers (heights h in the paper's 400a chute, scaled with the height of the sc
                    P(|J|) (about 0.7), for readings A and B
   snapshots        the final state (3D chutes with 15% and 1% polydispersity: Fig. 1a)
 The sweep runs of Fig. 3 have the same observers but snapshots, so that every reading can be drawn
-against the plug speed (figures/figS4_flux.py); observers do not change a run's events. Scales with `checkpoint` add [checkpoint] every = it.
+against the plug speed (figures/figS4_flux.py); observers do not change a run's events. Scales
+with `checkpoint` add [checkpoint] every = it.
 A variant's overrides (`set`, the syntax of `chute run --set`) are put in last.
 """
 import json

@@ -145,7 +145,9 @@ def test_events_per_grain_of_other_chutes_come_from_the_committed_runs(study):
     nu, notes = cm.nu_scene(study, sc)
     assert nu == pytest.approx(np.mean(long)) and not notes
     # between the measured widths 8a and 16a, and above them with a note
-    assert cm.nu_scene(study, dict(sc, width=8.0))[0] < cm.nu_scene(study, dict(sc, width=12.0))[0] < nu
+    narrow = cm.nu_scene(study, dict(sc, width=8.0))
+    wider = cm.nu_scene(study, dict(sc, width=12.0))
+    assert narrow[0] < wider[0] < nu
     assert any("extrapolated" in n for n in cm.nu_scene(study, dict(sc, width=32.0))[1])
     # an unmeasured polydispersity takes the nearest measured one of the geometry, with a note
     nu3, notes3 = cm.nu_scene(study, dict(sc, polydispersity=0.3))
@@ -172,6 +174,6 @@ def test_planner_reads_the_resolved_scene(tmp_path):
     assert planner.scene_summary(SCENE)["polydispersity"] == 0.15
     text = pathlib.Path(SCENE).read_text()
     mono = tmp_path / "mono.toml"
-    mono.write_text("\n".join(l for l in text.splitlines() if not l.startswith("polydispersity")))
+    mono.write_text("\n".join(x for x in text.splitlines() if not x.startswith("polydispersity")))
     assert "polydispersity" not in tomllib.loads(mono.read_text())["grains"]
     assert planner.scene_summary(str(mono))["polydispersity"] == 0.0

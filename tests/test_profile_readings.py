@@ -67,5 +67,5 @@ def test_pressure_ratio_takes_phi_c():
     prof["pressure"] = (np.broadcast_to(2.0 * np.eye(3), (y.size, 3, 3)), None)
     prof["fluctuation"] = (np.ones((y.size, 3)), None)
     r1, r2 = cp.pressure_jamming(prof, 0.64)[0], cp.pressure_jamming(prof, 0.645)[0]
-    # R = Z (1 - phi / phi_c): the same Z, so R(0.645) / R(0.64) = (1 - 0.55/0.645) / (1 - 0.55/0.64)
+    # R = Z (1 - phi / phi_c), the same Z: R(0.645) / R(0.64) = (1 - 0.55/0.645) / (1 - 0.55/0.64)
     assert r2 / r1 == pytest.approx((1 - 0.55 / 0.645) / (1 - 0.55 / 0.64))

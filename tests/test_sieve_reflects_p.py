@@ -52,7 +52,8 @@ def test_capped_runs_record_their_rule_and_block_entries(path):
         b = f["faces/bottom"].attrs
         assert b["reentry"] == "capped"
         assert tomllib.loads(f.attrs["scene"])["walls"]["bottom"]["reentry"] == "capped"
-        hits, through, blocked = int(b["hits"]), int(b["sieve_transmitted"]), int(b["sieve_blocked"])
+        hits, through = int(b["hits"]), int(b["sieve_transmitted"])
+        blocked = int(b["sieve_blocked"])
         assert 0 <= blocked <= hits
         # at p = 0.1 the top is crowded: most reflections are blocked entries
         if tomllib.loads(f.attrs["scene"])["walls"]["bottom"]["p"] <= 0.1:

@@ -108,7 +108,8 @@ class CostModel:
             N = np.array([r["grains"] for r in rs], dtype=float)
             ev = np.array([r["events"] for r in rs], dtype=float)
             wall = np.array([r["wall_seconds"] for r in rs])
-            cols = [np.ones_like(N), ev, ev * np.log(N)] if len(set(N)) > 1 else [np.ones_like(N), ev]
+            cols = ([np.ones_like(N), ev, ev * np.log(N)] if len(set(N)) > 1
+                    else [np.ones_like(N), ev])
             coef, *_ = np.linalg.lstsq(np.vstack(cols).T / wall[:, None], np.ones_like(wall),
                                        rcond=None)  # relative least squares
             t0, w0, w1 = (*coef, 0.0) if len(coef) == 2 else coef
@@ -190,8 +191,8 @@ class CostModel:
         nus = [float(np.mean(by_width[w])) for w in widths]
         if len(widths) == 1:
             if abs(widths[0] - sc["width"]) > 1e-9:
-                grow = ", ".join(f"{v:.0f} at {w:g}a" for w, v in zip(self.nu2["widths"],
-                                                                        self.nu2["nu"]))
+                grow = ", ".join(f"{v:.0f} at {w:g}a"
+                                 for w, v in zip(self.nu2["widths"], self.nu2["nu"]))
                 notes.append(f"events per grain measured at width {widths[0]:g}a only; they grow "
                              f"with the width (2D disks: {grow})")
             nu = nus[0]
