@@ -11,7 +11,6 @@ shares, the fluid layer and dv in the glass (Fig. 3's dv of all components), NaN
 no glass or too few counts. figures/figS4_flux.py draws them.
 """
 import argparse
-import json
 import math
 import os
 import re
@@ -85,10 +84,7 @@ def main():
     a = ap.parse_args()
     out = dict(runs_dir=a.runs, window=list(TAU_WINDOW),
                runs=[one(p) for d in a.runs for p in runs_of(d)])
-    tmp = a.out + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(measure.clean(out), f, indent=1, sort_keys=True)
-    os.replace(tmp, a.out)
+    measure.write_json(a.out, out)
 
 
 if __name__ == "__main__":

@@ -298,6 +298,14 @@ def clean(x):
     return x
 
 
+def write_json(path, out):
+    """Writes clean(out) to path through a temporary file (no half-written file on a kill)."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(clean(out), f, indent=1, sort_keys=True)
+    os.replace(tmp, path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--figure", required=True, choices=sorted(FIGURES))
@@ -309,10 +317,7 @@ def main():
     FIGURES[a.figure](a.runs, n)
     n.out["runs_dir"] = a.runs
     n.out["runs"] = run_costs(a.runs, FIGURE_RUNS[a.figure](a.scale))
-    tmp = a.out + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(clean(n.out), f, indent=1, sort_keys=True)
-    os.replace(tmp, a.out)
+    write_json(a.out, n.out)
 
 
 if __name__ == "__main__":

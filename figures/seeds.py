@@ -9,7 +9,6 @@ se = max(sd / sqrt(n), sqrt(mean(err_i^2) / n)): the spread between seeds, or th
 errors err_i where those are larger. Seeds are independent realizations (own seed, own start).
 """
 import argparse
-import json
 import math
 import os
 import sys
@@ -128,10 +127,7 @@ def main():
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     out = dict(runs_dir=a.runs, level=LEVEL, checks=measure_seeds(a.runs))
-    tmp = a.out + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(measure.clean(out), f, indent=1, sort_keys=True)
-    os.replace(tmp, a.out)
+    measure.write_json(a.out, out)
 
 
 if __name__ == "__main__":
