@@ -46,6 +46,13 @@ def committed_dir(w):
     return COMMITTED[w.get("committed", "committed")]
 
 
+def flux_dirs(w):
+    """The committed folders a rule's Fig. S4 reads: its long runs, and under the line the 2D
+    chutes along the flux (paper/data/flux2d/<variant>/)."""
+    extra = sorted(glob.glob("paper/data/flux2d/*/")) if w.committed == "committed" else []
+    return [committed_dir(w)] + [d.rstrip("/") for d in extra]
+
+
 def committed_runs(w):
     """The committed long runs of a figure (paper/data/ or paper/data/capped/), read through
     ancient()."""

@@ -9,13 +9,6 @@ localrules:
     length_table,
 
 
-def flux_dirs(w):
-    """The committed folders a rule's Fig. S4 reads: its long runs, and under the line the 2D
-    chutes along the flux (paper/data/flux2d/<variant>/)."""
-    extra = sorted(glob.glob("paper/data/flux2d/*/")) if w.committed == "committed" else []
-    return [committed_dir(w)] + [d.rstrip("/") for d in extra]
-
-
 rule flux_committed:
     input:
         runs=lambda w: [ancient(f"{committed_dir(w)}/{r}_s{s}.h5")
