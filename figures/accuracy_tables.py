@@ -1,23 +1,22 @@
 """The accuracy study's numbers for the paper: macros \\acc{...} (accuracy.tex) and the shortcut
 table (accuracy_table.tex), from the committed record:
 
-    /usr/bin/python3 figures/accuracy_tables.py --study paper/data/accuracy.json \\
+    /usr/bin/python3 -m figures.accuracy_tables --study paper/data/accuracy.json \\
         --out paper/generated
 """
 import argparse
 import json
 import math
 import os
-import sys
 
 import numpy as np
 
+from figures import plan as planner
+from figures.analysis import cost
+from figures.tables import define, tex_escape
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "rules"))
-import plan as planner  # noqa: E402
-from analysis import cost  # noqa: E402
-from tables import define, tex_escape  # noqa: E402
+
 
 FMT = {"alpha": ".3f", "phi": ".5f", "wall": ".4f", "slope": ".3f"}
 # The planner's worked example: the paper's 2D disks scene and these targets.

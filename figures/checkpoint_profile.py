@@ -3,7 +3,7 @@ fraction (centre counts weighted by grain volume, a coarse estimate beside the o
 slab cuts), the mean v_y, and the sieve's counters so far. For watching a long run form or lose
 its column between sessions.
 
-    /usr/bin/python3 figures/checkpoint_profile.py OUT.h5.ckpt [DY]
+    /usr/bin/python3 -m figures.checkpoint_profile OUT.h5.ckpt [DY]
 """
 import math
 import sys

@@ -8,8 +8,8 @@ own KS cut-off (analysis.running.ks_tail_alpha).
 import h5py
 import numpy as np
 
-import runs
-from analysis import binning, fits, running, slopes
+from figures import runs
+from figures.analysis import binning, fits, running, slopes
 
 CT = runs.CT
 

@@ -8,8 +8,8 @@ seed). The regions are chosen from the data by the rules in each docstring.
 import h5py
 import numpy as np
 
-import runs
-from analysis import balance
+from figures import runs
+from figures.analysis import balance
 
 GLASS_DROP = 0.015   # glass: slabs within this of the plateau packing fraction
 TRIM = 0.1           # fraction of the glass left out at each end for its averages

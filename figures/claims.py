@@ -1,7 +1,7 @@
 """Every claim of the paper as a controlled experiment: the claim, the runs and measurement that
 test it, a decision rule fixed before the value was computed, the measured result and a verdict.
 
-    /usr/bin/python3 figures/claims.py --out paper/generated [--committed results/committed/numbers]
+    /usr/bin/python3 -m figures.claims --out paper/generated [--committed results/committed/numbers]
 
 writes claims_table.tex and claims_summary.tex (macros listing the claims by verdict;
 figures/claims_table.py). Claims the committed long runs (paper/data/) can answer are measured
@@ -13,18 +13,17 @@ rules and thresholds are in figures/claims_rules.py.
 """
 import argparse
 import os
-import sys
+
+from figures import runs
+from rules import scales  # noqa:F401  (the claim variants of config/config.yaml)
+from figures.claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CUTOFF_WALL, ISOTROPIC,  # noqa:F401
+                                  NOT_RUN, SEEDS, SUPPORTED, UNRESOLVED, combine, equal, result)
+from figures.claims_committed import COMMITTED
+from figures.claims_experiments import EXPERIMENTS
+from figures import claims_table
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import runs  # noqa: E402
-sys.path.insert(0, os.path.join(HERE, "..", "rules"))
-import scales  # noqa: E402,F401  (the claim variants of config/config.yaml)
-from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CUTOFF_WALL, ISOTROPIC,  # noqa: E402,F401
-                          NOT_RUN, SEEDS, SUPPORTED, UNRESOLVED, combine, equal, result)
-from claims_committed import COMMITTED  # noqa: E402
-from claims_experiments import EXPERIMENTS  # noqa: E402
-import claims_table  # noqa: E402
+
 
 CLAIMS = {
     "restitution": dict(
@@ -195,7 +194,7 @@ def committed_numbers(data, numbers_dir=None, figs=("fig1", "fig4", "fig5")):
     """{checks, fits, glass_region, fluid_region} of measure.py's figures on `data`: from
     numbers_dir/<fig>.json when given, else measured again."""
     import json
-    import measure
+    from figures import measure
     out = dict(checks={}, fits={}, glass_region={}, fluid_region={})
     for fig in figs:
         if numbers_dir:

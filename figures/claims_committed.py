@@ -6,12 +6,12 @@ import math
 import h5py
 import numpy as np
 
-import runs
-from claims_rules import (CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC,  # noqa
-                          MIN_TAIL, NOT_RUN, RELATIVE, SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED,
-                          cc, check, combine, cp, equal, fluid_region, glass_region, narrow_3d,
-                          pm, result, seeds_to_decide, tail_verdict, threshold, window)
-from analysis import running
+from figures import runs
+from figures.claims_rules import (  # noqa
+    CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC, MIN_TAIL, NOT_RUN, RELATIVE,
+    SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal, fluid_region,
+    glass_region, narrow_3d, pm, result, seeds_to_decide, tail_verdict, threshold, window)
+from figures.analysis import running
 
 
 def geometries(data, nums):

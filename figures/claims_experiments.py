@@ -8,16 +8,16 @@ import os
 
 import numpy as np
 
-import checks_profiles as cp
-import order as bond_order
-import runs
-from claims_committed import polydispersity as poly_committed
-from claims_committed import region_bands
-from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN,
-                          ORDER, ORDER_HALF, ORDERED, SUPPORTED, UNRESOLVED, cc, combine, equal,
-                          glass_region, narrow_3d, one_seed, pm, result, tail_verdict,
-                          threshold, window)
-from published import ALPHA_GLASS
+from figures import checks_profiles as cp
+from figures import order as bond_order
+from figures import runs
+from figures.claims_committed import polydispersity as poly_committed
+from figures.claims_committed import region_bands
+from figures.claims_rules import (
+    ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN, ORDER, ORDER_HALF, ORDERED,
+    SUPPORTED, UNRESOLVED, cc, combine, equal, glass_region, narrow_3d, one_seed, pm, result,
+    tail_verdict, threshold, window)
+from figures.published import ALPHA_GLASS
 
 MU = {"claim_mu05": 0.5, "claim_mu07": 0.7, "claim_mu09": 0.9}
 

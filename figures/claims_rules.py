@@ -12,14 +12,12 @@ supported if a part is (the parts not yet run named), else not yet run.
 import contextlib
 import math
 import os
-import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-from published import ALPHA_CRYSTAL, TAU_WINDOW  # noqa: E402
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures.published import ALPHA_CRYSTAL, TAU_WINDOW
+
 
 SIGMAS = 3.0
 RESOLUTION = 0.12

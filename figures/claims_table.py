@@ -4,16 +4,12 @@ what would resolve it, the measured result and the verdict) and the summary macr
 import json
 import os
 import pathlib
-import sys
 
 import h5py
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import runs  # noqa: E402
-sys.path.insert(0, os.path.join(HERE, "..", "rules"))
-import scales  # noqa: E402  (the claim variants of config/config.yaml)
-from claims_rules import CONTRADICTED, NOT_RUN, SUPPORTED, UNRESOLVED  # noqa: E402
+from figures import runs
+from rules import scales  # noqa: E402  (the claim variants of config/config.yaml)
+from figures.claims_rules import CONTRADICTED, NOT_RUN, SUPPORTED, UNRESOLVED
 
 
 def tex(s):
@@ -50,8 +46,8 @@ def planner_minutes(run, settings):
     geometry)."""
     import tempfile
 
-    import plan
-    import scenes
+    from figures import plan
+    from rules import scenes
     s = dict(scales.settings(run, "long", 1), **{k: v for k, v in settings.items()})
     if "width3d" in settings:
         s["width"] = settings["width3d"]

@@ -1,6 +1,6 @@
 """Collects the accuracy study (rules/accuracy.py) into one JSON file, the study's committed record:
 
-    /usr/bin/python3 figures/collect_accuracy.py --runs results/accuracy/reduced \\
+    /usr/bin/python3 -m figures.collect_accuracy --runs results/accuracy/reduced \\
         --out paper/data/accuracy.json
 
 For every grid run: its point, seed, grains, simulated and wall-clock time, events, collisions and
@@ -22,21 +22,20 @@ import glob
 import json
 import math
 import os
-import sys
 import tempfile
 
 import h5py
 import numpy as np
 
+from rules import accuracy as design
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import runs
+from figures.measure import clean
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "rules"))
-import accuracy as design  # noqa: E402
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import runs  # noqa: E402
-from measure import clean  # noqa: E402
+
 
 DISKS = "disks_poly15"
 

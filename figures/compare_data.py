@@ -2,7 +2,7 @@
 scenes: other seeds, another engine), side by side: value +- error on each, their difference in
 units of the combined error, and whether the verdict is the same.
 
-    /usr/bin/python3 figures/compare_data.py paper/data OTHER_DIR
+    /usr/bin/python3 -m figures.compare_data paper/data OTHER_DIR
 
 OTHER_DIR holds reduced runs of the same names, e.g. the paper/data/ that
 `/usr/bin/snakemake --cores 2 data` writes.
@@ -11,8 +11,8 @@ import json
 import math
 import sys
 
-import measure
-from published import CHECKS
+from figures import measure
+from figures.published import CHECKS
 
 
 def readings(folder):

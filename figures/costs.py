@@ -1,6 +1,6 @@
 """What each published figure costs at each scale here: the wall-clock time of the runs it reads.
 
-    /usr/bin/python3 figures/costs.py [--study paper/data/accuracy.json]
+    /usr/bin/python3 -m figures.costs [--study paper/data/accuracy.json]
 
 Prints a Markdown table (README.md, "What a figure costs"). Smoke and quick: the runs' own
 wall-clock times from results/{smoke,quick}/reduced/ (one run per core). Long: paper/data/, whose
@@ -15,17 +15,16 @@ import argparse
 import glob
 import json
 import os
-import sys
 
 import h5py
 
+from figures.analysis import cost
+from rules import scales
+from rules import scenes
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(ROOT, "rules"))
-from analysis import cost  # noqa: E402
-import scales  # noqa: E402
-import scenes  # noqa: E402
+
 
 SOAK = dict(events=1.000053461e9, sim_time=107.5, grains=43200, rate=4.0e5)
 

@@ -1,6 +1,6 @@
 """Fig. 1: the 3D chute and its height profiles (spheres3d_poly01, spheres3d_poly15).
 
-    /usr/bin/python3 figures/fig1_profiles.py --runs DIR --numbers numbers.json --out fig1
+    /usr/bin/python3 -m figures.fig1_profiles --runs DIR --numbers numbers.json --out fig1
 
 (a) grains of the last snapshot of spheres3d_poly01 within |z - L_z/2| < 2a, the whole chute
 and, magnified, a window as wide as the chute at the top of its dense column (top); (b) phi(y),
@@ -11,9 +11,9 @@ import numpy as np
 from matplotlib.collections import EllipseCollection
 from matplotlib.patches import ConnectionPatch, Rectangle
 
-import checks_profiles as cp
-import runs
-import style
+from figures import checks_profiles as cp
+from figures import runs
+from figures import style
 
 SLAB = 2.0  # half-depth of the rendered slab, a
 

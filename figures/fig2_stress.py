@@ -1,6 +1,6 @@
 """Fig. 2: shear stress and velocity across the chute (spheres3d_poly15, /observers/width).
 
-    /usr/bin/python3 figures/fig2_stress.py --runs DIR --numbers numbers.json --out fig2
+    /usr/bin/python3 -m figures.fig2_stress --runs DIR --numbers numbers.json --out fig2
 
 (a) P_xy(x) at the glass heights h = 50, 100, 150, 200 (filled markers, style.series 0-3); (b)
 v_y(x) there and in the fluid (open black squares: the width window nearest the centre of the fluid
@@ -9,8 +9,8 @@ Glass heights are those of a 400a chute, scaled by L_y / 400 in shorter ones.
 """
 import numpy as np
 
-import runs
-import style
+from figures import runs
+from figures import style
 
 RUN = "spheres3d_poly15"
 GLASS, FLUID = (50, 100, 150, 200), 280

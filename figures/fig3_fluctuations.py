@@ -1,6 +1,6 @@
 """Fig. 3: velocity fluctuations against flow velocity in the glass, one point per sieve p.
 
-    /usr/bin/python3 figures/fig3_fluctuations.py --runs DIR --numbers numbers.json --out fig3
+    /usr/bin/python3 -m figures.fig3_fluctuations --runs DIR --numbers numbers.json --out fig3
 
 Each sweep run is averaged over the slabs of its glass (numbers glass_y, else the slabs with phi
 within 0.02 of its maximum): stars dv = (dv_x^2 + dv_y^2 + dv_z^2)^(1/2), triangles dv = dv_y,
@@ -12,8 +12,8 @@ markers: points without a glass by measure.py's rule (left out of the fits).
 """
 import numpy as np
 
-import runs
-import style
+from figures import runs
+from figures import style
 
 SERIES = (("full", "*", r"$\delta v=(\delta v_x^2+\delta v_y^2+\delta v_z^2)^{1/2}$", 5, "-",
            style.COLOURS[0]),

@@ -1,6 +1,6 @@
 """Fig. 4: collision-time distributions N(tau), counts per unit tau (unnormalized).
 
-    /usr/bin/python3 figures/fig4_collision_times.py --runs DIR --numbers numbers.json --out fig4
+    /usr/bin/python3 -m figures.fig4_collision_times --runs DIR --numbers numbers.json --out fig4
 
 (a) semi-log, fluid region of spheres3d_poly15 over SPAN fitted tau0 (inset: every interval),
 with the exponential fitted to all the intervals and to the KS-chosen tail,
@@ -15,8 +15,8 @@ A = n_tail (alpha-1) / (xmin^(1-alpha) - xmax^(1-alpha)).
 """
 import numpy as np
 
-import runs
-import style
+from figures import runs
+from figures import style
 
 GEOMS = (("disks", "-.", 1), ("spheres2d", ":", 3), ("spheres3d", "-", 0))  # line, colour
 SPAN, PER_TAU0 = 12, 5

@@ -1,6 +1,6 @@
 """Fig. 5: impulses and collision times in the glass of spheres2d_poly15 ("spheres in 2D").
 
-    /usr/bin/python3 figures/fig5_impulses.py --runs DIR --numbers numbers.json --out fig5
+    /usr/bin/python3 -m figures.fig5_impulses --runs DIR --numbers numbers.json --out fig5
 
 (a) counts of (tau, |J|) on log bins, |J| of the collision that ends the interval, with the
 cut-off J_c; (b) P(|J|) = n / (n_tot dJ), semi-log, with the exponential tail
@@ -10,8 +10,8 @@ between a grain's collisions above J_c (reading B), fits over the fixed tau wind
 """
 import numpy as np
 
-import runs
-import style
+from figures import runs
+from figures import style
 
 RUN = "spheres2d_poly15"
 

@@ -3,20 +3,17 @@ versus wall-clock time, with the 1/sqrt(T) expectation and the fitted model; (e)
 per simulated time unit against the number of grains; (f) speed-up against bias for each shortcut;
 (g) N(tau) in the glass under the TC model against the exact runs, t_c marked.
 
-    /usr/bin/python3 figures/figS1_accuracy.py --study paper/data/accuracy.json --out PREFIX
+    /usr/bin/python3 -m figures.figS1_accuracy --study paper/data/accuracy.json --out PREFIX
 """
 import argparse
 import json
-import os
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import style  # noqa: E402
-from analysis import cost  # noqa: E402
-from analysis.binning import centres  # noqa: E402
+from figures import style
+from figures.analysis import cost
+from figures.analysis.binning import centres
+
 
 MARK = {"alpha": "o", "phi": "s", "wall": "^"}
 SHORT = {"alpha": r"$\alpha$", "phi": r"$\phi$", "wall": "wall share"}

@@ -3,24 +3,24 @@ restitution (constant mu, spheres in 2D) beside Eq. 2; (b) alpha against the rad
 (c) N(tau) in the most and the least ordered region of the dense column of one run (bond
 order, figures/order.py); (d) N(tau) of the three geometries' glass against tau / <tau>.
 
-    /usr/bin/python3 figures/figS2_claims.py --data paper/data --out results/committed/figures/figS2
+    /usr/bin/python3 -m figures.figS2_claims --data paper/data --out results/committed/figures/figS2
 """
 import argparse
 import math
 import os
-import sys
 
+
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import claims_experiments as ce
+from figures import runs
+from figures import style
+from figures.analysis.binning import centres
+from figures.claims_rules import GEOMETRIES, glass_region
+from figures.published import ALPHA_GLASS, TAU_WINDOW
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import claims_experiments as ce  # noqa: E402
-import runs  # noqa: E402
-import style  # noqa: E402
-from analysis.binning import centres  # noqa: E402
-from claims_rules import GEOMETRIES, glass_region  # noqa: E402
-from published import ALPHA_GLASS, TAU_WINDOW  # noqa: E402
+
 
 ORDER_RUN = "spheres3d_mono"  # the run of panel (c): ordered and disordered glass regions
 
@@ -87,8 +87,8 @@ def column_order(d, run):
     """{region: ordered fraction} of the regions inside the dense column (profile phi > 0.5 at
     the region's centre), from the first seed's final state."""
     import numpy as np
-    import order
-    from claims_rules import ORDER, ORDER_HALF
+    from figures import order
+    from figures.claims_rules import ORDER, ORDER_HALF
     prof = cp.profile(d, run)
     path = runs.seed_files(d, run)[0]
     got = order.ordered(path, ORDER)

@@ -1,20 +1,18 @@
 """Fig. S3, the size study (figures/size_study.py): each published number of the 3D chute against
 the chute's width W, with the fit q_inf + c / W and the letter's tolerance; and its table.
 
-    /usr/bin/python3 figures/figS3_size.py --study results/committed/numbers/size.json \
+    /usr/bin/python3 -m figures.figS3_size --study results/committed/numbers/size.json \
         --out results/committed/figures/figS3 --table paper/generated/size_table.tex
 """
 import argparse
 import json
 import os
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import style  # noqa: E402
-from published import CHECKS  # noqa: E402
+from figures import style
+from figures.published import CHECKS
+
 
 NAMES = dict(freefall_accel="free-fall acceleration (g)", wall_weight="wall share, face momenta",
              wall_weight_local="wall share, local", phi_glass_poly15=r"$\phi$ in the glass",

@@ -1,7 +1,7 @@
 """Fig. S4: the headline readings against the plug speed, every committed run under each re-entry
 rule (figures/flux.py), with the letter's tolerance as a grey band.
 
-    /usr/bin/python3 figures/figS4_flux.py --line results/committed/numbers/flux.json \
+    /usr/bin/python3 -m figures.figS4_flux --line results/committed/numbers/flux.json \
         --capped results/committed/capped/numbers/flux.json --out results/committed/figures/figS4 \
         [--tex paper/generated/flux.tex]
 
@@ -21,9 +21,9 @@ import os
 
 import numpy as np
 
-import flux
-import style
-from published import CHECKS
+from figures import flux
+from figures import style
+from figures.published import CHECKS
 
 PANELS = (  # (reading, axis label, published check or None)
     ("alpha_window", r"$\alpha$, $\tau\in[0.01,0.1]$", "alpha_window_spheres3d"),

@@ -1,7 +1,7 @@
 """The headline readings of every run of a directory against its plug speed and flux: each run
 (one file, one seed) read alone, with the rules of measure.py and the published checks.
 
-    /usr/bin/python3 figures/flux.py --runs paper/data paper/data/flux2d/* \
+    /usr/bin/python3 -m figures.flux --runs paper/data paper/data/flux2d/* \
         --out results/committed/numbers/flux.json
 
 Per run: geometry, sieve p, the sieve's outcome (figures/rules_summary.py: reflected fraction,
@@ -14,19 +14,17 @@ import argparse
 import math
 import os
 import re
-import sys
 import tempfile
 import tomllib
 
 import h5py
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import measure  # noqa: E402
-import rules_summary  # noqa: E402
-from published import TAU_WINDOW  # noqa: E402
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import measure
+from figures import rules_summary
+from figures.published import TAU_WINDOW
+
 
 NAME = re.compile(r"^(?P<run>.+)_s(?P<seed>\d+)\.h5$")
 READ = ("disks_poly15", "spheres2d_poly15", "spheres3d_poly15", "sweep16_p")

@@ -2,7 +2,7 @@
 after the warm-up, paper/data/length/<rule>/) against the same seed of the committed runs (1,500
 time units, paper/data/ and paper/data/capped/), read alike:
 
-    /usr/bin/python3 figures/length.py [--tex paper/generated/length_table.tex]
+    /usr/bin/python3 -m figures.length [--tex paper/generated/length_table.tex]
 
 Readings (measure.py's, on one file each): alpha over published.TAU_WINDOW and the KS-chosen tail
 alpha in the glass region, the change of slope across the best decade, phi of the glass and the
@@ -11,15 +11,15 @@ side walls' share of the weight.
 import argparse
 import math
 import os
-import sys
 import tempfile
+
+from figures import checks_profiles as cp
+from figures import measure
+from figures.published_rules import DATA
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-import checks_profiles as cp  # noqa: E402
-import measure  # noqa: E402
-from published_rules import DATA  # noqa: E402
+
 
 LENGTH = os.path.join(ROOT, "paper", "data", "length")
 READINGS = (("alpha_window", r"$\alpha$, $\tau\in[0.01,0.1]$"),

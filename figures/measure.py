@@ -1,7 +1,7 @@
 """Measures the numbers of one figure from its reduced runs and sets them beside the published
 ones (figures/published.py). Writes numbers.json (schema in figures/runs.py's readers):
 
-    /usr/bin/python3 figures/measure.py --figure fig4 --runs DIR --scale quick --out fig4.json
+    /usr/bin/python3 -m figures.measure --figure fig4 --runs DIR --scale quick --out fig4.json
 
 A check's `pass` is true or false when the value could be measured, null when it could not (too
 few counts or slabs: expected at the smoke scale).
@@ -10,18 +10,15 @@ import argparse
 import json
 import math
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "rules"))
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import rules_summary  # noqa: E402
-import runs  # noqa: E402
-import h5py  # noqa: E402
-from published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance  # noqa: E402
-from scales import FIGURE_RUNS  # noqa: E402
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import rules_summary
+from figures import runs
+import h5py
+from figures.published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance
+from rules.scales import FIGURE_RUNS
+
 
 GEOMETRIES = ("disks", "spheres2d", "spheres3d")
 

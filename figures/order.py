@@ -1,7 +1,7 @@
 """Bond-orientational order of a run's final state (/snapshot of a reduced file, figures/reduce.py):
 which grains sit in a crystal-like neighbourhood, and how ordered each collision-time region is.
 
-    /usr/bin/python3 figures/order.py RUN.h5 [RUN.h5 ...]   prints the ordered fraction per region
+    /usr/bin/python3 -m figures.order RUN.h5 [RUN.h5 ...]   prints the ordered fraction per region
 
 Neighbours of grain i: grains j with |r_ij| < NEIGHBOUR (R_i + R_j) (minimum image along periodic
 axes is not needed: the chutes' x and z faces are walls). Grains in the sieve's waiting line are
@@ -22,7 +22,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 from scipy.special import sph_harm
 
-import runs
+from figures import runs
 
 L = 6
 
@@ -117,7 +117,7 @@ def fraction_near(r, mask, centre, half):
 
 
 def main(paths):
-    from claims_rules import ORDER, ORDER_HALF
+    from figures.claims_rules import ORDER, ORDER_HALF
     for p in paths:
         got = ordered(p, ORDER)
         if got is None:

@@ -1,7 +1,7 @@
 """Plans a run: its wall-clock time on this machine, the run length each error target needs, and
 which shortcuts are safe, from the accuracy study's measured models (figures/analysis/cost.py):
 
-    /usr/bin/python3 figures/plan.py SCENE.toml --target alpha=0.05 [--target phi=2e-4 ...]
+    /usr/bin/python3 -m figures.plan SCENE.toml --target alpha=0.05 [--target phi=2e-4 ...]
                                      [--study paper/data/accuracy.json] [--json]
 
 A shortcut is "safe" for a target when its bias, at two standard errors, spends at most half of
@@ -23,9 +23,10 @@ import subprocess
 import sys
 import tomllib
 
+from figures.analysis import cost
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-from analysis import cost  # noqa: E402
+
 
 DEFAULT_STUDY = os.path.join(HERE, "..", "paper", "data", "accuracy.json")
 CHUTE = os.path.join(HERE, "..", "build", "bin", "chute")  # resolves the scene (chute check)

@@ -3,7 +3,7 @@ re-entry"): the folder of each rule's committed long runs, the deviations under 
 re-entry, and deviation(key, rule) for both. The checks, tolerances and readings are those of
 figures/published.py, the same for both rules; its DEVIATIONS and CAUSE are the line's.
 """
-from published import CHECKS, CURVATURE, CURVED, SUSPECTED, UNKNOWN
+from figures.published import CHECKS, CURVATURE, CURVED, SUSPECTED, UNKNOWN
 
 RULES = ("line", "capped")
 DATA = {"line": "paper/data", "capped": "paper/data/capped"}

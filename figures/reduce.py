@@ -1,6 +1,6 @@
 """Reduces a run's HDF5 file to what the figures and checks read, small enough to commit.
 
-    /usr/bin/python3 figures/reduce.py RUN.h5 OUT.h5
+    /usr/bin/python3 -m figures.reduce RUN.h5 OUT.h5
 
 Kept: the root attributes (the layout version `format` included, when the run has it), /run
 (attributes, the resolved scene included), /faces, /observers/profiles (with its time blocks,

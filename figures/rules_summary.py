@@ -4,23 +4,23 @@ mean over the glass of the profiles, h = 50-200 in the 400a chute) and the packi
 the stream above the column (h = 300-360). Every number the article and docs/model.md quote for
 the two rules comes from here.
 
-    /usr/bin/python3 figures/rules_summary.py [--tex paper/generated/rules.tex]
+    /usr/bin/python3 -m figures.rules_summary [--tex paper/generated/rules.tex]
 
 It reads paper/data/ (the line) and paper/data/capped/ (the capped re-entry), prints a table, and
 with --tex writes \\info@rule_<rule>_<run>_<reading> macros for the article.
 """
 import argparse
 import os
-import sys
 import tomllib
 
 import h5py
 import numpy as np
 
+from figures.published_rules import DATA, RULES
+from figures.runs import seed_files
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from published_rules import DATA, RULES  # noqa: E402
-from runs import seed_files  # noqa: E402
+
 
 RUNS = ["disks_poly15", "spheres2d_poly15", "spheres3d_poly15", "sweep16_p0.1", "sweep16_p0.9"]
 GLASS, STREAM = (50.0, 200.0), (300.0, 360.0)  # heights in the 400a chute

@@ -2,7 +2,7 @@
 a Student-t interval over the seeds and a verdict that says "not settled" when a bound of the
 tolerance lies inside the interval (docs/model.md, "Error bars over seeds"):
 
-    /usr/bin/python3 figures/seeds.py --runs paper/data --out results/committed/numbers/seeds.json
+    /usr/bin/python3 -m figures.seeds --runs paper/data --out results/committed/numbers/seeds.json
 
 Interval: mean +- t(0.975, n - 1) se over the n seeds that measured the reading, with
 se = max(sd / sqrt(n), sqrt(mean(err_i^2) / n)): the spread between seeds, or the within-run
@@ -11,18 +11,16 @@ errors err_i where those are larger. Seeds are independent realizations (own see
 import argparse
 import math
 import os
-import sys
 import tempfile
 
 import numpy as np
 from scipy import stats
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_profiles as cp  # noqa: E402
-import measure  # noqa: E402
-import runs  # noqa: E402
-from published import CHECKS  # noqa: E402
+from figures import checks_profiles as cp
+from figures import measure
+from figures import runs
+from figures.published import CHECKS
+
 
 LEVEL = 0.95
 # The headline checks and the run each is read on.

@@ -2,23 +2,23 @@
 from the committed 16a runs (paper/data/) and the claim variants claim_width08/24/32
 (paper/data/claims/), each fitted as q(W) = q_inf + c / W; the rule is in claims_rules.py (SIZE_*).
 
-    /usr/bin/python3 figures/size_study.py --data paper/data \\
+    /usr/bin/python3 -m figures.size_study --data paper/data \\
         --out results/committed/numbers/size.json
 """
 import argparse
 import json
 import math
 import os
-import sys
 
 import numpy as np
 
+from figures import measure
+from figures import runs
+from figures.claims_rules import COLUMN_PHI, SIZE_NUMBERS, SIZE_WIDTHS
+from figures.published import CHECKS
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import measure  # noqa: E402
-import runs  # noqa: E402
-from claims_rules import COLUMN_PHI, SIZE_NUMBERS, SIZE_WIDTHS  # noqa: E402
-from published import CHECKS  # noqa: E402
+
 
 RUN = "spheres3d_poly15"
 
@@ -49,7 +49,7 @@ def measure_width(d):
 def column_state(d):
     """(has a column, glass phi, mean grains in the sieve's waiting line / N) of the 3D chute in
     folder d: a width whose glass phi is below COLUMN_PHI has no column (claims_rules.py)."""
-    import checks_profiles as cp
+    from figures import checks_profiles as cp
     import h5py
     prof = cp.profile(d, RUN)
     phi = cp.phi_glass(prof)[0] if prof is not None else math.nan

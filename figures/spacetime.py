@@ -2,7 +2,7 @@
 v_y(y, t) from its profiles in time blocks (`[observe.profiles] block`, docs/output.md), to see a
 column form, drain or hold.
 
-    /usr/bin/python3 figures/spacetime.py RUN.h5 --out PREFIX
+    /usr/bin/python3 -m figures.spacetime RUN.h5 --out PREFIX
 
 RUN.h5 is a run or reduced file; writes PREFIX.pdf and PREFIX.png. Block j is drawn over
 [t_j, t_j + block] and slab k over [k dy, (k + 1) dy], so a partial last block or slab is drawn
@@ -14,8 +14,8 @@ import sys
 import numpy as np
 from matplotlib import colormaps
 
-import runs
-import style
+from figures import runs
+from figures import style
 
 
 def draw(blocks):

@@ -1,6 +1,6 @@
 """Writes the paper's generated inputs from the measurements:
 
-    /usr/bin/python3 figures/tables.py --scale quick --figure-numbers results/quick/numbers \
+    /usr/bin/python3 -m figures.tables --scale quick --figure-numbers results/quick/numbers \
         --committed results/committed/numbers \
         --committed-capped results/committed/capped/numbers --figures ../results/quick/figures/ \
         --timings paper/data/timings.json --out paper/generated
@@ -18,13 +18,10 @@ import glob
 import json
 import math
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rules"))
-from published import CHECKS  # noqa: E402
-from published_rules import deviation  # noqa: E402
-from scales import SCALES  # noqa: E402
+from figures.published import CHECKS
+from figures.published_rules import deviation
+from rules.scales import SCALES
 
 
 def load(directory):

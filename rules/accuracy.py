@@ -1,7 +1,7 @@
 """The accuracy study: what each headline result's error costs in wall-clock time here.
 
-    /usr/bin/python3 rules/accuracy.py warm NAME SEED OUT.toml    scene of a warm state
-    /usr/bin/python3 rules/accuracy.py point NAME SEED OUT.toml   scene of a grid run
+    /usr/bin/python3 -m rules.accuracy warm NAME SEED OUT.toml    scene of a warm state
+    /usr/bin/python3 -m rules.accuracy point NAME SEED OUT.toml   scene of a grid run
 
 Each grid run starts from a warm state (`[state] file`, the final grains of a warm-up run of its
 own seed) and measures for T after it, so a short run costs its T only and the grid's seeds are
@@ -18,8 +18,7 @@ T = 50 after SHORTCUT_WARMUP against the exact run of the same seed, warm-up and
 import pathlib
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import scenes  # noqa: E402
+from rules import scenes
 
 SEEDS = [1, 2, 3, 4]
 GRID_SEED = 1000          # grid runs draw from seed GRID_SEED + s, not the warm-up's stream again

@@ -2,8 +2,8 @@
 #   snakemake --cores 2 accuracy      re-runs the grid and rewrites paper/data/accuracy.json
 # The paper and the planner read the committed paper/data/accuracy.json through ancient().
 import os
-from accuracy import POINTS, REFERENCES as ACCURACY_REFERENCES  # noqa: E402
-from accuracy import run_files as accuracy_runs, warm_files as accuracy_warm  # noqa: E402
+from rules.accuracy import POINTS, REFERENCES as ACCURACY_REFERENCES
+from rules.accuracy import run_files as accuracy_runs, warm_files as accuracy_warm
 
 ACC = "results/accuracy"
 
@@ -28,7 +28,7 @@ rule accuracy_scene:
     conda:
         CONDA
     shell:
-        "{params.py} rules/accuracy.py {wildcards.kind} {wildcards.name} {wildcards.seed} {output} "
+        "{params.py} -m rules.accuracy {wildcards.kind} {wildcards.name} {wildcards.seed} {output} "
         "> {log} 2>&1"
 
 
@@ -76,7 +76,7 @@ rule accuracy_reduce:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} {input.run} {output} > {log} 2>&1"
+        "{params.py} -m figures.reduce {input.run} {output} > {log} 2>&1"
 
 
 # Writes paper/data/accuracy.json (committed; no rule has it as output, so nothing re-runs the
@@ -100,7 +100,7 @@ rule accuracy_collect:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs {params.reduced} --out paper/data/accuracy.json "
+        "{params.py} -m figures.collect_accuracy --runs {params.reduced} --out paper/data/accuracy.json "
         "> {log} 2>&1"
 
 
@@ -120,7 +120,7 @@ rule figure_accuracy:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --study {input.study} --out results/committed/figures/figS1 "
+        "{params.py} -m figures.figS1_accuracy --study {input.study} --out results/committed/figures/figS1 "
         "> {log} 2>&1"
 
 
@@ -140,4 +140,4 @@ rule accuracy_generated:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --study {input.study} --out paper/generated > {log} 2>&1"
+        "{params.py} -m figures.accuracy_tables --study {input.study} --out paper/generated > {log} 2>&1"

@@ -36,7 +36,7 @@ rule reduce_claims:
     shell:
         "(for f in {input.runs}; do v=$(basename $(dirname $(dirname $f))); "
         "mkdir -p paper/data/claims/$v && "
-        "{params.py} {input.script} $f paper/data/claims/$v/$(basename $f) || exit 1; done) "
+        "{params.py} -m figures.reduce $f paper/data/claims/$v/$(basename $f) || exit 1; done) "
         "> {log} 2>&1"
 
 
@@ -66,7 +66,7 @@ rule claims_generated:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --data paper/data --committed results/committed/numbers "
+        "{params.py} -m figures.claims --data paper/data --committed results/committed/numbers "
         "--out paper/generated > {log} 2>&1"
 
 
@@ -87,7 +87,7 @@ rule size_study:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --data paper/data --out {output} > {log} 2>&1"
+        "{params.py} -m figures.size_study --data paper/data --out {output} > {log} 2>&1"
 
 
 rule figure_size:
@@ -106,7 +106,7 @@ rule figure_size:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --study {input.study} --out results/committed/figures/figS3 "
+        "{params.py} -m figures.figS3_size --study {input.study} --out results/committed/figures/figS3 "
         "--table {output.table} > {log} 2>&1"
 
 
@@ -129,5 +129,5 @@ rule figure_claims:
     conda:
         CONDA
     shell:
-        "{params.py} figures/figS2_claims.py --data paper/data --out results/committed/figures/figS2 "
+        "{params.py} -m figures.figS2_claims --data paper/data --out results/committed/figures/figS2 "
         "> {log} 2>&1"

@@ -13,8 +13,8 @@ import math
 import pathlib
 import sys
 
-import scales
-import scenes
+from rules import scales
+from rules import scenes
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 STUDY = ROOT / "paper" / "data" / "accuracy.json"
@@ -24,8 +24,7 @@ STUDY = ROOT / "paper" / "data" / "accuracy.json"
 def _model():
     """(study, cost model), or None when either cannot be had."""
     try:
-        sys.path.insert(0, str(ROOT / "figures"))
-        from analysis import cost
+        from figures.analysis import cost
         with open(STUDY) as f:
             study = json.load(f)
         return study, cost.CostModel(study, study["runs"])

@@ -1,15 +1,16 @@
 # Shared by the files of rules/ - the interpreter, the scale, the variant, the runs of a figure, the
 # committed long runs of a figure.
+# rules/ and figures/ are packages of the repository root, which snakemake puts on sys.path (the
+# Snakefile's folder); the scripts run as modules from there (`{params.py} -m figures.measure`).
 import glob
 import sys
 
-sys.path.insert(0, str(Path(workflow.basedir) / "rules"))
-import scales  # noqa: E402
+from rules import scales
 
 scales.use(config)  # the scales and variants of config/config.yaml, --config and --configfile
-from scales import SCALES, VARIANTS, FIGURE_RUNS, RUNS, all_runs, present, run_files, seeds  # noqa: E402
-from scales import settings_json, tree_parts, variant_files, variant_runs  # noqa: E402
-import cluster  # noqa: E402
+from rules.scales import SCALES, VARIANTS, FIGURE_RUNS, RUNS, all_runs, present, run_files, seeds
+from rules.scales import settings_json, tree_parts, variant_files, variant_runs
+from rules import cluster
 
 # The interpreter of the scripts: Snakemake's own (Debian's, with numpy and h5py), or under
 # --use-conda the environment's `python`.
@@ -40,6 +41,17 @@ COMMITTED = {"committed": "paper/data", "committed/capped": "paper/data/capped"}
 
 # The runs of the headline readings read seed by seed (figures/seeds.py).
 HEADLINE_RUNS = ("disks_poly15", "spheres2d_poly15", "spheres3d_poly15")
+
+
+def figure_script(w):
+    """figures/figN_*.py, the drawing of figure N."""
+    return next(str(p.relative_to(workflow.basedir))
+                for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py"))
+
+
+def figure_module(w):
+    """The module of the drawing of figure N (figures.figN_...), run with `python -m`."""
+    return ".".join(Path(figure_script(w)).with_suffix("").parts)
 
 
 def committed_dir(w):

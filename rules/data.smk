@@ -21,7 +21,7 @@ rule reduce_data:
     conda:
         CONDA
     shell:
-        "(for f in {input.runs}; do {params.py} {input.script} $f paper/data/$(basename $f) "
+        "(for f in {input.runs}; do {params.py} -m figures.reduce $f paper/data/$(basename $f) "
         "|| exit 1; done) > {log} 2>&1"
 
 
@@ -44,7 +44,7 @@ rule measure_committed:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --figure {wildcards.fig} --runs {params.data} "
+        "{params.py} -m figures.measure --figure {wildcards.fig} --runs {params.data} "
         "--scale {params.long} --out {output} > {log} 2>&1"
 
 
@@ -69,7 +69,7 @@ rule reduce_data_capped:
     conda:
         CONDA
     shell:
-        "(mkdir -p paper/data/capped && for f in {input.runs}; do {params.py} {input.script} $f "
+        "(mkdir -p paper/data/capped && for f in {input.runs}; do {params.py} -m figures.reduce $f "
         "paper/data/capped/$(basename $f) || exit 1; done) > {log} 2>&1"
 
 
@@ -89,4 +89,4 @@ rule length_table:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --tex {output} > {log} 2>&1"
+        "{params.py} -m figures.length --tex {output} > {log} 2>&1"

@@ -26,7 +26,7 @@ rule measure:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --figure {wildcards.fig} --runs results/{wildcards.scale}/reduced "
+        "{params.py} -m figures.measure --figure {wildcards.fig} --runs results/{wildcards.scale}/reduced "
         "--scale {wildcards.scale} --out {output} > {log} 2>&1"
 
 
@@ -44,7 +44,7 @@ rule provenance:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} record --figure {wildcards.fig} --scale {wildcards.scale} "
+        "{params.py} -m figures.provenance record --figure {wildcards.fig} --scale {wildcards.scale} "
         "--label 'scale: {wildcards.scale}' --out {output} {input.runs} > {log} 2>&1"
 
 
@@ -52,8 +52,7 @@ rule figure:
     input:
         runs=lambda w: run_files(w.scale, w.fig),
         numbers="results/{scale}/numbers/{fig}.json",
-        script=lambda w: next(str(p.relative_to(workflow.basedir))
-                              for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
+        script=figure_script,
         provenance="results/{scale}/numbers/provenance_{fig}.json",
         style="figures/style.py",
         loading="figures/runs.py",
@@ -64,10 +63,11 @@ rule figure:
         "results/{scale}/logs/{fig}.log",
     params:
         py=PY,
+        module=figure_module,
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs results/{wildcards.scale}/reduced --numbers {input.numbers} "
+        "{params.py} -m {params.module} --runs results/{wildcards.scale}/reduced --numbers {input.numbers} "
         "--out results/{wildcards.scale}/figures/{wildcards.fig} > {log} 2>&1"
 
 
@@ -88,7 +88,7 @@ rule provenance_committed:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} record --figure {wildcards.fig} --scale {params.long} "
+        "{params.py} -m figures.provenance record --figure {wildcards.fig} --scale {params.long} "
         "--label '{params.label}' --out {output} {input.runs} > {log} 2>&1"
 
 
@@ -97,8 +97,7 @@ rule figure_committed:
         runs=committed_runs,
         numbers="results/{committed}/numbers/{fig}.json",
         provenance="results/{committed}/numbers/provenance_{fig}.json",
-        script=lambda w: next(str(p.relative_to(workflow.basedir))
-                              for p in Path(workflow.basedir, "figures").glob(f"{w.fig}_*.py")),
+        script=figure_script,
         style="figures/style.py",
         loading="figures/runs.py",
     output:
@@ -108,9 +107,10 @@ rule figure_committed:
         "results/{committed}/logs/{fig}.log",
     params:
         py=PY,
+        module=figure_module,
         data=committed_dir,
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs {params.data} --numbers {input.numbers} "
+        "{params.py} -m {params.module} --runs {params.data} --numbers {input.numbers} "
         "--out results/{wildcards.committed}/figures/{wildcards.fig} > {log} 2>&1"

@@ -30,7 +30,7 @@ rule flux_committed:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs {params.dirs} --out {output} > {log} 2>&1"
+        "{params.py} -m figures.flux --runs {params.dirs} --out {output} > {log} 2>&1"
 
 
 rule figure_flux:
@@ -50,7 +50,7 @@ rule figure_flux:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --line {input.line} --capped {input.capped} "
+        "{params.py} -m figures.figS4_flux --line {input.line} --capped {input.capped} "
         "--out results/committed/figures/figS4 --tex {output.tex} > {log} 2>&1"
 
 
@@ -74,4 +74,4 @@ rule seeds_committed:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --runs {params.data} --out {output} > {log} 2>&1"
+        "{params.py} -m figures.seeds --runs {params.data} --out {output} > {log} 2>&1"

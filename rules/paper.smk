@@ -35,14 +35,14 @@ rule generated:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} --scale {params.scale} "
+        "{params.py} -m figures.tables --scale {params.scale} "
         "--figure-numbers results/{params.scale}/numbers --committed results/committed/numbers "
         "--committed-capped results/committed/capped/numbers "
         "--figures ../results/{params.scale}/figures/ "
         "--timings {input.timings} --out paper/generated > {log} 2>&1 && "
-        "{params.py} {input.provenance} tex --figures ../results/committed/figures "
+        "{params.py} -m figures.provenance tex --figures ../results/committed/figures "
         "--label 'committed long runs' --setup {output.setup} --out {output.figures} >> {log} 2>&1 && "
-        "{params.py} {input.rules_script} --tex {output.rules} >> {log} 2>&1"
+        "{params.py} -m figures.rules_summary --tex {output.rules} >> {log} 2>&1"
 
 
 rule paper:
@@ -70,7 +70,7 @@ rule paper:
     conda:
         CONDA
     shell:
-        "{params.py} {input.provenance} pdfinfo --out paper/generated/pdfinfo.tex > {log} 2>&1 && "
+        "{params.py} -m figures.provenance pdfinfo --out paper/generated/pdfinfo.tex > {log} 2>&1 && "
         "cd paper && SOURCE_DATE_EPOCH=$(git log -1 --format=%ct 2>/dev/null || echo 0) "
         "FORCE_SOURCE_DATE=1 latexmk -pdf -interaction=nonstopmode -halt-on-error main.tex "
         ">> ../{log} 2>&1"

@@ -1,7 +1,7 @@
 """Writes the scene of one workflow run: a scene of sim/scenes/paper/ resized to a scale, with the
 observers the figures read.
 
-    /usr/bin/python3 rules/scenes.py RUN SCALE SEED OUT.toml [SETTINGS]
+    /usr/bin/python3 -m rules.scenes RUN SCALE SEED OUT.toml [SETTINGS]
 
 SETTINGS is the JSON of scales.settings(RUN, SCALE, SEED[, variant]) (the workflow passes it, so a
 scene depends on the values of config/config.yaml it reads, not on the file); without it they are
@@ -28,8 +28,7 @@ import tomllib
 
 import tomli_w
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import scales  # noqa: E402
+from rules import scales
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PAPER_HEIGHT = 400.0

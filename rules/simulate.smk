@@ -45,7 +45,7 @@ rule scene:
     conda:
         CONDA
     shell:
-        "{params.py} rules/scenes.py {wildcards.run} {params.scale} {wildcards.seed} {output} "
+        "{params.py} -m rules.scenes {wildcards.run} {params.scale} {wildcards.seed} {output} "
         "{params.settings:q} > {log} 2>&1"
 
 
@@ -97,7 +97,7 @@ rule reduce:
     conda:
         CONDA
     shell:
-        "{params.py} {input.script} {input.run} {output} > {log} 2>&1"
+        "{params.py} -m figures.reduce {input.run} {output} > {log} 2>&1"
 
 
 # snakemake --cores 2 variant --config scale=smoke variant=NAME

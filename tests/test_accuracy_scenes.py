@@ -3,15 +3,15 @@ and each grid scene started from a stand-in warm state of its warm-up's box (a r
 with no warm-up), which also shows the grid changes only what its point names."""
 import os
 import subprocess
-import sys
 import tomllib
 
 import pytest
 
+from rules import accuracy as design
+from rules import scenes
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "rules"))
-import accuracy as design  # noqa: E402
-import scenes  # noqa: E402
+
 
 CHUTE = os.path.join(ROOT, "build", "bin", "chute")
 pytestmark = pytest.mark.skipif(not os.path.exists(CHUTE), reason="build/bin/chute not built")

@@ -4,15 +4,12 @@ Samples are drawn with fixed seeds from pure, truncated and exponentially cut-of
 from exponentials and from a lognormal body joined to a power-law tail, and binned on the
 simulator's logarithmic edges (20 per decade from 1e-8 to 1e4). Each test states its tolerance.
 """
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 
-from figures.analysis import (block_bootstrap, centres, combine,  # noqa: E402
+from figures.analysis import (block_bootstrap, centres, combine,
                               compare_exponential_power_law, density, fit_exponential_binned,
                               fit_power_law_binned, fit_power_law_cutoff_binned,
                               fit_power_law_samples, local_slope, log_density, plateau, rebin,
@@ -362,8 +359,7 @@ def body_then_exponential(rng, j0, scale, n):
 
 @pytest.mark.parametrize("j0", [0.3, 0.5, 1.0])
 def test_tail_start_finds_the_start_of_the_exponential(j0):
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
-    import checks_collisions as cc
+    from figures import checks_collisions as cc
     c = hist(body_then_exponential(np.random.default_rng(3), j0, 0.2, 200_000), IMPULSE_EDGES)
     (k, ex, _), _, how = cc.tail_start(IMPULSE_EDGES, c)
     # the first edge at or above j0 (20 per decade), and the tail's scale within 3 errors
@@ -373,8 +369,7 @@ def test_tail_start_finds_the_start_of_the_exponential(j0):
 
 
 def test_tail_start_of_a_pure_exponential_is_its_lowest_edge():
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
-    import checks_collisions as cc
+    from figures import checks_collisions as cc
     c = hist(np.random.default_rng(4).exponential(0.2, 100_000), IMPULSE_EDGES)
     (k, ex, _), mode, how = cc.tail_start(IMPULSE_EDGES, c)
     assert how == "ks_test" and c[k:].sum() / c.sum() > 0.999
@@ -382,8 +377,7 @@ def test_tail_start_of_a_pure_exponential_is_its_lowest_edge():
 
 
 def test_window_fit_without_blocks_gives_the_asymptotic_error():
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
-    import checks_collisions as cc
+    from figures import checks_collisions as cc
     rng = np.random.default_rng(5)
     x = pareto(rng, 2.5, 1e-3, 200_000)
     w1 = cc.window_or_fit(EDGES, hist(x), (1e-2, 1e-1))
@@ -396,8 +390,7 @@ def test_window_fit_without_blocks_gives_the_asymptotic_error():
 def test_whole_distribution_judgement():
     """checks_collisions.judge_whole: an exponential sample is judged exponential with its
     scale; a power law of exponent 2.5 above 1e-3 is judged a power law with alpha = 2.5."""
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
-    import checks_collisions as cc
+    from figures import checks_collisions as cc
     rng = np.random.default_rng(6)
     ex = cc.judge_whole(EDGES, hist(rng.exponential(0.04, 100_000)))
     assert ex["preferred"] == "exponential" and abs(ex["scale"] - 0.04) < 3 * ex["scale_err"]
@@ -410,8 +403,7 @@ def test_sweep_slopes_of_a_two_thirds_law():
     """checks_profiles.sweep_slopes: points on dv = 0.3 |v_y|^(2/3) with 1% noise and their
     errors: the all-points slope is 2/3 within its error, each neighbour slope within 3 of its
     errors, and the range spanned is that of the points."""
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "figures"))
-    import checks_profiles as cp
+    from figures import checks_profiles as cp
     rng = np.random.default_rng(8)
     vy = np.array([0.26, 0.5, 0.9, 1.3, 1.7, 2.1])
     err = 0.01 * 0.3 * vy ** (2 / 3)

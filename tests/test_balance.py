@@ -1,11 +1,8 @@
 """analysis.balance on synthetic stress profiles with known gradients."""
-import pathlib
-import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
-from figures.analysis.balance import gradient, local_balance, wall_share  # noqa: E402
+from figures.analysis.balance import gradient, local_balance, wall_share
 
 
 def test_gradient_of_a_line_is_exact():

@@ -1,16 +1,12 @@
 """figures/checkpoint_profile.py on a checkpoint-shaped file of known grains: the packing
 fraction per slab is the grains' volume over the slab's, v_y their mean, in 2D and 3D."""
 import math
-import os
-import sys
 
 import h5py
 import numpy as np
 import pytest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import checkpoint_profile  # noqa: E402
+from figures import checkpoint_profile
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -6,13 +6,13 @@ run have no test here; their entries must name the runs that would decide them. 
 experiments (paper/data/claims/, `snakemake --cores 2 claims`) are read like the committed runs.
 """
 import os
-import sys
 
 import pytest
 
+from figures import claims
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import claims  # noqa: E402
+
 
 DATA = os.path.join(ROOT, "paper", "data")
 
@@ -65,7 +65,7 @@ def test_shared_rule():
 def test_order_command_line_reports_every_region(capsys):
     """figures/order.py's command line: the ordered fraction of the monodisperse 3D column and of
     each of its regions, one line each, fractions in [0, 1]."""
-    import order
+    from figures import order
     path = os.path.join(DATA, "spheres3d_mono_s1.h5")
     order.main([path])
     lines = capsys.readouterr().out.splitlines()
@@ -78,7 +78,7 @@ def test_tail_rules():
     """tail_verdict: inside the tolerance supported, outside by more than 3 errors contradicted,
     else not resolved; seeds_to_decide: the seeds that shrink the error below the distance / 3;
     narrow_3d: 8a 3D chutes only (spheres in 2D are thin in z but not 3D chutes)."""
-    from claims_rules import narrow_3d, seeds_to_decide, tail_verdict
+    from figures.claims_rules import narrow_3d, seeds_to_decide, tail_verdict
     assert tail_verdict(4.0, 0.5) == claims.SUPPORTED
     assert tail_verdict(3.0, 0.1) == claims.CONTRADICTED
     assert tail_verdict(3.7, 0.1) == claims.UNRESOLVED
@@ -93,7 +93,7 @@ def test_tail_rules():
 def test_restitution_reads_seed_1_of_the_like_for_like_baseline():
     """The constant-mu runs are set against seed 1 of claim_eq2tc (Eq. 2, TC, 750 time units),
     not against the committed runs, which stay beside."""
-    import claims_experiments as ce
+    from figures import claims_experiments as ce
     run = "spheres2d_poly15"
     r = ce.restitution(DATA, None)
     with ce.one_seed(ce.variant_dir(DATA, ce.BASELINE), run) as d:
@@ -105,8 +105,8 @@ def test_restitution_reads_seed_1_of_the_like_for_like_baseline():
 
 def test_kurtosis_profile_share_is_a_fraction_of_the_variance():
     """The share of the glass's v_y variance carried by the x-profile of the mean v_y: in (0, 1)."""
-    import claims_committed as cc_
-    import checks_profiles as cp
+    from figures import claims_committed as cc_
+    from figures import checks_profiles as cp
     run = "spheres3d_poly15"
     share = cc_.profile_share(DATA, run, cp.glass_y(cp.profile(DATA, run)))
     assert 0.0 < share < 1.0
@@ -116,7 +116,7 @@ def test_profile_share_of_a_known_profile(tmp_path):
     """Two x-bins with means +-1 and variances 1: the profile carries half the variance; a flat
     mean carries none; heights outside the zone are left out."""
     import h5py
-    import claims_committed as cc_
+    from figures import claims_committed as cc_
     with h5py.File(tmp_path / "r_s1.h5", "w") as f:
         g = f.create_group("observers/width")
         g["heights"] = [10.0, 50.0]

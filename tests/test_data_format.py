@@ -11,18 +11,16 @@ import importlib.util
 import os
 import pathlib
 import subprocess
-import sys
 
 import h5py
 import numpy as np
 import pytest
 
+from figures import reduce
+from figures import runs
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CHUTE = pathlib.Path(os.environ.get("CHUTE_BINARY", ROOT / "build" / "bin" / "chute"))
-sys.path.insert(0, str(ROOT / "figures"))
-
-import reduce  # noqa: E402
-import runs  # noqa: E402
 
 FORMAT = 4
 CT = "observers/collision_times"

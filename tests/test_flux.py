@@ -3,14 +3,13 @@ inside a tolerance along a series, the intersection of several readings, the geo
 and one committed run read alone."""
 import math
 import os
-import sys
 
 import pytest
 
+from figures import figS4_flux
+from figures import flux
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import figS4_flux  # noqa: E402
-import flux  # noqa: E402
 
 
 def series(points):

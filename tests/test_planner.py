@@ -19,14 +19,13 @@ import tomllib
 import numpy as np
 import pytest
 
+from rules import accuracy as design
+from figures.analysis import cost
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-sys.path.insert(0, os.path.join(ROOT, "rules"))
-import accuracy as design  # noqa: E402
-from analysis import cost  # noqa: E402
+
 
 STUDY = os.path.join(ROOT, "paper", "data", "accuracy.json")
-PLAN = os.path.join(ROOT, "figures", "plan.py")
 SCENE = os.path.join(ROOT, "sim", "scenes", "paper", "disks_poly15.toml")
 # Stated before the held-out runs were compared: wall-clock within a factor 1.3 (two runs share the
 # two cores, so a run's time varies by ~10%); rms error within a factor 2 (an rms over four seeds
@@ -99,7 +98,8 @@ def test_held_out_length_error_is_predicted(study, key):
 
 
 def plan(*args):
-    return subprocess.run([sys.executable, PLAN, *args], capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "figures.plan", *args], cwd=ROOT,
+                          capture_output=True, text=True)
 
 
 def test_planner_plans_the_paper_scene():
@@ -167,8 +167,7 @@ def test_planner_gives_no_length_where_the_error_model_fails(study):
 
 def test_planner_reads_the_resolved_scene(tmp_path):
     # the simulator's defaults (chute check), not the planner's: no polydispersity key is 0
-    sys.path.insert(0, os.path.join(ROOT, "figures"))
-    import plan as planner
+    from figures import plan as planner
     if not os.path.exists(planner.CHUTE):
         pytest.skip("build/bin/chute not built")
     assert planner.scene_summary(SCENE)["polydispersity"] == 0.15

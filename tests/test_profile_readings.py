@@ -1,15 +1,12 @@
 """Readings of figures/checks_profiles.py on synthetic profiles: the plug check compares shapes
 and not levels, the stream's load on the column, and the pressure ratio's phi_c."""
 import math
-import os
-import sys
 
 import numpy as np
 import pytest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import checks_profiles as cp  # noqa: E402
+from figures import checks_profiles as cp
+
 
 X = np.linspace(0.5, 15.5, 16)
 SHAPE = 1.0 - 0.2 * ((X - 8.0) / 8.0) ** 2

@@ -11,8 +11,6 @@ import h5py
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCRIPT = os.path.join(ROOT, "figures", "provenance.py")
-sys.path.insert(0, os.path.join(ROOT, "figures"))
 
 
 def git(*args):
@@ -20,8 +18,9 @@ def git(*args):
                           check=True).stdout.strip()
 
 
-def provenance(*args, cwd=ROOT):
-    subprocess.run([sys.executable, SCRIPT, *args], cwd=cwd, check=True)
+def provenance(*args):
+    """figures/provenance.py as the workflow runs it: a module, from the repository root."""
+    subprocess.run([sys.executable, "-m", "figures.provenance", *args], cwd=ROOT, check=True)
 
 
 def tiny_run(path, commit=None):
@@ -61,7 +60,7 @@ def test_record_without_variant_and_the_figure_footer(tmp_path):
                "--out", str(tmp_path / "provenance_fig2.json"), run)
     rec = json.loads((tmp_path / "provenance_fig2.json").read_text())
     assert rec["variant"] == ""
-    import style
+    from figures import style
     label = style.source(str(numbers))
     assert label.startswith("committed long runs (") and rec["describe"] in label
     assert style.source(str(tmp_path / "fig9.json")) is None

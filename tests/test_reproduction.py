@@ -8,16 +8,16 @@ Student-t interval over at least five seeds: they reproduce only if the whole in
 the tolerance, and one that is "not settled" (a bound inside the interval) is a strict xfail too.
 """
 import os
-import sys
 
 import pytest
 
+from figures import seeds
+from figures.compare_data import readings
+from figures.published import CHECKS
+from figures.published_rules import CAUSE_CAPPED, DATA, DEVIATIONS_CAPPED, RULES, deviation
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import seeds  # noqa: E402
-from compare_data import readings  # noqa: E402
-from published import CHECKS  # noqa: E402
-from published_rules import CAUSE_CAPPED, DATA, DEVIATIONS_CAPPED, RULES, deviation  # noqa: E402
+
 
 _MEASURED, _SEEDS = {}, {}
 MIN_SEEDS = 5

@@ -1,12 +1,9 @@
 """analysis.running on synthetic histograms: a pure power law (one slope everywhere) and a
 curved distribution (lognormal: the local exponent ln(x / x0) / sigma^2 + 1 rises steadily)."""
-import pathlib
-import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
-from figures.analysis.running import (best_decade, decade_test, running_alpha,  # noqa: E402
+from figures.analysis.running import (best_decade, decade_test, running_alpha,
                                       window_alpha)
 
 EDGES = 1e-8 * 10 ** (np.arange(241) / 20)

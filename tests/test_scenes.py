@@ -5,16 +5,16 @@ scene built."""
 import json
 import os
 import subprocess
-import sys
 import tomllib
 
 import pytest
 
+from rules import scenes
+from rules import scales
+from rules.scales import SCALES, all_runs
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "rules"))
-import scenes  # noqa: E402
-import scales  # noqa: E402
-from scales import SCALES, all_runs  # noqa: E402
+
 
 CHUTE = os.path.join(ROOT, "build", "bin", "chute")
 CASES = [(scale, run, seed) for scale in SCALES for run, seed in all_runs(scale)]

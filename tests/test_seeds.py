@@ -2,14 +2,13 @@
 seed spread and the within-run errors, and the verdicts at and across a bound."""
 import math
 import os
-import sys
 
 import pytest
 
+from figures import seeds
+from figures.published import CHECKS
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import seeds  # noqa: E402
-from published import CHECKS  # noqa: E402
 
 
 def test_interval_is_the_student_t_interval():

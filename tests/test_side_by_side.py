@@ -4,9 +4,9 @@
   - the start-state scene has the asked packing fraction and chute_bench cube's growth;
   - the .sph conversion halves lengths (the peer's unit is the diameter) and keeps the order.
 """
+import importlib.util
 import math
 import os
-import sys
 import tomllib
 
 import h5py
@@ -14,8 +14,11 @@ import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "sim", "bench"))
-import side_by_side as sbs  # noqa: E402
+# sim/bench/side_by_side.py is a script of the benchmark, not a package: loaded from its path.
+_spec = importlib.util.spec_from_file_location(
+    "side_by_side", os.path.join(ROOT, "sim", "bench", "side_by_side.py"))
+sbs = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(sbs)
 
 OURS = """# (a) elastic monodisperse spheres, periodic cube, N = 4000, single thread, neighbour \
 cube half-width 0.40 a

@@ -3,15 +3,15 @@ the verdict rule of claims_rules.py reads a trend toward or away from the publis
 and on the committed runs every number of the study has a value at every width run."""
 import math
 import os
-import sys
 
 import numpy as np
 import pytest
 
+from figures import size_study
+from figures.claims_rules import SIZE_NUMBERS, SIZE_WIDTHS
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import size_study  # noqa: E402
-from claims_rules import SIZE_NUMBERS, SIZE_WIDTHS  # noqa: E402
+
 
 DATA = os.path.join(ROOT, "paper", "data")
 

@@ -6,20 +6,18 @@ figures/runs.py, reduced by figures/reduce.py and drawn by figures/spacetime.py.
 import os
 import pathlib
 import subprocess
-import sys
 
 import h5py
 import numpy as np
 import pytest
 
+from figures import reduce
+from figures import runs
+from figures import spacetime
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CHUTE = pathlib.Path(os.environ.get("CHUTE_BINARY", ROOT / "build" / "bin" / "chute"))
 SCENE = ROOT / "sim" / "scenes" / "tests" / "chute_small_2d.toml"
-sys.path.insert(0, str(ROOT / "figures"))
-
-import reduce  # noqa: E402
-import runs  # noqa: E402
-import spacetime  # noqa: E402
 
 # 8 time units sampled every 0.25 in blocks of 1.5: five blocks of 6 samples and a last of 2.
 SETS = ["run.warmup=2", "run.duration=8", "observe.profiles.every=0.25"]
