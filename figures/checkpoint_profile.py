@@ -7,23 +7,21 @@ its column between sessions.
 """
 import math
 import sys
-import tomllib
 
-import h5py
 import numpy as np
+
+from figures import runs
 
 
 def profile(path, dy=25.0):
     """(time, rows of (y0, phi, v_y), sieve counters) of a checkpoint."""
-    with h5py.File(path, "r") as f:
-        scene = tomllib.loads(f.attrs["scene"])
-        e = f["engine"]
-        r, v, radius = e["r"][()], e["v"][()], e["R"][()]
-        t = float(e.attrs["origin"])
-        c = f["engine/counters"].attrs
-        counters = {k: int(c[k]) for k in ("entry_blocked", "reentries", "waiting_max")}
-    box = scene["box"]["size"]
-    dim = scene["dimension"]
+    scene = runs.scene(path)
+    e = runs.datasets(path, "engine", ("r", "v", "R"))
+    r, v, radius = e["r"], e["v"], e["R"]
+    t = float(runs.attributes(path, "engine")["origin"])
+    c = runs.attributes(path, "engine/counters")
+    counters = {k: int(c[k]) for k in ("entry_blocked", "reentries", "waiting_max")}
+    box, dim = scene.box, scene.D
     vol = (4.0 / 3.0 * math.pi * radius ** 3) if dim == 3 else math.pi * radius ** 2
     area = box[0] * (box[2] if dim == 3 else 1.0)
     edges = np.arange(0.0, box[1] + dy / 2, dy)

@@ -5,9 +5,11 @@ chosen by the Kolmogorov-Smirnov distance (analysis.fits); the error bar is the 
 fit's asymptotic error and the bootstrap over time blocks and seeds, each replicate choosing its
 own KS cut-off (analysis.running.ks_tail_alpha).
 """
-import h5py
+import math
+
 import numpy as np
 
+from figures import checks_profiles as cp
 from figures import runs
 from figures.analysis import binning, fits, running, slopes
 
@@ -18,20 +20,46 @@ def block_stack(d, run, region, name):
     """Counts of one histogram per (seed, time block): array (seeds * B, n)."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{CT}/{region}/{name}")
-            if ds is not None:
-                out.append(ds[()].astype(float))
+        found = runs.dataset(p, f"{CT}/{region}/{name}")
+        if found is not None:
+            out.append(found[0].astype(float))
     return np.concatenate(out) if out else None
 
 
 def region_near(d, run, y_target):
     """Name of the collision-time region whose centre is nearest the height y_target."""
-    files = runs.seed_files(d, run)
-    with h5py.File(files[0], "r") as f:
-        names = [k for k, g in f[CT].items() if isinstance(g, h5py.Group)]
-        centre = {k: float(np.mean(f[f"{CT}/{k}"].attrs["y"])) for k in names}
-    return min(names, key=lambda k: abs(centre[k] - y_target))
+    regions = runs.subgroups(runs.seed_files(d, run)[0], CT)
+    centre = {k: float(np.mean(a["y"])) for k, a in regions.items()}
+    return min(regions, key=lambda k: abs(centre[k] - y_target))
+
+
+def middle_region(d, run, span):
+    """The collision-time region nearest the middle of a height span (y0, y1)."""
+    return region_near(d, run, 0.5 * (span[0] + span[1]))
+
+
+# The regions every reading of the glass and of the fluid layer uses (measure.py, the claims,
+# flux.py, seeds.py, the accuracy study): the one home of the rule.
+def glass_region(d, run, prof=None):
+    """(profile, region): the collision-time region nearest the middle of the glass
+    (checks_profiles.glass_y); region None when the run has no glass, (None, None) when it has
+    no file. `prof`: the run's profile (cp.profile), when already read."""
+    prof = cp.profile(d, run) if prof is None else prof
+    if prof is None:
+        return None, None
+    y = cp.glass_y(prof)
+    return prof, (middle_region(d, run, y) if math.isfinite(y[0]) else None)
+
+
+def fluid_region(d, run, prof=None):
+    """(profile, region): the collision-time region nearest the middle of the fluid layer
+    (checks_profiles.fluid_layer); region None without a fluid layer, (None, None) without a
+    file."""
+    prof = cp.profile(d, run) if prof is None else prof
+    if prof is None:
+        return None, None
+    _, span = cp.fluid_layer(prof)
+    return prof, (middle_region(d, run, span) if math.isfinite(span[0]) else None)
 
 
 def fit_dict(fit, **extra):
@@ -237,13 +265,12 @@ def cutoff_reading_a(d, run, region, jc, window):
     k = int(np.searchsorted(j_edges, jc * (1 - 1e-9)))
     per_seed, blocked = [], True
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{CT}/{region}/tau_impulse_counts")
-            if ds is None:
-                continue
-            a = ds[()].astype(float)
-            blocked &= a.ndim == 3 and not ds.attrs.get("summed_over_blocks", 0)
-            per_seed.append(a[..., k:].sum(axis=-1))
+        found = runs.dataset(p, f"{CT}/{region}/tau_impulse_counts")
+        if found is None:
+            continue
+        a = found[0].astype(float)
+        blocked &= a.ndim == 3 and not found[1].get("summed_over_blocks", 0)
+        per_seed.append(a[..., k:].sum(axis=-1))
     if not per_seed:
         return None
     stack = (np.concatenate(per_seed) if blocked else
@@ -274,10 +301,9 @@ def cutoff_reading_b(d, run, region, c, window):
         return None
     stack = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{CT}/{region}/cutoff_tau_counts")
-            if ds is not None:
-                stack.append(np.atleast_2d(ds[c].astype(float)))
+        found = runs.dataset(p, f"{CT}/{region}/cutoff_tau_counts")
+        if found is not None:
+            stack.append(np.atleast_2d(found[0][c].astype(float)))
     if not stack or sum(s.sum() for s in stack) < 200:
         return None
     stack = np.concatenate(stack)

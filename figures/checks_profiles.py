@@ -5,7 +5,6 @@ Each function takes a reduced-run directory and a run name and returns plain flo
 the data do not allow the measurement); errors are seed-to-seed standard errors (NaN with one
 seed). The regions are chosen from the data by the rules in each docstring.
 """
-import h5py
 import numpy as np
 
 from figures import runs
@@ -22,8 +21,7 @@ def profile(d, run):
     prof = runs.observer(d, run, "profiles") if info else None
     if prof is None:
         return None
-    sc = info["scene"]
-    prof["g"] = sc.get("gravity", {}).get("g", 1.0)
+    prof["g"] = info["scene"].g
     prof["D"] = info["D"]
     prof["box"] = info["box"]
     prof["dy"] = float(np.diff(prof["y"][0][:2])[0]) if len(prof["y"][0]) > 1 else np.nan
@@ -77,7 +75,7 @@ def falling_slabs(prof):
     sieve's re-entry layers (lid minus four largest diameters), and phi < 0.25."""
     y, phi, vy = prof["y"][0], prof["phi"][0], prof["velocity"][0][:, 1]
     Ly = prof["box"][1]
-    r_max = 1.0 + prof["info"]["scene"]["grains"].get("polydispersity", 0.0)
+    r_max = prof["info"]["scene"].r_max
     i0, i1 = glass_range(prof)
     top = y[i1] if i1 >= i0 else 0.0
     y_fast = y[np.nanargmin(vy)] if np.any(np.isfinite(vy)) else np.nan
@@ -147,14 +145,14 @@ def seed_balance(path, D, heights, glass):
     """Per paper height h (scaled to Ly) with |y - h| <= 10a inside the glass: the local balance
     (analysis.balance.local_balance) of one seed's file; rho g = phi g / V_1, V_1 the volume of a
     grain of radius a (masses (r/a)^D)."""
-    sc, _ = runs.scene(path)
-    lx, ly = sc["box"]["size"][:2]
-    g = sc.get("gravity", {}).get("g", 1.0)
-    v1 = 4.0 / 3.0 * np.pi if len(sc["box"]["size"]) == 3 else np.pi
-    with h5py.File(path, "r") as f:
-        w, p = f["observers/width"], f["observers/profiles"]
-        x, hs, pxy = w["x"][()], w["heights"][()], w["pxy"][()]
-        y, pyy, phi = p["y"][()], p["pressure"][:, 1, 1], p["phi"][()]
+    sc = runs.scene(path)
+    lx, ly = sc.box[:2]
+    g = sc.g
+    v1 = 4.0 / 3.0 * np.pi if len(sc.box) == 3 else np.pi
+    w = runs.datasets(path, "observers/width", ("x", "heights", "pxy"))
+    p = runs.datasets(path, "observers/profiles", ("y", "pressure", "phi"))
+    x, hs, pxy = w["x"], w["heights"], w["pxy"]
+    y, pyy, phi = p["y"], p["pressure"][:, 1, 1], p["phi"]
     out = {}
     for h in heights:
         hh = h * ly / 400.0
@@ -255,7 +253,7 @@ def reduced_pressure(prof):
     """(phi, Z) per slab: Z = P / (D n kT), P = tr(P)/D, kT = m <|c|^2>/D, n = phi / <V>,
     <V> of the uniform radius distribution (<r^3> = 1 + delta^2, disks <r^2> = 1 + delta^2/3)."""
     D = prof["D"]
-    delta = prof["info"]["scene"]["grains"].get("polydispersity", 0.0)
+    delta = prof["info"]["scene"].polydispersity
     v_grain = 4.0 / 3.0 * np.pi * (1 + delta ** 2) if D == 3 else np.pi * (1 + delta ** 2 / 3)
     phi = prof["phi"][0]
     P = np.trace(prof["pressure"][0], axis1=1, axis2=2) / D
@@ -319,9 +317,8 @@ def glass_velocity_errors(d, run, glass):
     files = runs.seed_files(d, run)
     per, blocked = [], False
     for p in files:
-        with h5py.File(p, "r") as f:
-            g = f["observers/profiles"]
-            y, v, var = g["y"][()], g["velocity"][()], g["fluctuation"][()]
+        g = runs.datasets(p, "observers/profiles", ("y", "velocity", "fluctuation"))
+        y, v, var = g["y"], g["velocity"], g["fluctuation"]
         sel = (y >= glass[0]) & (y <= glass[1])
         if v.ndim == 3:        # (B, slabs, 3): one point per time block
             blocked = True

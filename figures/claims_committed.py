@@ -3,15 +3,15 @@ per claim, (data, nums) -> result, with nums the published checks of measure.py 
 """
 import math
 
-import h5py
 import numpy as np
 
 from figures import runs
 from figures.claims_rules import (  # noqa
     CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC, MIN_TAIL, NOT_RUN, RELATIVE,
-    SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal, fluid_region,
-    glass_region, narrow_3d, pm, result, seeds_to_decide, tail_verdict, threshold, window)
+    SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal, narrow_3d, pm,
+    result, seeds_to_decide, tail_verdict, threshold, window)
 from figures.analysis import running
+from figures.checks_collisions import glass_region
 
 
 def geometries(data, nums):
@@ -48,9 +48,8 @@ def polydispersity(data, nums):
 
 def region_bands(d, run):
     """{region: (y0, y1)} of a run's collision-time regions."""
-    with h5py.File(runs.seed_files(d, run)[0], "r") as f:
-        return {k: tuple(map(float, g.attrs["y"])) for k, g in f[runs.CT].items()
-                if isinstance(g, h5py.Group)}
+    return {k: tuple(map(float, a["y"]))
+            for k, a in runs.subgroups(runs.seed_files(d, run)[0], runs.CT).items()}
 
 
 def location_one(d, run):
@@ -135,8 +134,7 @@ def run_minutes(d, run):
     """Mean wall-clock minutes of one seed of a run (its files' /run attributes)."""
     m = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            m.append(float(f["run"].attrs["wall_seconds"]) / 60)
+        m.append(float(runs.attributes(p)["wall_seconds"]) / 60)
     return float(np.mean(m)) if m else math.nan
 
 
@@ -159,7 +157,7 @@ def crystal(data, nums):
             if not phi > CRYSTAL_PHI_3D or narrow_3d(run, info):
                 v, why = UNRESOLVED, why + " (no crystal; order the walls')"
         elif v == UNRESOLVED:
-            n, t = seeds_to_decide(*k), runs.info(data, run)["scene"]["run"]["duration"]
+            n, t = seeds_to_decide(*k), runs.info(data, run)["scene"].duration
             why = (f" (within {SIGMAS:g} errors of the tolerance; would resolve: {run}, about {n}"
                    f" seeds of {t:.0f} time units, {n} x {run_minutes(data, run):.0f} min by "
                    "the committed timing)")
@@ -181,7 +179,7 @@ def impulses(data, nums):
              f"({'upturn' if beta[0] > 0 else 'no upturn'})"]
     parts_b = []
     for run in ("spheres3d_poly15", "spheres2d_poly15"):
-        region = fluid_region(data, run)
+        _, region = cc.fluid_region(data, run)
         t = cc.impulse_tail(data, run, region) if region else None
         if t is None:
             parts_b.append(NOT_RUN)
@@ -198,9 +196,8 @@ def seed_profiles(d, run):
     """[(fluctuation n_s x D, kurtosis_vy n_s)] per seed file."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            g = f["observers/profiles"]
-            out.append((g["fluctuation"][()], g["kurtosis_vy"][()]))
+        g = runs.datasets(p, "observers/profiles", ("fluctuation", "kurtosis_vy"))
+        out.append((g["fluctuation"], g["kurtosis_vy"]))
     return out
 
 
@@ -253,9 +250,8 @@ def profile_share(d, run, zone):
     mean v_y carries (observers/width: mean and variance per x-bin), mean over seeds."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            g = f["observers/width"]
-            h, vy, var, n = (g[k][()] for k in ("heights", "vy", "fluctuation_vy", "samples"))
+        g = runs.datasets(p, "observers/width", ("heights", "vy", "fluctuation_vy", "samples"))
+        h, vy, var, n = (g[k] for k in ("heights", "vy", "fluctuation_vy", "samples"))
         for i in np.nonzero((h >= zone[0]) & (h <= zone[1]))[0]:
             ok = np.isfinite(vy[i]) & np.isfinite(var[i]) & (n[i] > 0)
             w = n[i][ok] / n[i][ok].sum()
@@ -296,19 +292,17 @@ def wall_cutoff_stack(d, run, region, c):
     """wall_cutoff_tau_counts[c] of every seed, stacked: (seeds * B, n_t)."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{runs.CT}/{region}/wall_cutoff_tau_counts")
-            if ds is not None:
-                out.append(np.atleast_2d(ds[c].astype(float)))
+        found = runs.dataset(p, f"{runs.CT}/{region}/wall_cutoff_tau_counts")
+        if found is not None:
+            out.append(np.atleast_2d(found[0][c].astype(float)))
     return np.concatenate(out) if out else None
 
 
 def side_wall_free(d, run, region):
     """True when no grain centred in the region can touch a side wall (x faces)."""
     info = runs.info(d, run)
-    r_max = 1.0 + info["scene"]["grains"].get("polydispersity", 0.0)
-    with h5py.File(info["files"][0], "r") as f:
-        x0, x1 = map(float, f[f"{runs.CT}/{region}"].attrs["x"])
+    r_max = info["scene"].r_max
+    x0, x1 = map(float, runs.subgroups(info["files"][0], runs.CT)[region]["x"])
     return x0 > r_max and x1 < info["box"][0] - r_max
 
 
@@ -337,9 +331,9 @@ def wall_hits(data, nums):
             f"[{lo:.2g}, {hi:.2g}]: {n_in} intervals")
     if n_in < MIN_TAIL:
         info = runs.info(data, run)
-        t = info["scene"]["run"]
-        length = t["duration"] * MIN_TAIL / max(n_in, 1)
-        mins = run_minutes(data, run) * (t["warmup"] + length) / (t["warmup"] + t["duration"])
+        t = info["scene"]
+        length = t.duration * MIN_TAIL / max(n_in, 1)
+        mins = run_minutes(data, run) * (t.warmup + length) / (t.warmup + t.duration)
         return result(UNRESOLVED, text + f" (fewer than {MIN_TAIL}); would resolve: {run}, "
                       f"{info['seeds']} seeds of about {length:.0f} "
                       f"time units, about {mins:.0f} min each by the committed timing; the "

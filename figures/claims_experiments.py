@@ -15,11 +15,12 @@ from figures.claims_committed import polydispersity as poly_committed
 from figures.claims_committed import region_bands
 from figures.claims_rules import (
     ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN, ORDER, ORDER_HALF, ORDERED,
-    SUPPORTED, UNRESOLVED, cc, combine, equal, glass_region, narrow_3d, one_seed, pm, result,
-    tail_verdict, threshold, window)
+    SUPPORTED, UNRESOLVED, cc, combine, equal, narrow_3d, one_seed, pm, result, tail_verdict,
+    threshold, window)
+from figures.checks_collisions import glass_region
 from figures.published import ALPHA_GLASS
 
-MU = {"claim_mu05": 0.5, "claim_mu07": 0.7, "claim_mu09": 0.9}
+MU = ("claim_mu05", "claim_mu07", "claim_mu09")  # constant mu: read from each run's scene
 
 
 def variant_dir(data, variant):
@@ -36,6 +37,12 @@ def glass_alpha(d, run):
     return window(d, run, region) if region else (math.nan, math.nan)
 
 
+def variant_mu(data, variant, run="spheres2d_poly15"):
+    """The constant mu of a variant's run, from its stored scene (nan when not yet run)."""
+    info = runs.info(variant_dir(data, variant), run)
+    return info["scene"].mu if info else math.nan
+
+
 BASELINE = "claim_eq2tc"  # Eq. 2 with the TC model at the mu variants' tc and length
 
 
@@ -50,14 +57,15 @@ def restitution(data, nums):
     with one_seed(bd, run) as b:
         base = glass_alpha(b, run)
     parts, texts, detail = [], [f"seed 1: Eq. 2 with TC {pm(*base)}"], {}
-    for v, mu in MU.items():
+    for v in MU:
         d = variant_dir(data, v)
         with one_seed(d, run) as s1:
             if not has(s1, run):
                 parts.append(NOT_RUN)
-                texts.append(f"mu = {mu} not yet run")
+                texts.append(f"{v} not yet run")
                 continue
             a = glass_alpha(s1, run)
+        mu = variant_mu(data, v, run)
         detail[mu] = a
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
         texts.append(f"mu = {mu} {pm(*a)} (diff {a[0] - base[0]:+.2f}, bound "

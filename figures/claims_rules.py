@@ -15,7 +15,7 @@ import os
 import tempfile
 
 from figures import checks_collisions as cc
-from figures import checks_profiles as cp
+from figures import checks_profiles as cp  # noqa: F401  (the claims' modules take cp here)
 from figures.published import ALPHA_CRYSTAL, TAU_WINDOW
 
 
@@ -100,27 +100,9 @@ def window(d, run, region):
     return (w["alpha"], w["alpha_err"]) if w else (math.nan, math.nan)
 
 
-def glass_region(d, run):
-    """(profile, region nearest the middle of the glass) as measure.py chooses them."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None, None
-    y = cp.glass_y(prof)
-    return prof, (cc.region_near(d, run, 0.5 * (y[0] + y[1])) if math.isfinite(y[0]) else None)
-
-
 def in_crystal_tolerance(v):
     lo, hi = ALPHA_CRYSTAL["tolerance"]
     return lo <= v <= hi
-
-
-def fluid_region(d, run):
-    """Collision-time region nearest the centre of the fluid layer (measure.py's rule)."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None
-    _, span = cp.fluid_layer(prof)
-    return cc.region_near(d, run, 0.5 * (span[0] + span[1])) if math.isfinite(span[0]) else None
 
 
 def tail_verdict(v, e, band=None):

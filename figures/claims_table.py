@@ -5,7 +5,6 @@ import json
 import os
 import pathlib
 
-import h5py
 
 from figures import runs
 from rules import scales  # noqa: E402  (the claim variants of config/config.yaml)
@@ -25,8 +24,7 @@ def run_minutes(d, run):
     """Wall-clock minutes of each seed file of a run in the folder d (its cost here)."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            out.append(float(f["run"].attrs["wall_seconds"]) / 60)
+        out.append(float(runs.attributes(p)["wall_seconds"]) / 60)
     return out
 
 

@@ -24,7 +24,6 @@ import math
 import os
 import tempfile
 
-import h5py
 import numpy as np
 
 from rules import accuracy as design
@@ -59,7 +58,7 @@ def headline(d, run=DISKS, glass=None):
     inside = (ys >= y[0]) & (ys <= y[1])
     out = dict(alpha=math.nan, alpha_err=math.nan, phi=float(np.mean(phi[inside])),
                wall=cp.wall_weight(d, run)[0], region=None, glass_y=y)
-    region = cc.region_near(d, run, 0.5 * (y[0] + y[1]))
+    region = cc.middle_region(d, run, y)  # the glass rule (cc.glass_region) on a given glass
     fit = cc.tau_power_law(d, run, region)
     out.update(region=region)
     if fit:
@@ -81,44 +80,40 @@ def sweep_glass(d):
 
 
 def attrs(path):
-    with h5py.File(path, "r") as f:
-        a = f["run"].attrs
-        return dict(wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
-                    collisions=int(a["collisions"]), sim_time=float(a["sim_time"]),
-                    duration=float(a["duration"]), grains=grains_of(path))
+    a = runs.attributes(path)
+    return dict(wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
+                collisions=int(a["collisions"]), sim_time=float(a["sim_time"]),
+                duration=float(a["duration"]), grains=grains_of(path))
 
 
 def grains_of(path):
-    """Grain count of a run: its scene's [grains] count, or its state file's."""
-    sc, _ = runs.scene(path)
-    if "grains" in sc:
-        return int(sc["grains"]["count"])
-    with h5py.File(sc["state"]["file"], "r") as w:
-        return int(w["state/radius"].shape[0])
+    """Grain count of a run: its scene's [grains] count (or [[grain]] tables), or its state
+    file's."""
+    sc = runs.scene(path)
+    if sc.grains:
+        return sc.grains
+    return int(runs.dataset(sc.table["state"]["file"], "state/radius")[0].shape[0])
 
 
 def region_rates(path):
     """{region: [y centre, collisions per grain per time unit, phi]}: the region's counted
     intervals over the grains it holds (phi times its area over the mean grain area) and the
     measured time."""
-    with h5py.File(path, "r") as f:
-        ct, prof = f["observers/collision_times"], f["observers/profiles"]
-        T = float(f["run"].attrs["duration"])
-        D = int(f.attrs["dimension"])
-        y_slab, phi = prof["y"][()], prof["phi"][()]
-        ra = f["run"].attrs
-        r2_mean = float(ra["radius_mean"]) ** 2 * (1.0 + float(ra["radius_std_over_mean"]) ** 2)
-        out = {}
-        for name, g in ct.items():
-            if not isinstance(g, h5py.Group):
-                continue
-            x, y = g.attrs["x"], g.attrs["y"]
-            area = (x[1] - x[0]) * (y[1] - y[0])
-            phi_here = float(np.interp(np.mean(y), y_slab, phi))
-            grains = phi_here * area / (math.pi * r2_mean) if D == 2 else math.nan
-            n = float(g["tau_log_counts"][()].sum() + g["tau_log_overflow"][()].sum())
-            out[name] = [float(np.mean(y)), n / (grains * T) if grains > 0 else math.nan, phi_here]
-        return out
+    ra, D = runs.attributes(path), runs.scene(path).D
+    T = float(ra["duration"])
+    prof = runs.datasets(path, "observers/profiles", ("y", "phi"))
+    y_slab, phi = prof["y"], prof["phi"]
+    r2_mean = float(ra["radius_mean"]) ** 2 * (1.0 + float(ra["radius_std_over_mean"]) ** 2)
+    out = {}
+    for name, g in runs.subgroups(path, runs.CT).items():
+        x, y = g["x"], g["y"]
+        area = (x[1] - x[0]) * (y[1] - y[0])
+        phi_here = float(np.interp(np.mean(y), y_slab, phi))
+        grains = phi_here * area / (math.pi * r2_mean) if D == 2 else math.nan
+        c = runs.datasets(path, f"{runs.CT}/{name}", ("tau_log_counts", "tau_log_overflow"))
+        n = float(c["tau_log_counts"].sum() + c["tau_log_overflow"].sum())
+        out[name] = [float(np.mean(y)), n / (grains * T) if grains > 0 else math.nan, phi_here]
+    return out
 
 
 def tau_glass(d, run, region):
@@ -179,14 +174,11 @@ def collect(runs_dir, scratch):
     # they hold although those runs shared the cores
     long_nu = []
     for path in sorted(glob.glob(os.path.join(ROOT, "paper", "data", "*_s*.h5"))):
-        sc, D = runs.scene(path)
-        with h5py.File(path, "r") as f:
-            ra = f["run"].attrs
-            n = int(sc["grains"]["count"])
-            long_nu.append(dict(name=os.path.basename(path)[:-3], D=D, box=sc["box"]["size"],
-                                p=sc["walls"]["bottom"].get("p", 0.0), grains=n,
-                                polydispersity=sc["grains"]["polydispersity"],
-                                nu=float(ra["measured_events"]) / (n * float(ra["duration"]))))
+        sc, ra = runs.scene(path), runs.attributes(path)
+        long_nu.append(dict(name=os.path.basename(path)[:-3], D=sc.D, box=list(sc.box),
+                            p=sc.p if sc.sieve else 0.0, grains=sc.grains,
+                            polydispersity=sc.polydispersity,
+                            nu=float(ra["measured_events"]) / (sc.grains * float(ra["duration"]))))
     warm = [dict(name=w, seed=s, **attrs(design.warm_file(w, s)))
             for w in design.WARM for s in design.seeds_of(w)]
     out = dict(reference=reference, runs=records, sweep=sweeps, tau_glass=tau, warm=warm,

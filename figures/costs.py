@@ -16,8 +16,7 @@ import glob
 import json
 import os
 
-import h5py
-
+from figures import runs
 from figures.analysis import cost
 from rules import scales
 from rules import scenes
@@ -30,8 +29,7 @@ SOAK = dict(events=1.000053461e9, sim_time=107.5, grains=43200, rate=4.0e5)
 
 
 def wall(path):
-    with h5py.File(path, "r") as f:
-        return float(f["run"].attrs["wall_seconds"])
+    return float(runs.attributes(path)["wall_seconds"])
 
 
 def measured(scale, fig, where):

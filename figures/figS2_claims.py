@@ -16,7 +16,8 @@ from figures import claims_experiments as ce
 from figures import runs
 from figures import style
 from figures.analysis.binning import centres
-from figures.claims_rules import GEOMETRIES, glass_region
+from figures.checks_collisions import glass_region
+from figures.claims_rules import GEOMETRIES
 from figures.published import ALPHA_GLASS, TAU_WINDOW
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -44,7 +45,8 @@ def restitution_panel(ax, data):
     if base:
         ax.axhspan(base[0] - 0.12, base[0] + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
         ax.axhline(base[0], color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
-    pts = [(mu, a) for v, mu in ce.MU.items() if (a := seed1_alpha(ce.variant_dir(data, v)))]
+    pts = [(ce.variant_mu(data, v), a) for v in ce.MU
+           if (a := seed1_alpha(ce.variant_dir(data, v)))]
     if pts:
         ax.errorbar([m for m, _ in pts], [a for _, (a, _) in pts], [e for _, (_, e) in pts],
                     ls="none", **style.series(0), label=r"constant $\mu$ (seed 1)")

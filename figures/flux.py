@@ -15,14 +15,12 @@ import math
 import os
 import re
 import tempfile
-import tomllib
-
-import h5py
 
 from figures import checks_collisions as cc
 from figures import checks_profiles as cp
 from figures import measure
 from figures import rules_summary
+from figures import runs
 from figures.published import TAU_WINDOW
 
 
@@ -40,12 +38,9 @@ def geometry(size):
 def one(path):
     """The readings of one run file (module doc)."""
     run = NAME.match(os.path.basename(path)).group("run")
-    with h5py.File(path, "r") as f:
-        scene = tomllib.loads(f.attrs["scene"])
-        has_ct = cc.CT in f
-    size = scene["box"]["size"]
-    out = dict(file=os.path.basename(path), run=run, p=scene["walls"]["bottom"]["p"],
-               reentry=scene["walls"]["bottom"].get("reentry", "line"),
+    scene, has_ct = runs.scene(path), runs.has(path, cc.CT)
+    size = scene.box
+    out = dict(file=os.path.basename(path), run=run, p=scene.p, reentry=scene.reentry,
                geometry=geometry(size), width=size[0], **rules_summary.one(path))
     out["flux_density"] = out["flux"] / (size[0] * (size[2] if len(size) == 3 else 1.0))
     with tempfile.TemporaryDirectory() as d:
@@ -53,7 +48,7 @@ def one(path):
         prof = cp.profile(d, run)
         y = cp.glass_y(prof)
         glass = math.isfinite(y[0])
-        region = cc.region_near(d, run, 0.5 * (y[0] + y[1])) if glass and has_ct else None
+        region = cc.glass_region(d, run, prof)[1] if has_ct else None
         gv = cp.glass_velocities(d, run) if glass else None
         out.update(glass_y=y, phi_glass=cp.phi_glass(prof)[0] if glass else math.nan,
                    freefall=cp.free_fall(prof)[0],

@@ -15,7 +15,6 @@ from figures import checks_collisions as cc
 from figures import checks_profiles as cp
 from figures import rules_summary
 from figures import runs
-import h5py
 from figures.published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance
 from rules.scales import FIGURE_RUNS
 
@@ -129,17 +128,15 @@ def fig3(d, n):
 
 
 def glass_region(d, n, run):
-    """(profile, collision-time region nearest the middle of the glass), recorded in n; the
-    region is None when the run has no glass, the whole result None when it has no file."""
-    prof = cp.profile(d, run)
+    """(profile, collision-time region nearest the middle of the glass: cc.glass_region),
+    recorded in n; the region is None when the run has no glass, the whole result None when it
+    has no file."""
+    prof, region = cc.glass_region(d, run)
     if prof is None:
         return None
-    y = cp.glass_y(prof)
-    n.out["glass_y"][run] = y
-    if not math.isfinite(y[0]):
-        return prof, None
-    region = cc.region_near(d, run, 0.5 * (y[0] + y[1]))
-    n.out["glass_region"][run] = region
+    n.out["glass_y"][run] = cp.glass_y(prof)
+    if region is not None:
+        n.out["glass_region"][run] = region
     return prof, region
 
 
@@ -191,14 +188,12 @@ def fig4(d, n):
         window_fit(d, n, f"{g}_poly15", f"alpha_window_{g}")
         window_fit(d, n, f"{g}_mono", f"alpha_window_crystal_{g}")
         decade_fit(d, n, f"{g}_poly15", f"power_law_decade_{g}")
-    prof = cp.profile(d, "spheres3d_poly15")
+    prof, region = cc.fluid_region(d, "spheres3d_poly15")
     if prof is None:
         return
-    _, span = cp.fluid_layer(prof)
-    if not math.isfinite(span[0]):
+    if region is None:
         n.check("fluid_exponential", math.nan)
         return
-    region = cc.region_near(d, "spheres3d_poly15", 0.5 * (span[0] + span[1]))
     n.out["fluid_region"]["spheres3d_poly15"] = region
     ex = cc.fluid_exponential(d, "spheres3d_poly15", region)
     if ex is None:
@@ -266,16 +261,14 @@ def run_costs(d, names):
     out = {}
     for run in names:
         for path in runs.seed_files(d, run):
-            sc, _ = runs.scene(path)
-            with h5py.File(path, "r") as f:
-                a = f["run"].attrs
-                blocks = f[runs.CT].attrs.get("blocks", 0) if runs.CT in f else 0
-                out[os.path.basename(path)[:-3]] = dict(
-                    wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
-                    sim_time=float(a["sim_time"]), collisions=int(a["collisions"]),
-                    box=list(sc["box"]["size"]), grains=int(sc["grains"]["count"]),
-                    warmup=float(a["warmup"]), duration=float(a["duration"]),
-                    blocks=int(blocks))
+            sc, a = runs.scene(path), runs.attributes(path)
+            blocks = runs.attributes(path, runs.CT).get("blocks", 0)
+            out[os.path.basename(path)[:-3]] = dict(
+                wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
+                sim_time=float(a["sim_time"]), collisions=int(a["collisions"]),
+                box=list(sc.box), grains=sc.grains,
+                warmup=float(a["warmup"]), duration=float(a["duration"]),
+                blocks=int(blocks))
     return out
 
 

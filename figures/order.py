@@ -17,7 +17,6 @@ The thresholds are claims.ORDER, fixed before any run was measured.
 import math
 import sys
 
-import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 from scipy.special import sph_harm
@@ -30,16 +29,14 @@ L = 6
 def snapshot(path):
     """(positions n x D, radii, D) of a reduced file's /snapshot, waiting grains left out; None
     without a snapshot."""
-    with h5py.File(path, "r") as f:
-        if "snapshot" not in f:
-            return None
-        r = f["snapshot/position"][()]
-        R = f["snapshot/radius"][()]
-        keep = np.ones(len(R), bool)
-        if "waiting" in f["snapshot"]:
-            keep = f["snapshot/waiting"][()] == 0
-    sc, dim = runs.scene(path)
-    thin = dim == 3 and sc["box"]["size"][2] < 3.0  # spheres between close front/back walls
+    s = runs.datasets(path, "snapshot")
+    if s is None:
+        return None
+    r, R = s["position"], s["radius"]
+    keep = s["waiting"] == 0 if "waiting" in s else np.ones(len(R), bool)
+    sc = runs.scene(path)
+    dim = sc.D
+    thin = dim == 3 and sc.box[2] < 3.0  # spheres between close front/back walls
     return r[keep], R[keep], 2 if thin else dim
 
 
@@ -96,15 +93,15 @@ def ordered(path, order):
 
 def region_centres(path):
     """{region: centre (x, y[, z at the box's middle])} of a file's collision-time regions."""
-    sc, dim = runs.scene(path)
+    sc = runs.scene(path)
+    dim = sc.D
     out = {}
-    with h5py.File(path, "r") as f:
-        for k, g in f.get(runs.CT, {}).items():
-            if isinstance(g, h5py.Group) and "x" in g.attrs:
-                c = [float(np.mean(g.attrs["x"])), float(np.mean(g.attrs["y"]))]
-                if dim == 3 and sc["box"]["size"][2] >= 3.0:
-                    c.append(0.5 * sc["box"]["size"][2])
-                out[k] = np.array(c)
+    for k, a in runs.subgroups(path, runs.CT).items():
+        if "x" in a:
+            c = [float(np.mean(a["x"])), float(np.mean(a["y"]))]
+            if dim == 3 and sc.box[2] >= 3.0:
+                c.append(0.5 * sc.box[2])
+            out[k] = np.array(c)
     return out
 
 

@@ -24,6 +24,7 @@ import sys
 import tomllib
 
 from figures.analysis import cost
+from figures.analysis.scene import summary
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -47,28 +48,16 @@ def resolved_scene(path):
 
 def scene_summary(path):
     """(dimension, grains, width, height, sieve p, polydispersity, duration, warmup) of a scene
-    file, from its resolved scene. Grains given one by one ([[grain]], or [state]: its file's
-    /state/radius) have the polydispersity of their radii, (r_max - r_min) / (r_max + r_min) to
-    two decimals (the precision of the paper's 0.01 and 0.15)."""
+    file, from its resolved scene (figures/analysis/scene.py summary). Grains given one by one
+    ([[grain]], or [state]: its file's /state/radius) have the polydispersity of their radii,
+    (r_max - r_min) / (r_max + r_min) to two decimals (the precision of the paper's 0.01 and
+    0.15)."""
     sc = resolved_scene(path)
-    D = int(sc["dimension"])
-    box = sc["box"]["size"]
-    if "grains" in sc:
-        n, delta = int(sc["grains"]["count"]), float(sc["grains"]["polydispersity"])
-    else:
-        if "grain" in sc:
-            r = [g["radius"] for g in sc["grain"]]
-        else:
-            import h5py
-            with h5py.File(sc["state"]["file"], "r") as h:
-                r = h["state/radius"][()]
-        n, delta = len(r), round((max(r) - min(r)) / (max(r) + min(r)), 2)
-    bottom, run = sc["walls"].get("bottom", {}), sc["run"]  # no bottom: periodic in y
-    return dict(D=D, grains=n, width=float(box[0]), height=float(box[1]),
-                depth=float(box[2]) if D == 3 else 0.0,
-                p=float(bottom["p"]) if bottom.get("type") == "sieve" else 0.0,
-                polydispersity=delta, duration=float(run["duration"]),
-                warmup=float(run["warmup"]))
+    radii = None
+    if "grains" not in sc and "grain" not in sc:
+        from figures import runs
+        radii = runs.dataset(sc["state"]["file"], "state/radius")[0]
+    return summary(sc, radii)
 
 
 def region_costs(study):

@@ -22,7 +22,7 @@ import json
 import os
 import subprocess
 
-import h5py
+from figures import runs
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -48,8 +48,7 @@ def run_file(path):
     """Path, size and the root `git_commit` attribute (None if absent or unreadable) of a run."""
     entry = {"path": path, "bytes": os.path.getsize(path), "git_commit": None}
     try:
-        with h5py.File(path, "r") as f:
-            value = f.attrs.get("git_commit")
+        value = runs.attributes(path, "/").get("git_commit")
     except OSError as e:
         entry["error"] = str(e)
         return entry

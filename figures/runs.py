@@ -1,18 +1,22 @@
-"""Reads the reduced run files of a directory: seeds summed or averaged, numbers.json, arguments.
+"""Reads the run files (and reduced run files) of a directory: seeds summed or averaged, the
+stored scene, numbers.json, arguments.
 
 Files are DIR/<run>_s<seed>.h5 (figures/reduce.py). Histograms are summed over seeds and time
-blocks; profiles are averaged over seeds, err = std / sqrt(n_seeds) (NaN with one seed).
+blocks; profiles are averaged over seeds, err = std / sqrt(n_seeds) (NaN with one seed). A run's
+name only selects its files: its parameters come from the resolved scene each file stores
+(scene(), figures/analysis/scene.py).
 """
 import argparse
 import glob
 import json
 import os
 import re
-import tomllib
 import warnings
 
 import h5py
 import numpy as np
+
+from figures.analysis.scene import Scene
 
 CT = "observers/collision_times"
 
@@ -56,10 +60,11 @@ def seed_files(runs_dir, run):
 
 
 def sweep(runs_dir):
-    """[(p, run)] of the Fig. 3 sweep present in runs_dir, sorted by p."""
+    """[(p, run)] of the Fig. 3 sweep present in runs_dir (the runs named sweep<W>_p<p>), sorted
+    by p, the sieve's p of each run's stored scene."""
     names = {m.group(1) for p in glob.glob(os.path.join(runs_dir, "sweep*_p*_s*.h5"))
              if (m := re.match(r"(sweep\d+_p[0-9.e-]+)_s\d+\.h5$", os.path.basename(p)))}
-    return sorted((float(n.split("_p")[1]), n) for n in names)
+    return sorted((scene(seed_files(runs_dir, n)[0]).p, n) for n in names)
 
 
 def layout_format(f):
@@ -73,12 +78,17 @@ def layout_format(f):
     return 3 if "sieve_waiting_max" in run else 2 if "overlapping_collisions" in run else 1
 
 
+def scene_text(f):
+    """The resolved scene (TOML) an open run, reduced or checkpoint file stores: the root
+    attribute `scene` (layout 1: /run@scene)."""
+    text = f.attrs.get("scene", f["run"].attrs.get("scene", "") if "run" in f else "")
+    return text.decode() if isinstance(text, bytes) else text
+
+
 def scene(path):
-    """(resolved scene as a dict, dimension D) of one file."""
+    """The stored scene of one file (figures/analysis/scene.py: D, box, grains, p, mu, ...)."""
     with h5py.File(path, "r") as f:
-        text = f.attrs.get("scene", f["run"].attrs.get("scene", ""))
-        d = int(f.attrs.get("dimension", 3))
-    return tomllib.loads(text), d
+        return Scene.from_toml(scene_text(f))
 
 
 def info(runs_dir, run):
@@ -87,10 +97,50 @@ def info(runs_dir, run):
     files = seed_files(runs_dir, run)
     if not files:
         return None
-    sc, d = scene(files[0])
+    sc = scene(files[0])
     with h5py.File(files[0], "r") as f:
         fmt = layout_format(f)
-    return dict(scene=sc, D=d, box=sc["box"]["size"], format=fmt, seeds=len(files), files=files)
+    return dict(scene=sc, D=sc.D, box=list(sc.box), format=fmt, seeds=len(files), files=files)
+
+
+def attributes(path, group="run"):
+    """{name: value} of the attributes of one group of a file (/run: the run's counters and
+    times, docs/output.md; faces/bottom: the sieve's tallies); {} when absent."""
+    with h5py.File(path, "r") as f:
+        return dict(f[group].attrs) if group in f else {}
+
+
+def datasets(path, group, names=None):
+    """{name: array} of the datasets of one group of a file (those in `names`, when given);
+    None when the group is absent."""
+    with h5py.File(path, "r") as f:
+        g = f.get(group)
+        if g is None:
+            return None
+        return {k: v[()] for k, v in g.items() if isinstance(v, h5py.Dataset)
+                and (names is None or k in names)}
+
+
+def has(path, name):
+    """The file holds the group or dataset `name`."""
+    with h5py.File(path, "r") as f:
+        return name in f
+
+
+def dataset(path, name):
+    """(array, {attribute: value}) of one dataset of a file; None when absent."""
+    with h5py.File(path, "r") as f:
+        ds = f.get(name)
+        return None if ds is None else (ds[()], dict(ds.attrs))
+
+
+def subgroups(path, group):
+    """{name: attributes} of the subgroups of one group (the collision-time regions and their
+    x, y); {} when absent."""
+    with h5py.File(path, "r") as f:
+        g = f.get(group)
+        return {} if g is None else {k: dict(v.attrs) for k, v in g.items()
+                                     if isinstance(v, h5py.Group)}
 
 
 def mean_err(stack):
@@ -147,14 +197,13 @@ def counts(runs_dir, run, region, name):
     """
     total = None
     for p in seed_files(runs_dir, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{CT}/{region}/{name}")
-            if ds is None:
-                continue
-            a = ds[()].astype(float)
-            if not ds.attrs.get("summed_over_blocks", 0):
-                a = a.sum(axis=1 if name.startswith(("cutoff", "wall_cutoff")) else 0)
-            total = a if total is None else total + a
+        found = dataset(p, f"{CT}/{region}/{name}")
+        if found is None:
+            continue
+        a = found[0].astype(float)
+        if not found[1].get("summed_over_blocks", 0):
+            a = a.sum(axis=1 if name.startswith(("cutoff", "wall_cutoff")) else 0)
+        total = a if total is None else total + a
     return total
 
 

@@ -50,21 +50,20 @@ def column_state(d):
     """(has a column, glass phi, mean grains in the sieve's waiting line / N) of the 3D chute in
     folder d: a width whose glass phi is below COLUMN_PHI has no column (claims_rules.py)."""
     from figures import checks_profiles as cp
-    import h5py
     prof = cp.profile(d, RUN)
     phi = cp.phi_glass(prof)[0] if prof is not None else math.nan
     line = []
     for path in runs.seed_files(d, RUN):
-        with h5py.File(path, "r") as f:
-            line.append(float(f["run"].attrs.get("sieve_waiting_mean", 0.0))
-                        / len(f["snapshot/radius"]) if "snapshot" in f else math.nan)
+        snap = runs.datasets(path, "snapshot", ("radius",))
+        line.append(float(runs.attributes(path).get("sieve_waiting_mean", 0.0))
+                    / len(snap["radius"]) if snap is not None else math.nan)
     return bool(phi >= COLUMN_PHI), float(phi), float(np.mean(line))
 
 
 def length_of(d):
     """(measured time per run, seeds) of the 3D chute in folder d."""
     info = runs.info(d, RUN)
-    return float(info["scene"]["run"]["duration"]), info["seeds"]
+    return info["scene"].duration, info["seeds"]
 
 
 def fit(widths, values, errs):
@@ -100,10 +99,11 @@ def trend(key, q32, f, from_fit=False, values=()):
 def study(data):
     per = {}
     for w in SIZE_WIDTHS:
-        d = folder(data, w)
+        d = folder(data, w)  # the folder is named by the width; the width is the scene's
         m = measure_width(d)
         if m:
-            per[w] = dict(numbers=m, length=length_of(d), column=column_state(d))
+            per[runs.info(d, RUN)["box"][0]] = dict(numbers=m, length=length_of(d),
+                                                    column=column_state(d))
     out = dict(widths={f"{w:g}": dict(numbers=v["numbers"], duration=v["length"][0],
                                       seeds=v["length"][1], column=v["column"][0],
                                       phi_glass=v["column"][1], waiting=v["column"][2])

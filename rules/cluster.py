@@ -32,18 +32,6 @@ def _model():
         return None
 
 
-def summary(scene):
-    """The planner's summary of a scene dict (figures/plan.py scene_summary, without the file)."""
-    D = int(scene["dimension"])
-    box = scene["box"]["size"]
-    bottom = scene.get("walls", {}).get("bottom", {})
-    return dict(D=D, grains=int(scene["grains"]["count"]), width=float(box[0]),
-                height=float(box[1]), depth=float(box[2]) if D == 3 else 0.0,
-                p=float(bottom.get("p", 0.0)) if bottom.get("type") == "sieve" else 0.0,
-                polydispersity=float(scene["grains"].get("polydispersity", 0.0)),  # as chute
-                duration=float(scene["run"]["duration"]), warmup=float(scene["run"]["warmup"]))
-
-
 @functools.lru_cache(maxsize=None)
 def predicted_seconds(run, scale, seed):
     """The planner's wall-clock seconds of a run, or None."""
@@ -52,6 +40,7 @@ def predicted_seconds(run, scale, seed):
         return None
     study, cm = m
     try:
+        from figures.analysis.scene import summary  # the planner's (figures/plan.py)
         sc = summary(scenes.build(run, scale, seed))
         nu, _ = cm.nu_scene(study, sc)
         return cm.wall_nu(sc["D"], sc["grains"], sc["warmup"] + sc["duration"], nu)

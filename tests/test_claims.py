@@ -100,7 +100,7 @@ def test_restitution_reads_seed_1_of_the_like_for_like_baseline():
         assert len(claims.runs.seed_files(d, run)) == 1
         assert r["alpha_eq2"] == ce.glass_alpha(d, run)
     assert r["alpha_committed"] == ce.glass_alpha(DATA, run)
-    assert set(r["alpha_mu"]) == set(ce.MU.values())
+    assert set(r["alpha_mu"]) == {0.5, 0.7, 0.9}  # each variant's mu, read from its scene
 
 
 def test_kurtosis_profile_share_is_a_fraction_of_the_variance():

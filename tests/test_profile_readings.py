@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from figures import checks_profiles as cp
+from figures.analysis.scene import Scene
 
 
 X = np.linspace(0.5, 15.5, 16)
@@ -42,7 +43,9 @@ def synthetic_column():
     pres = np.zeros((y.size, 3, 3))
     pres[:, 1, 1] = pyy
     return dict(y=(y, nan), phi=(phi, nan), velocity=(vel, nan), pressure=(pres, nan), D=3,
-                box=[16.0, 400.0, 16.0], info=dict(scene=dict(grains={"polydispersity": 0.15})))
+                box=[16.0, 400.0, 16.0], info=dict(scene=Scene.from_table(dict(
+                    box=dict(size=[16.0, 400.0, 16.0]),
+                    grains=dict(count=10000, polydispersity=0.15)))))
 
 
 def test_top_load_is_the_momentum_flux_given_up_at_the_column():
