@@ -9,6 +9,7 @@ import numpy as np
 
 from figures import runs
 from figures.analysis import balance
+from figures.analysis.errors import Measured
 
 GLASS_DROP = 0.015   # glass: slabs within this of the plateau packing fraction
 TRIM = 0.1           # fraction of the glass left out at each end for its averages
@@ -135,7 +136,8 @@ def top_load(prof):
 def wall_weight(d, run):
     """Share of the weight carried by the side walls (all seeds) and its seed error."""
     per_seed = [runs.weight_on_walls(d, run, seed=k) for k in range(runs.info(d, run)["seeds"])]
-    return float(runs.weight_on_walls(d, run)), float(runs.mean_err(np.array(per_seed))[1])
+    return Measured(float(runs.weight_on_walls(d, run)),
+                    float(runs.mean_err(np.array(per_seed))[1]))
 
 
 WALL_HEIGHTS = (50.0, 100.0, 150.0, 200.0)   # the paper's glass heights of Fig. 2

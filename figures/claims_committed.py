@@ -18,11 +18,11 @@ def geometries(data, nums):
     """Claim 'geometries': the three window exponents, every pair equal."""
     a = {g: check(nums, f"alpha_window_{g}") for g in GEOMETRIES}
     ks = {g: check(nums, f"alpha_glass_{g}") for g in GEOMETRIES}
-    if not all(math.isfinite(v) for v, _ in a.values()):
+    if not all(m.measured for m in a.values()):
         return result(NOT_RUN, "not measured")
     pairs = [(g, h) for i, g in enumerate(GEOMETRIES) for h in GEOMETRIES[i + 1:]]
     ok = all(equal(*a[g], *a[h]) for g, h in pairs)
-    spread = max(v for v, _ in a.values()) - min(v for v, _ in a.values())
+    spread = max(m.value for m in a.values()) - min(m.value for m in a.values())
     text = ("; ".join(f"{g} {pm(*a[g])}" for g in GEOMETRIES) + f" (spread {spread:.2f}); "
             "KS tails " + ", ".join(pm(*ks[g]) for g in GEOMETRIES))
     return result(SUPPORTED if ok else CONTRADICTED, text, alpha={g: a[g] for g in GEOMETRIES},
@@ -41,8 +41,9 @@ def polydispersity(data, nums):
         v = SUPPORTED
     else:
         v = UNRESOLVED if phi_mono <= CRYSTAL_PHI_3D else CONTRADICTED
-    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a[0] - b[0]):.2f}, bound "
-            f"{threshold(a[1], b[1]):.2f}); mono smallest bulk phi {phi_mono:.3f}; (a) not yet run")
+    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a.value - b.value):.2f}, "
+            f"bound {threshold(a.err, b.err):.2f}); mono smallest bulk phi {phi_mono:.3f}; "
+            "(a) not yet run")
     return result(combine([v, NOT_RUN]), text, alpha_poly01=a, alpha_mono=b, phi_mono=phi_mono)
 
 
@@ -62,7 +63,7 @@ def location_one(d, run):
     inside = sorted((r for r, (a, b) in bands.items() if y0 <= a and b <= y1),
                     key=lambda r: bands[r][0])
     al = {r: window(d, run, r) for r in inside}
-    al = {r: v for r, v in al.items() if math.isfinite(v[0])}
+    al = {r: v for r, v in al.items() if v.measured}
     if len(al) < 2:
         return al, None
     ok = all(equal(*al[r], *al[s]) for r in al for s in al if r < s)
@@ -79,7 +80,7 @@ def location(data, nums):
             parts.append(NOT_RUN)
             continue
         parts.append(SUPPORTED if ok else CONTRADICTED)
-        lo, hi = min(al, key=lambda r: al[r][0]), max(al, key=lambda r: al[r][0])
+        lo, hi = min(al, key=lambda r: al[r].value), max(al, key=lambda r: al[r].value)
         texts.append(f"{g}: {len(al)} regions, alpha {pm(*al[lo])} ({lo}) to {pm(*al[hi])} "
                      f"({hi})")
     return result(combine(parts), "; ".join(texts), alphas=detail)
@@ -147,7 +148,7 @@ def crystal(data, nums):
         run = f"{g}_mono"
         k, w = check(nums, f"alpha_crystal_{g}"), check(nums, f"alpha_window_crystal_{g}")
         xmin = (nums["checks"].get(f"alpha_crystal_{g}") or {}).get("xmin") or math.nan
-        if not math.isfinite(k[0]):
+        if not k.measured:
             continue
         v, why = tail_verdict(*k), ""
         if g == "spheres3d":
@@ -175,8 +176,8 @@ def impulses(data, nums):
     up = nums["fits"].get("impulse_upturn_spheres2d") or {}
     part_a = (NOT_RUN if not shape.get("measured") else
               SUPPORTED if shape.get("pass") else CONTRADICTED)
-    texts = [f"(a) beta {pm(beta[0], up.get('beta_err', math.nan))} below a tenth of the mode "
-             f"({'upturn' if beta[0] > 0 else 'no upturn'})"]
+    texts = [f"(a) beta {pm(beta.value, up.get('beta_err', math.nan))} below a tenth of the "
+             f"mode ({'upturn' if beta.value > 0 else 'no upturn'})"]
     parts_b = []
     for run in ("spheres3d_poly15", "spheres2d_poly15"):
         _, region = cc.fluid_region(data, run)

@@ -17,6 +17,7 @@ from figures.claims_rules import (
     ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN, ORDER, ORDER_HALF, ORDERED,
     SUPPORTED, UNRESOLVED, cc, combine, equal, narrow_3d, one_seed, pm, result, tail_verdict,
     threshold, window)
+from figures.analysis.errors import Measured
 from figures.checks_collisions import glass_region
 from figures.published import ALPHA_GLASS
 
@@ -34,7 +35,7 @@ def has(d, run):
 def glass_alpha(d, run):
     """(alpha, err) over TAU_WINDOW in the region nearest the middle of the run's glass."""
     _, region = glass_region(d, run)
-    return window(d, run, region) if region else (math.nan, math.nan)
+    return window(d, run, region) if region else Measured()
 
 
 def variant_mu(data, variant, run="spheres2d_poly15"):
@@ -68,8 +69,8 @@ def restitution(data, nums):
         mu = variant_mu(data, v, run)
         detail[mu] = a
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
-        texts.append(f"mu = {mu} {pm(*a)} (diff {a[0] - base[0]:+.2f}, bound "
-                     f"{threshold(a[1], base[1]):.2f})")
+        texts.append(f"mu = {mu} {pm(*a)} (diff {a.value - base.value:+.2f}, bound "
+                     f"{threshold(a.err, base.err):.2f})")
     texts.append(f"beside: committed Eq. 2 (no TC, 1500 time units, 2 seeds) {pm(*committed)}")
     return result(combine(parts), "; ".join(texts), alpha_eq2=base, alpha_mu=detail,
                   alpha_committed=committed)
@@ -88,7 +89,7 @@ def polydispersity(data, nums):
         a, base = glass_alpha(d, run), glass_alpha(data, run)
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
         texts.append(f"(a) {g}: 7.5% {pm(*a)}, 15% {pm(*base)} (bound "
-                     f"{threshold(a[1], base[1]):.2f})")
+                     f"{threshold(a.err, base.err):.2f})")
     return result(combine(parts), "; ".join(texts))
 
 
@@ -119,7 +120,7 @@ def poly_reading(data, nums):
     ours, other = reading(data, run), reading(d, run)
     centre = 0.5 * sum(ALPHA_GLASS["tolerance"])
     half = 0.5 * (ALPHA_GLASS["tolerance"][1] - ALPHA_GLASS["tolerance"][0])
-    dist = {k: abs(r["alpha"][0] - centre) / half for k, r in (("ours", ours), ("std", other))}
+    dist = {k: abs(r["alpha"].value - centre) / half for k, r in (("ours", ours), ("std", other))}
     if equal(*ours["alpha"], *other["alpha"]):
         v = UNRESOLVED
     else:

@@ -16,6 +16,7 @@ import tempfile
 
 from figures import checks_collisions as cc
 from figures import checks_profiles as cp  # noqa: F401  (the claims' modules take cp here)
+from figures.analysis.errors import Measured
 from figures.published import ALPHA_CRYSTAL, TAU_WINDOW
 
 
@@ -77,10 +78,11 @@ def combine(parts):
 
 
 def check(nums, key):
-    """(value, err) of a published check, NaN where not measured."""
+    """A published check as measured (value, err; NaN where not measured)."""
     c = nums["checks"].get(key) or {}
     v, e = c.get("value"), c.get("err")
-    return (float(v) if v is not None else math.nan), (float(e) if e is not None else math.nan)
+    return Measured(float(v) if v is not None else math.nan,
+                    float(e) if e is not None else math.nan)
 
 
 def pm(v, e, digits=2):
@@ -95,9 +97,9 @@ def result(verdict, text, **values):
 
 
 def window(d, run, region):
-    """(alpha, err) over TAU_WINDOW in one region (cc.tau_window), NaN if it cannot be fitted."""
+    """alpha over TAU_WINDOW in one region (cc.tau_window), NaN if it cannot be fitted."""
     w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
-    return (w["alpha"], w["alpha_err"]) if w else (math.nan, math.nan)
+    return Measured(w["alpha"], w["alpha_err"]) if w else Measured()
 
 
 def in_crystal_tolerance(v):

@@ -57,7 +57,7 @@ def headline(d, run=DISKS, glass=None):
     ys, phi = prof["y"][0], prof["phi"][0]
     inside = (ys >= y[0]) & (ys <= y[1])
     out = dict(alpha=math.nan, alpha_err=math.nan, phi=float(np.mean(phi[inside])),
-               wall=cp.wall_weight(d, run)[0], region=None, glass_y=y)
+               wall=cp.wall_weight(d, run).value, region=None, glass_y=y)
     region = cc.middle_region(d, run, y)  # the glass rule (cc.glass_region) on a given glass
     fit = cc.tau_power_law(d, run, region)
     out.update(region=region)

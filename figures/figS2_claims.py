@@ -41,10 +41,10 @@ def restitution_panel(ax, data):
     """Seed 1 of each constant mu against seed 1 of Eq. 2 run like them (claim_eq2tc)."""
     committed = ce.glass_alpha(data, "spheres2d_poly15")
     base = seed1_alpha(ce.variant_dir(data, ce.BASELINE))
-    ax.axhline(committed[0], color="0.4", lw=0.8, ls="--", label="Eq. 2, committed (no TC)")
+    ax.axhline(committed.value, color="0.4", lw=0.8, ls="--", label="Eq. 2, committed (no TC)")
     if base:
-        ax.axhspan(base[0] - 0.12, base[0] + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
-        ax.axhline(base[0], color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
+        ax.axhspan(base.value - 0.12, base.value + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
+        ax.axhline(base.value, color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
     pts = [(ce.variant_mu(data, v), a) for v in ce.MU
            if (a := seed1_alpha(ce.variant_dir(data, v)))]
     if pts:
@@ -60,10 +60,11 @@ def restitution_panel(ax, data):
 def spread_panel(ax, data):
     for k, g in enumerate(("disks", "spheres2d")):
         run, pts = f"{g}_poly15", []
-        for half, d in ((0.075, ce.variant_dir(data, "claim_poly075")), (0.15, data),
-                        (0.26, ce.variant_dir(data, "claim_poly26"))):
+        for d in (ce.variant_dir(data, "claim_poly075"), data,
+                  ce.variant_dir(data, "claim_poly26")):
             if ce.has(d, run):
                 a = ce.glass_alpha(d, run)
+                half = runs.info(d, run)["scene"].polydispersity  # from the stored scene
                 pts.append((half / math.sqrt(3), *a))  # std/mean of a uniform a(1 +- half)
         if pts:
             x, y, e = zip(*pts)

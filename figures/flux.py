@@ -55,7 +55,7 @@ def one(path):
                    fluid_layer=cp.fluid_layer(prof)[0] if glass else math.nan,
                    dv=gv[1] if gv else math.nan, region=region)
         if out["geometry"] == "spheres3d":
-            out["wall_weight"] = cp.wall_weight(d, run)[0]
+            out["wall_weight"] = cp.wall_weight(d, run).value
             out["wall_weight_local"] = cp.wall_weight_local(d, run)[0]
         w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
         out["alpha_window"] = w["alpha"] if w else math.nan

@@ -43,7 +43,7 @@ def readings(path, run):
         prof = cp.profile(d, run)
         phi, phi_err, _ = cp.phi_glass(prof)
         out["phi_glass"] = (phi, phi_err)
-        out["wall_weight"] = (cp.wall_weight(d, run)[0], math.nan)
+        out["wall_weight"] = (cp.wall_weight(d, run).value, math.nan)
     return out
 
 

@@ -15,6 +15,7 @@ from figures import checks_collisions as cc
 from figures import checks_profiles as cp
 from figures import rules_summary
 from figures import runs
+from figures.analysis.errors import Measured
 from figures.published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance
 from rules.scales import FIGURE_RUNS
 
@@ -279,6 +280,8 @@ def clean(x):
     """JSON without NaN: non-finite floats become null."""
     if isinstance(x, float):
         return x if math.isfinite(x) else None
+    if isinstance(x, Measured):  # as the (value, err) tuples it replaced
+        return [clean(x.value), clean(x.err)]
     if isinstance(x, dict):
         return {k: clean(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):

@@ -416,3 +416,15 @@ def test_sweep_slopes_of_a_two_thirds_law():
     assert nb.size == 5 and np.all(np.abs(nb - 2 / 3) < 3 * nb_err)
     u = cp.sweep_slopes(vy, dv)
     assert not u["weighted"] and abs(u["slope"] - 2 / 3) < 3 * u["slope_err"] + 1e-3
+
+
+def test_measured_is_read_by_name_and_written_as_a_pair():
+    from figures.analysis import Measured
+    from figures.measure import clean
+    m = Measured(2.81, 0.06)
+    value, err = m
+    assert (m.value, m.err) == (value, err) == (2.81, 0.06) and m.measured
+    assert not Measured().measured
+    with pytest.raises(TypeError):
+        m[0]  # noqa: B018 -- by name, not by index
+    assert clean({"a": m, "b": Measured(1.0)}) == {"a": [2.81, 0.06], "b": [1.0, None]}

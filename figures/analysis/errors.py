@@ -1,4 +1,7 @@
-"""Error bars: bootstrap over time blocks, spread over seeds, inverse-variance combination."""
+"""Error bars: bootstrap over time blocks, spread over seeds, inverse-variance combination; the
+measured numbers themselves (Measured)."""
+import dataclasses
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -8,6 +11,23 @@ class Estimate(NamedTuple):
     """A value and its standard error."""
     value: float
     err: float
+
+
+@dataclasses.dataclass(frozen=True)
+class Measured:
+    """A measured number and its standard error: value nan where it could not be measured, err
+    nan where no error can be given (one seed). Read by name (m.value, m.err); it unpacks as
+    (value, err) for the helpers that take both (pm(*m), equal(*a, *b)), and JSON writers
+    (measure.clean) write it as [value, err], as the tuples it replaces."""
+    value: float = math.nan
+    err: float = math.nan
+
+    def __iter__(self):
+        return iter((self.value, self.err))
+
+    @property
+    def measured(self):
+        return math.isfinite(self.value)
 
 
 class BootstrapEstimate(NamedTuple):
