@@ -3,26 +3,26 @@ per claim, (data, nums) -> result, with nums the published checks of measure.py 
 """
 import math
 
-import h5py
 import numpy as np
 
-import runs
-from claims_rules import (CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC,  # noqa
-                          MIN_TAIL, NOT_RUN, RELATIVE, SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED,
-                          cc, check, combine, cp, equal, fluid_region, glass_region, narrow_3d,
-                          pm, result, seeds_to_decide, tail_verdict, threshold, window)
-from analysis import running
+from figures import runs
+from figures.claims_rules import (  # noqa
+    CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC, MIN_TAIL, NOT_RUN, RELATIVE,
+    SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal, narrow_3d, pm,
+    result, seeds_to_decide, tail_verdict, threshold, window)
+from figures.analysis import running
+from figures.checks_collisions import glass_region
 
 
 def geometries(data, nums):
     """Claim 'geometries': the three window exponents, every pair equal."""
     a = {g: check(nums, f"alpha_window_{g}") for g in GEOMETRIES}
     ks = {g: check(nums, f"alpha_glass_{g}") for g in GEOMETRIES}
-    if not all(math.isfinite(v) for v, _ in a.values()):
+    if not all(m.measured for m in a.values()):
         return result(NOT_RUN, "not measured")
     pairs = [(g, h) for i, g in enumerate(GEOMETRIES) for h in GEOMETRIES[i + 1:]]
     ok = all(equal(*a[g], *a[h]) for g, h in pairs)
-    spread = max(v for v, _ in a.values()) - min(v for v, _ in a.values())
+    spread = max(m.value for m in a.values()) - min(m.value for m in a.values())
     text = ("; ".join(f"{g} {pm(*a[g])}" for g in GEOMETRIES) + f" (spread {spread:.2f}); "
             "KS tails " + ", ".join(pm(*ks[g]) for g in GEOMETRIES))
     return result(SUPPORTED if ok else CONTRADICTED, text, alpha={g: a[g] for g in GEOMETRIES},
@@ -41,16 +41,16 @@ def polydispersity(data, nums):
         v = SUPPORTED
     else:
         v = UNRESOLVED if phi_mono <= CRYSTAL_PHI_3D else CONTRADICTED
-    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a[0] - b[0]):.2f}, bound "
-            f"{threshold(a[1], b[1]):.2f}); mono smallest bulk phi {phi_mono:.3f}; (a) not yet run")
+    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a.value - b.value):.2f}, "
+            f"bound {threshold(a.err, b.err):.2f}); mono smallest bulk phi {phi_mono:.3f}; "
+            "(a) not yet run")
     return result(combine([v, NOT_RUN]), text, alpha_poly01=a, alpha_mono=b, phi_mono=phi_mono)
 
 
 def region_bands(d, run):
     """{region: (y0, y1)} of a run's collision-time regions."""
-    with h5py.File(runs.seed_files(d, run)[0], "r") as f:
-        return {k: tuple(map(float, g.attrs["y"])) for k, g in f[runs.CT].items()
-                if isinstance(g, h5py.Group)}
+    return {k: tuple(map(float, a["y"]))
+            for k, a in runs.subgroups(runs.seed_files(d, run)[0], runs.CT).items()}
 
 
 def location_one(d, run):
@@ -63,7 +63,7 @@ def location_one(d, run):
     inside = sorted((r for r, (a, b) in bands.items() if y0 <= a and b <= y1),
                     key=lambda r: bands[r][0])
     al = {r: window(d, run, r) for r in inside}
-    al = {r: v for r, v in al.items() if math.isfinite(v[0])}
+    al = {r: v for r, v in al.items() if v.measured}
     if len(al) < 2:
         return al, None
     ok = all(equal(*al[r], *al[s]) for r in al for s in al if r < s)
@@ -80,7 +80,7 @@ def location(data, nums):
             parts.append(NOT_RUN)
             continue
         parts.append(SUPPORTED if ok else CONTRADICTED)
-        lo, hi = min(al, key=lambda r: al[r][0]), max(al, key=lambda r: al[r][0])
+        lo, hi = min(al, key=lambda r: al[r].value), max(al, key=lambda r: al[r].value)
         texts.append(f"{g}: {len(al)} regions, alpha {pm(*al[lo])} ({lo}) to {pm(*al[hi])} "
                      f"({hi})")
     return result(combine(parts), "; ".join(texts), alphas=detail)
@@ -135,8 +135,7 @@ def run_minutes(d, run):
     """Mean wall-clock minutes of one seed of a run (its files' /run attributes)."""
     m = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            m.append(float(f["run"].attrs["wall_seconds"]) / 60)
+        m.append(float(runs.attributes(p)["wall_seconds"]) / 60)
     return float(np.mean(m)) if m else math.nan
 
 
@@ -149,7 +148,7 @@ def crystal(data, nums):
         run = f"{g}_mono"
         k, w = check(nums, f"alpha_crystal_{g}"), check(nums, f"alpha_window_crystal_{g}")
         xmin = (nums["checks"].get(f"alpha_crystal_{g}") or {}).get("xmin") or math.nan
-        if not math.isfinite(k[0]):
+        if not k.measured:
             continue
         v, why = tail_verdict(*k), ""
         if g == "spheres3d":
@@ -159,7 +158,7 @@ def crystal(data, nums):
             if not phi > CRYSTAL_PHI_3D or narrow_3d(run, info):
                 v, why = UNRESOLVED, why + " (no crystal; order the walls')"
         elif v == UNRESOLVED:
-            n, t = seeds_to_decide(*k), runs.info(data, run)["scene"]["run"]["duration"]
+            n, t = seeds_to_decide(*k), runs.info(data, run)["scene"].duration
             why = (f" (within {SIGMAS:g} errors of the tolerance; would resolve: {run}, about {n}"
                    f" seeds of {t:.0f} time units, {n} x {run_minutes(data, run):.0f} min by "
                    "the committed timing)")
@@ -177,11 +176,11 @@ def impulses(data, nums):
     up = nums["fits"].get("impulse_upturn_spheres2d") or {}
     part_a = (NOT_RUN if not shape.get("measured") else
               SUPPORTED if shape.get("pass") else CONTRADICTED)
-    texts = [f"(a) beta {pm(beta[0], up.get('beta_err', math.nan))} below a tenth of the mode "
-             f"({'upturn' if beta[0] > 0 else 'no upturn'})"]
+    texts = [f"(a) beta {pm(beta.value, up.get('beta_err', math.nan))} below a tenth of the "
+             f"mode ({'upturn' if beta.value > 0 else 'no upturn'})"]
     parts_b = []
     for run in ("spheres3d_poly15", "spheres2d_poly15"):
-        region = fluid_region(data, run)
+        _, region = cc.fluid_region(data, run)
         t = cc.impulse_tail(data, run, region) if region else None
         if t is None:
             parts_b.append(NOT_RUN)
@@ -198,9 +197,8 @@ def seed_profiles(d, run):
     """[(fluctuation n_s x D, kurtosis_vy n_s)] per seed file."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            g = f["observers/profiles"]
-            out.append((g["fluctuation"][()], g["kurtosis_vy"][()]))
+        g = runs.datasets(p, "observers/profiles", ("fluctuation", "kurtosis_vy"))
+        out.append((g["fluctuation"], g["kurtosis_vy"]))
     return out
 
 
@@ -253,9 +251,8 @@ def profile_share(d, run, zone):
     mean v_y carries (observers/width: mean and variance per x-bin), mean over seeds."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            g = f["observers/width"]
-            h, vy, var, n = (g[k][()] for k in ("heights", "vy", "fluctuation_vy", "samples"))
+        g = runs.datasets(p, "observers/width", ("heights", "vy", "fluctuation_vy", "samples"))
+        h, vy, var, n = (g[k] for k in ("heights", "vy", "fluctuation_vy", "samples"))
         for i in np.nonzero((h >= zone[0]) & (h <= zone[1]))[0]:
             ok = np.isfinite(vy[i]) & np.isfinite(var[i]) & (n[i] > 0)
             w = n[i][ok] / n[i][ok].sum()
@@ -296,19 +293,17 @@ def wall_cutoff_stack(d, run, region, c):
     """wall_cutoff_tau_counts[c] of every seed, stacked: (seeds * B, n_t)."""
     out = []
     for p in runs.seed_files(d, run):
-        with h5py.File(p, "r") as f:
-            ds = f.get(f"{runs.CT}/{region}/wall_cutoff_tau_counts")
-            if ds is not None:
-                out.append(np.atleast_2d(ds[c].astype(float)))
+        found = runs.dataset(p, f"{runs.CT}/{region}/wall_cutoff_tau_counts")
+        if found is not None:
+            out.append(np.atleast_2d(found[0][c].astype(float)))
     return np.concatenate(out) if out else None
 
 
 def side_wall_free(d, run, region):
     """True when no grain centred in the region can touch a side wall (x faces)."""
     info = runs.info(d, run)
-    r_max = 1.0 + info["scene"]["grains"].get("polydispersity", 0.0)
-    with h5py.File(info["files"][0], "r") as f:
-        x0, x1 = map(float, f[f"{runs.CT}/{region}"].attrs["x"])
+    r_max = info["scene"].r_max
+    x0, x1 = map(float, runs.subgroups(info["files"][0], runs.CT)[region]["x"])
     return x0 > r_max and x1 < info["box"][0] - r_max
 
 
@@ -337,9 +332,9 @@ def wall_hits(data, nums):
             f"[{lo:.2g}, {hi:.2g}]: {n_in} intervals")
     if n_in < MIN_TAIL:
         info = runs.info(data, run)
-        t = info["scene"]["run"]
-        length = t["duration"] * MIN_TAIL / max(n_in, 1)
-        mins = run_minutes(data, run) * (t["warmup"] + length) / (t["warmup"] + t["duration"])
+        t = info["scene"]
+        length = t.duration * MIN_TAIL / max(n_in, 1)
+        mins = run_minutes(data, run) * (t.warmup + length) / (t.warmup + t.duration)
         return result(UNRESOLVED, text + f" (fewer than {MIN_TAIL}); would resolve: {run}, "
                       f"{info['seeds']} seeds of about {length:.0f} "
                       f"time units, about {mins:.0f} min each by the committed timing; the "

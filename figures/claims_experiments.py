@@ -8,18 +8,20 @@ import os
 
 import numpy as np
 
-import checks_profiles as cp
-import order as bond_order
-import runs
-from claims_committed import polydispersity as poly_committed
-from claims_committed import region_bands
-from claims_rules import (ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN,
-                          ORDER, ORDER_HALF, ORDERED, SUPPORTED, UNRESOLVED, cc, combine, equal,
-                          glass_region, narrow_3d, one_seed, pm, result, tail_verdict,
-                          threshold, window)
-from published import ALPHA_GLASS
+from figures import checks_profiles as cp
+from figures import order as bond_order
+from figures import runs
+from figures.claims_committed import polydispersity as poly_committed
+from figures.claims_committed import region_bands
+from figures.claims_rules import (
+    ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN, ORDER, ORDER_HALF, ORDERED,
+    SUPPORTED, UNRESOLVED, cc, combine, equal, narrow_3d, one_seed, pm, result, tail_verdict,
+    threshold, window)
+from figures.analysis.errors import Measured
+from figures.checks_collisions import glass_region
+from figures.published import ALPHA_GLASS
 
-MU = {"claim_mu05": 0.5, "claim_mu07": 0.7, "claim_mu09": 0.9}
+MU = ("claim_mu05", "claim_mu07", "claim_mu09")  # constant mu: read from each run's scene
 
 
 def variant_dir(data, variant):
@@ -33,7 +35,13 @@ def has(d, run):
 def glass_alpha(d, run):
     """(alpha, err) over TAU_WINDOW in the region nearest the middle of the run's glass."""
     _, region = glass_region(d, run)
-    return window(d, run, region) if region else (math.nan, math.nan)
+    return window(d, run, region) if region else Measured()
+
+
+def variant_mu(data, variant, run="spheres2d_poly15"):
+    """The constant mu of a variant's run, from its stored scene (nan when not yet run)."""
+    info = runs.info(variant_dir(data, variant), run)
+    return info["scene"].mu if info else math.nan
 
 
 BASELINE = "claim_eq2tc"  # Eq. 2 with the TC model at the mu variants' tc and length
@@ -50,18 +58,19 @@ def restitution(data, nums):
     with one_seed(bd, run) as b:
         base = glass_alpha(b, run)
     parts, texts, detail = [], [f"seed 1: Eq. 2 with TC {pm(*base)}"], {}
-    for v, mu in MU.items():
+    for v in MU:
         d = variant_dir(data, v)
         with one_seed(d, run) as s1:
             if not has(s1, run):
                 parts.append(NOT_RUN)
-                texts.append(f"mu = {mu} not yet run")
+                texts.append(f"{v} not yet run")
                 continue
             a = glass_alpha(s1, run)
+        mu = variant_mu(data, v, run)
         detail[mu] = a
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
-        texts.append(f"mu = {mu} {pm(*a)} (diff {a[0] - base[0]:+.2f}, bound "
-                     f"{threshold(a[1], base[1]):.2f})")
+        texts.append(f"mu = {mu} {pm(*a)} (diff {a.value - base.value:+.2f}, bound "
+                     f"{threshold(a.err, base.err):.2f})")
     texts.append(f"beside: committed Eq. 2 (no TC, 1500 time units, 2 seeds) {pm(*committed)}")
     return result(combine(parts), "; ".join(texts), alpha_eq2=base, alpha_mu=detail,
                   alpha_committed=committed)
@@ -80,7 +89,7 @@ def polydispersity(data, nums):
         a, base = glass_alpha(d, run), glass_alpha(data, run)
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
         texts.append(f"(a) {g}: 7.5% {pm(*a)}, 15% {pm(*base)} (bound "
-                     f"{threshold(a[1], base[1]):.2f})")
+                     f"{threshold(a.err, base.err):.2f})")
     return result(combine(parts), "; ".join(texts))
 
 
@@ -111,7 +120,7 @@ def poly_reading(data, nums):
     ours, other = reading(data, run), reading(d, run)
     centre = 0.5 * sum(ALPHA_GLASS["tolerance"])
     half = 0.5 * (ALPHA_GLASS["tolerance"][1] - ALPHA_GLASS["tolerance"][0])
-    dist = {k: abs(r["alpha"][0] - centre) / half for k, r in (("ours", ours), ("std", other))}
+    dist = {k: abs(r["alpha"].value - centre) / half for k, r in (("ours", ours), ("std", other))}
     if equal(*ours["alpha"], *other["alpha"]):
         v = UNRESOLVED
     else:

@@ -12,14 +12,13 @@ supported if a part is (the parts not yet run named), else not yet run.
 import contextlib
 import math
 import os
-import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-from published import ALPHA_CRYSTAL, TAU_WINDOW  # noqa: E402
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp  # noqa: F401  (the claims' modules take cp here)
+from figures.analysis.errors import Measured
+from figures.published import ALPHA_CRYSTAL, TAU_WINDOW
+
 
 SIGMAS = 3.0
 RESOLUTION = 0.12
@@ -79,10 +78,11 @@ def combine(parts):
 
 
 def check(nums, key):
-    """(value, err) of a published check, NaN where not measured."""
+    """A published check as measured (value, err; NaN where not measured)."""
     c = nums["checks"].get(key) or {}
     v, e = c.get("value"), c.get("err")
-    return (float(v) if v is not None else math.nan), (float(e) if e is not None else math.nan)
+    return Measured(float(v) if v is not None else math.nan,
+                    float(e) if e is not None else math.nan)
 
 
 def pm(v, e, digits=2):
@@ -97,32 +97,14 @@ def result(verdict, text, **values):
 
 
 def window(d, run, region):
-    """(alpha, err) over TAU_WINDOW in one region (cc.tau_window), NaN if it cannot be fitted."""
+    """alpha over TAU_WINDOW in one region (cc.tau_window), NaN if it cannot be fitted."""
     w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
-    return (w["alpha"], w["alpha_err"]) if w else (math.nan, math.nan)
-
-
-def glass_region(d, run):
-    """(profile, region nearest the middle of the glass) as measure.py chooses them."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None, None
-    y = cp.glass_y(prof)
-    return prof, (cc.region_near(d, run, 0.5 * (y[0] + y[1])) if math.isfinite(y[0]) else None)
+    return Measured(w["alpha"], w["alpha_err"]) if w else Measured()
 
 
 def in_crystal_tolerance(v):
     lo, hi = ALPHA_CRYSTAL["tolerance"]
     return lo <= v <= hi
-
-
-def fluid_region(d, run):
-    """Collision-time region nearest the centre of the fluid layer (measure.py's rule)."""
-    prof = cp.profile(d, run)
-    if prof is None:
-        return None
-    _, span = cp.fluid_layer(prof)
-    return cc.region_near(d, run, 0.5 * (span[0] + span[1])) if math.isfinite(span[0]) else None
 
 
 def tail_verdict(v, e, band=None):

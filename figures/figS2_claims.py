@@ -3,24 +3,25 @@ restitution (constant mu, spheres in 2D) beside Eq. 2; (b) alpha against the rad
 (c) N(tau) in the most and the least ordered region of the dense column of one run (bond
 order, figures/order.py); (d) N(tau) of the three geometries' glass against tau / <tau>.
 
-    /usr/bin/python3 figures/figS2_claims.py --data paper/data --out results/committed/figures/figS2
+    /usr/bin/python3 -m figures.figS2_claims --data paper/data --out results/committed/figures/figS2
 """
 import argparse
 import math
 import os
-import sys
 
+
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import claims_experiments as ce
+from figures import runs
+from figures import style
+from figures.analysis.binning import centres
+from figures.checks_collisions import glass_region
+from figures.claims_rules import GEOMETRIES
+from figures.published import ALPHA_GLASS, TAU_WINDOW
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import claims_experiments as ce  # noqa: E402
-import runs  # noqa: E402
-import style  # noqa: E402
-from analysis.binning import centres  # noqa: E402
-from claims_rules import GEOMETRIES, glass_region  # noqa: E402
-from published import ALPHA_GLASS, TAU_WINDOW  # noqa: E402
+
 
 ORDER_RUN = "spheres3d_mono"  # the run of panel (c): ordered and disordered glass regions
 
@@ -40,11 +41,12 @@ def restitution_panel(ax, data):
     """Seed 1 of each constant mu against seed 1 of Eq. 2 run like them (claim_eq2tc)."""
     committed = ce.glass_alpha(data, "spheres2d_poly15")
     base = seed1_alpha(ce.variant_dir(data, ce.BASELINE))
-    ax.axhline(committed[0], color="0.4", lw=0.8, ls="--", label="Eq. 2, committed (no TC)")
+    ax.axhline(committed.value, color="0.4", lw=0.8, ls="--", label="Eq. 2, committed (no TC)")
     if base:
-        ax.axhspan(base[0] - 0.12, base[0] + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
-        ax.axhline(base[0], color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
-    pts = [(mu, a) for v, mu in ce.MU.items() if (a := seed1_alpha(ce.variant_dir(data, v)))]
+        ax.axhspan(base.value - 0.12, base.value + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
+        ax.axhline(base.value, color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
+    pts = [(ce.variant_mu(data, v), a) for v in ce.MU
+           if (a := seed1_alpha(ce.variant_dir(data, v)))]
     if pts:
         ax.errorbar([m for m, _ in pts], [a for _, (a, _) in pts], [e for _, (_, e) in pts],
                     ls="none", **style.series(0), label=r"constant $\mu$ (seed 1)")
@@ -58,10 +60,11 @@ def restitution_panel(ax, data):
 def spread_panel(ax, data):
     for k, g in enumerate(("disks", "spheres2d")):
         run, pts = f"{g}_poly15", []
-        for half, d in ((0.075, ce.variant_dir(data, "claim_poly075")), (0.15, data),
-                        (0.26, ce.variant_dir(data, "claim_poly26"))):
+        for d in (ce.variant_dir(data, "claim_poly075"), data,
+                  ce.variant_dir(data, "claim_poly26")):
             if ce.has(d, run):
                 a = ce.glass_alpha(d, run)
+                half = runs.info(d, run)["scene"].polydispersity  # from the stored scene
                 pts.append((half / math.sqrt(3), *a))  # std/mean of a uniform a(1 +- half)
         if pts:
             x, y, e = zip(*pts)
@@ -87,8 +90,8 @@ def column_order(d, run):
     """{region: ordered fraction} of the regions inside the dense column (profile phi > 0.5 at
     the region's centre), from the first seed's final state."""
     import numpy as np
-    import order
-    from claims_rules import ORDER, ORDER_HALF
+    from figures import order
+    from figures.claims_rules import ORDER, ORDER_HALF
     prof = cp.profile(d, run)
     path = runs.seed_files(d, run)[0]
     got = order.ordered(path, ORDER)

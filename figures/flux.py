@@ -1,7 +1,7 @@
 """The headline readings of every run of a directory against its plug speed and flux: each run
 (one file, one seed) read alone, with the rules of measure.py and the published checks.
 
-    /usr/bin/python3 figures/flux.py --runs paper/data paper/data/flux2d/* \
+    /usr/bin/python3 -m figures.flux --runs paper/data paper/data/flux2d/* \
         --out results/committed/numbers/flux.json
 
 Per run: geometry, sieve p, the sieve's outcome (figures/rules_summary.py: reflected fraction,
@@ -14,19 +14,15 @@ import argparse
 import math
 import os
 import re
-import sys
 import tempfile
-import tomllib
 
-import h5py
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import measure
+from figures import rules_summary
+from figures import runs
+from figures.published import TAU_WINDOW
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import measure  # noqa: E402
-import rules_summary  # noqa: E402
-from published import TAU_WINDOW  # noqa: E402
 
 NAME = re.compile(r"^(?P<run>.+)_s(?P<seed>\d+)\.h5$")
 READ = ("disks_poly15", "spheres2d_poly15", "spheres3d_poly15", "sweep16_p")
@@ -42,12 +38,9 @@ def geometry(size):
 def one(path):
     """The readings of one run file (module doc)."""
     run = NAME.match(os.path.basename(path)).group("run")
-    with h5py.File(path, "r") as f:
-        scene = tomllib.loads(f.attrs["scene"])
-        has_ct = cc.CT in f
-    size = scene["box"]["size"]
-    out = dict(file=os.path.basename(path), run=run, p=scene["walls"]["bottom"]["p"],
-               reentry=scene["walls"]["bottom"].get("reentry", "line"),
+    scene, has_ct = runs.scene(path), runs.has(path, cc.CT)
+    size = scene.box
+    out = dict(file=os.path.basename(path), run=run, p=scene.p, reentry=scene.reentry,
                geometry=geometry(size), width=size[0], **rules_summary.one(path))
     out["flux_density"] = out["flux"] / (size[0] * (size[2] if len(size) == 3 else 1.0))
     with tempfile.TemporaryDirectory() as d:
@@ -55,14 +48,14 @@ def one(path):
         prof = cp.profile(d, run)
         y = cp.glass_y(prof)
         glass = math.isfinite(y[0])
-        region = cc.region_near(d, run, 0.5 * (y[0] + y[1])) if glass and has_ct else None
+        region = cc.glass_region(d, run, prof)[1] if has_ct else None
         gv = cp.glass_velocities(d, run) if glass else None
         out.update(glass_y=y, phi_glass=cp.phi_glass(prof)[0] if glass else math.nan,
                    freefall=cp.free_fall(prof)[0],
                    fluid_layer=cp.fluid_layer(prof)[0] if glass else math.nan,
                    dv=gv[1] if gv else math.nan, region=region)
         if out["geometry"] == "spheres3d":
-            out["wall_weight"] = cp.wall_weight(d, run)[0]
+            out["wall_weight"] = cp.wall_weight(d, run).value
             out["wall_weight_local"] = cp.wall_weight_local(d, run)[0]
         w = cc.tau_window(d, run, region, TAU_WINDOW) if region else None
         out["alpha_window"] = w["alpha"] if w else math.nan

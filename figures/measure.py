@@ -1,7 +1,7 @@
 """Measures the numbers of one figure from its reduced runs and sets them beside the published
 ones (figures/published.py). Writes numbers.json (schema in figures/runs.py's readers):
 
-    /usr/bin/python3 figures/measure.py --figure fig4 --runs DIR --scale quick --out fig4.json
+    /usr/bin/python3 -m figures.measure --figure fig4 --runs DIR --scale quick --out fig4.json
 
 A check's `pass` is true or false when the value could be measured, null when it could not (too
 few counts or slabs: expected at the smoke scale).
@@ -10,18 +10,15 @@ import argparse
 import json
 import math
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "rules"))
-import checks_collisions as cc  # noqa: E402
-import checks_profiles as cp  # noqa: E402
-import rules_summary  # noqa: E402
-import runs  # noqa: E402
-import h5py  # noqa: E402
-from published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance  # noqa: E402
-from scales import FIGURE_RUNS  # noqa: E402
+from figures import checks_collisions as cc
+from figures import checks_profiles as cp
+from figures import rules_summary
+from figures import runs
+from figures.analysis.errors import Measured
+from figures.published import CHECKS, IMPULSE_TAIL_MIN, TAU_WINDOW, in_tolerance
+from rules.scales import FIGURE_RUNS
+
 
 GEOMETRIES = ("disks", "spheres2d", "spheres3d")
 
@@ -132,17 +129,15 @@ def fig3(d, n):
 
 
 def glass_region(d, n, run):
-    """(profile, collision-time region nearest the middle of the glass), recorded in n; the
-    region is None when the run has no glass, the whole result None when it has no file."""
-    prof = cp.profile(d, run)
+    """(profile, collision-time region nearest the middle of the glass: cc.glass_region),
+    recorded in n; the region is None when the run has no glass, the whole result None when it
+    has no file."""
+    prof, region = cc.glass_region(d, run)
     if prof is None:
         return None
-    y = cp.glass_y(prof)
-    n.out["glass_y"][run] = y
-    if not math.isfinite(y[0]):
-        return prof, None
-    region = cc.region_near(d, run, 0.5 * (y[0] + y[1]))
-    n.out["glass_region"][run] = region
+    n.out["glass_y"][run] = cp.glass_y(prof)
+    if region is not None:
+        n.out["glass_region"][run] = region
     return prof, region
 
 
@@ -194,14 +189,12 @@ def fig4(d, n):
         window_fit(d, n, f"{g}_poly15", f"alpha_window_{g}")
         window_fit(d, n, f"{g}_mono", f"alpha_window_crystal_{g}")
         decade_fit(d, n, f"{g}_poly15", f"power_law_decade_{g}")
-    prof = cp.profile(d, "spheres3d_poly15")
+    prof, region = cc.fluid_region(d, "spheres3d_poly15")
     if prof is None:
         return
-    _, span = cp.fluid_layer(prof)
-    if not math.isfinite(span[0]):
+    if region is None:
         n.check("fluid_exponential", math.nan)
         return
-    region = cc.region_near(d, "spheres3d_poly15", 0.5 * (span[0] + span[1]))
     n.out["fluid_region"]["spheres3d_poly15"] = region
     ex = cc.fluid_exponential(d, "spheres3d_poly15", region)
     if ex is None:
@@ -269,16 +262,14 @@ def run_costs(d, names):
     out = {}
     for run in names:
         for path in runs.seed_files(d, run):
-            sc, _ = runs.scene(path)
-            with h5py.File(path, "r") as f:
-                a = f["run"].attrs
-                blocks = f[runs.CT].attrs.get("blocks", 0) if runs.CT in f else 0
-                out[os.path.basename(path)[:-3]] = dict(
-                    wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
-                    sim_time=float(a["sim_time"]), collisions=int(a["collisions"]),
-                    box=list(sc["box"]["size"]), grains=int(sc["grains"]["count"]),
-                    warmup=float(a["warmup"]), duration=float(a["duration"]),
-                    blocks=int(blocks))
+            sc, a = runs.scene(path), runs.attributes(path)
+            blocks = runs.attributes(path, runs.CT).get("blocks", 0)
+            out[os.path.basename(path)[:-3]] = dict(
+                wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
+                sim_time=float(a["sim_time"]), collisions=int(a["collisions"]),
+                box=list(sc.box), grains=sc.grains,
+                warmup=float(a["warmup"]), duration=float(a["duration"]),
+                blocks=int(blocks))
     return out
 
 
@@ -289,6 +280,8 @@ def clean(x):
     """JSON without NaN: non-finite floats become null."""
     if isinstance(x, float):
         return x if math.isfinite(x) else None
+    if isinstance(x, Measured):  # as the (value, err) tuples it replaced
+        return [clean(x.value), clean(x.err)]
     if isinstance(x, dict):
         return {k: clean(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):

@@ -1,7 +1,7 @@
 """Bond-orientational order of a run's final state (/snapshot of a reduced file, figures/reduce.py):
 which grains sit in a crystal-like neighbourhood, and how ordered each collision-time region is.
 
-    /usr/bin/python3 figures/order.py RUN.h5 [RUN.h5 ...]   prints the ordered fraction per region
+    /usr/bin/python3 -m figures.order RUN.h5 [RUN.h5 ...]   prints the ordered fraction per region
 
 Neighbours of grain i: grains j with |r_ij| < NEIGHBOUR (R_i + R_j) (minimum image along periodic
 axes is not needed: the chutes' x and z faces are walls). Grains in the sieve's waiting line are
@@ -17,12 +17,11 @@ The thresholds are claims.ORDER, fixed before any run was measured.
 import math
 import sys
 
-import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 from scipy.special import sph_harm
 
-import runs
+from figures import runs
 
 L = 6
 
@@ -30,16 +29,14 @@ L = 6
 def snapshot(path):
     """(positions n x D, radii, D) of a reduced file's /snapshot, waiting grains left out; None
     without a snapshot."""
-    with h5py.File(path, "r") as f:
-        if "snapshot" not in f:
-            return None
-        r = f["snapshot/position"][()]
-        R = f["snapshot/radius"][()]
-        keep = np.ones(len(R), bool)
-        if "waiting" in f["snapshot"]:
-            keep = f["snapshot/waiting"][()] == 0
-    sc, dim = runs.scene(path)
-    thin = dim == 3 and sc["box"]["size"][2] < 3.0  # spheres between close front/back walls
+    s = runs.datasets(path, "snapshot")
+    if s is None:
+        return None
+    r, R = s["position"], s["radius"]
+    keep = s["waiting"] == 0 if "waiting" in s else np.ones(len(R), bool)
+    sc = runs.scene(path)
+    dim = sc.D
+    thin = dim == 3 and sc.box[2] < 3.0  # spheres between close front/back walls
     return r[keep], R[keep], 2 if thin else dim
 
 
@@ -96,15 +93,15 @@ def ordered(path, order):
 
 def region_centres(path):
     """{region: centre (x, y[, z at the box's middle])} of a file's collision-time regions."""
-    sc, dim = runs.scene(path)
+    sc = runs.scene(path)
+    dim = sc.D
     out = {}
-    with h5py.File(path, "r") as f:
-        for k, g in f.get(runs.CT, {}).items():
-            if isinstance(g, h5py.Group) and "x" in g.attrs:
-                c = [float(np.mean(g.attrs["x"])), float(np.mean(g.attrs["y"]))]
-                if dim == 3 and sc["box"]["size"][2] >= 3.0:
-                    c.append(0.5 * sc["box"]["size"][2])
-                out[k] = np.array(c)
+    for k, a in runs.subgroups(path, runs.CT).items():
+        if "x" in a:
+            c = [float(np.mean(a["x"])), float(np.mean(a["y"]))]
+            if dim == 3 and sc.box[2] >= 3.0:
+                c.append(0.5 * sc.box[2])
+            out[k] = np.array(c)
     return out
 
 
@@ -117,7 +114,7 @@ def fraction_near(r, mask, centre, half):
 
 
 def main(paths):
-    from claims_rules import ORDER, ORDER_HALF
+    from figures.claims_rules import ORDER, ORDER_HALF
     for p in paths:
         got = ordered(p, ORDER)
         if got is None:

@@ -1,15 +1,13 @@
 """Readings of figures/checks_profiles.py on synthetic profiles: the plug check compares shapes
 and not levels, the stream's load on the column, and the pressure ratio's phi_c."""
 import math
-import os
-import sys
 
 import numpy as np
 import pytest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "figures"))
-import checks_profiles as cp  # noqa: E402
+from figures import checks_profiles as cp
+from figures.analysis.scene import Scene
+
 
 X = np.linspace(0.5, 15.5, 16)
 SHAPE = 1.0 - 0.2 * ((X - 8.0) / 8.0) ** 2
@@ -45,7 +43,9 @@ def synthetic_column():
     pres = np.zeros((y.size, 3, 3))
     pres[:, 1, 1] = pyy
     return dict(y=(y, nan), phi=(phi, nan), velocity=(vel, nan), pressure=(pres, nan), D=3,
-                box=[16.0, 400.0, 16.0], info=dict(scene=dict(grains={"polydispersity": 0.15})))
+                box=[16.0, 400.0, 16.0], info=dict(scene=Scene.from_table(dict(
+                    box=dict(size=[16.0, 400.0, 16.0]),
+                    grains=dict(count=10000, polydispersity=0.15)))))
 
 
 def test_top_load_is_the_momentum_flux_given_up_at_the_column():
