@@ -1,7 +1,7 @@
 """The state of a chute run, by rules written before the state-map runs (docs/model.md, "States
 of the chute"): column or stream, and the readings that place a run on the map.
 
-    /usr/bin/python3 figures/states.py RUN.h5 [RUN.h5 ...] [--out states.json]
+    /usr/bin/python3 -m figures.states RUN.h5 [RUN.h5 ...] [--out states.json]
 
 Rules, on the packing fraction phi(y) and the mean fall speed v_y(y) of the slab profiles, in a
 chute of height H (lengths in a, scaled by H / 400 where marked):
@@ -25,12 +25,10 @@ import argparse
 import json
 import math
 import sys
-import tomllib
 
-import h5py
 import numpy as np
 
-import runs
+from figures import runs
 
 # Random close packing of each geometry: disks; spheres in 3D; spheres in a plane between walls
 # 2a apart (the disks' value times the 2/3 a sphere fills of its slab).
@@ -44,11 +42,11 @@ STEADY_TOP = 20.0  # a
 STEADY_VY = 0.1  # relative
 
 
-def geometry(scene):
-    """disks, spheres2d (spheres between walls at most 2.5a apart) or spheres3d."""
-    if int(scene.get("dimension", 3)) == 2:
+def geometry(sc):
+    """disks, spheres2d (spheres between walls at most 2.5a apart) or spheres3d, of a Scene."""
+    if sc.D == 2:
         return "disks"
-    return "spheres2d" if float(scene["box"]["size"][2]) <= 2.5 else "spheres3d"
+    return "spheres2d" if sc.box[2] <= 2.5 else "spheres3d"
 
 
 def profile_state(y, phi, vy, height, dy, rcp):
@@ -102,25 +100,22 @@ def steady(first, second):
 
 def read(path):
     """Every reading of the module doc for one run or reduced file."""
-    with h5py.File(path, "r") as f:
-        scene = tomllib.loads(f.attrs["scene"])
-        pr = f["observers/profiles"]
-        y, phi, vy = pr["y"][()], pr["phi"][()], pr["velocity"][()][:, 1]
-        dy = float(pr.attrs["dy"]) if "dy" in pr.attrs else float(y[1] - y[0])
-        run = dict(f["run"].attrs)
-        bottom = dict(f["faces/bottom"].attrs) if "faces/bottom" in f else {}
-    height = float(scene["box"]["size"][1])
-    rcp = RCP[geometry(scene)]
-    out = dict(path=path, geometry=geometry(scene), width=float(scene["box"]["size"][0]),
-               height=height, **profile_state(y, phi, vy, height, dy, rcp))
-    sieve = scene.get("walls", {}).get("bottom", {})
-    if sieve.get("type") == "sieve":
-        band = (y >= height - float(sieve.get("entry_depth", 0.0))) & (y <= height)
-        out.update(p=float(sieve["p"]), reentry=sieve.get("reentry", "line"),
+    sc = runs.scene(path)
+    pr = runs.datasets(path, "observers/profiles", ("y", "phi", "velocity"))
+    y, phi, vy = pr["y"], pr["phi"], pr["velocity"][:, 1]
+    dy = float(y[1] - y[0])
+    height, rcp = sc.box[1], RCP[geometry(sc)]
+    out = dict(path=path, geometry=geometry(sc), width=sc.box[0], height=height,
+               **profile_state(y, phi, vy, height, dy, rcp))
+    if sc.sieve:
+        depth = float(sc.table["walls"]["bottom"].get("entry_depth", 0.0))
+        band = y >= height - depth
+        out.update(p=sc.p, reentry=sc.reentry,
                    entry_phi_max=float(np.nanmax(phi[band])) if band.any() else math.nan,
                    entry_phi_mean=float(np.nanmean(phi[band])) if band.any() else math.nan)
-        n = int(bottom.get("hits", 0)) + int(bottom.get("sieve_transmitted", 0))
-        out["reflected"] = int(bottom.get("hits", 0)) / n if n else math.nan
+        bottom, run = runs.attributes(path, "faces/bottom"), runs.attributes(path)
+        hits, n = int(bottom["hits"]), int(bottom["hits"]) + int(bottom["sieve_transmitted"])
+        out["reflected"] = hits / n if n else math.nan
         out["blocked"] = int(bottom.get("sieve_blocked", 0)) / n if n else math.nan
         out["line_mean"] = float(run.get("sieve_waiting_mean", 0.0))
         out["line_max"] = int(run.get("sieve_waiting_max", 0))

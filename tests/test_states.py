@@ -5,16 +5,15 @@ import math
 import os
 import pathlib
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 
+from figures import states
+from figures.analysis.scene import Scene
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CHUTE = pathlib.Path(os.environ.get("CHUTE_BINARY", ROOT / "build" / "bin" / "chute"))
-sys.path.insert(0, str(ROOT / "figures"))
-
-import states  # noqa: E402
 
 H, DY = 400.0, 2.0
 Y = np.arange(DY / 2, H, DY)
@@ -83,9 +82,12 @@ def test_halves_weigh_blocks():
 
 
 def test_geometry_from_the_scene():
-    assert states.geometry({"dimension": 2, "box": {"size": [32, 400]}}) == "disks"
-    assert states.geometry({"dimension": 3, "box": {"size": [32, 400, 2.002]}}) == "spheres2d"
-    assert states.geometry({"dimension": 3, "box": {"size": [16, 400, 16]}}) == "spheres3d"
+    def scene(D, box):
+        return Scene.from_table({"dimension": D, "box": {"size": box},
+                                 "grains": {"count": 10, "radius": 1.0}})
+    assert states.geometry(scene(2, [32, 400])) == "disks"
+    assert states.geometry(scene(3, [32, 400, 2.002])) == "spheres2d"
+    assert states.geometry(scene(3, [16, 400, 16])) == "spheres3d"
 
 
 def test_a_small_chute_with_blocks(tmp_path):
