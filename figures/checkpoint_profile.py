@@ -12,6 +12,11 @@ import tomllib
 import h5py
 import numpy as np
 
+# The sieve's counters shown, by their names in checkpoints of format 1 (the committed ones of
+# paper/data/checkpoints/) and, from format 2 on, as /run names them.
+COUNTERS = {"entry_blocked": "sieve_blocked", "reentries": "sieve_reentries",
+            "waiting_max": "sieve_waiting_max"}
+
 
 def profile(path, dy=25.0):
     """(time, rows of (y0, phi, v_y), sieve counters) of a checkpoint."""
@@ -21,7 +26,7 @@ def profile(path, dy=25.0):
         r, v, radius = e["r"][()], e["v"][()], e["R"][()]
         t = float(e.attrs["origin"])
         c = f["engine/counters"].attrs
-        counters = {k: int(c[k]) for k in ("entry_blocked", "reentries", "waiting_max")}
+        counters = {k: int(c[new] if new in c else c[k]) for k, new in COUNTERS.items()}
     box = scene["box"]["size"]
     dim = scene["dimension"]
     vol = (4.0 / 3.0 * math.pi * radius ** 3) if dim == 3 else math.pi * radius ** 2

@@ -3,8 +3,14 @@
 // collide-now rule), `overlapping` the collisions whose centres, at the predicted time, are
 // closer than contact by round-off. A pair placed 1e-12 a inside contact and approaching collides
 // at once (both counters 1); one approaching from afar collides without the rule; one overlapping
-// but receding never collides.
+// but receding never collides. The registry of core/counters.hpp: each name once, and each
+// name /run gets in docs/output.md's table of /run.
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "helpers.hpp"
 
@@ -47,6 +53,30 @@ void counters() {
 
 TEST(Counters, CollideNowAndOverlapping2D) { counters<2>(); }
 TEST(Counters, CollideNowAndOverlapping3D) { counters<3>(); }
+
+}  // namespace
+}  // namespace chute
+
+namespace chute {
+namespace {
+
+TEST(Counters, RegistryNamesAreUniqueAndDocumented) {
+  std::ifstream f(std::string(CHUTE_SOURCE_DIR) + "/docs/output.md");
+  std::stringstream text;
+  text << f.rdbuf();
+  const std::string doc = text.str();
+  ASSERT_FALSE(doc.empty());
+  std::set<std::string> seen;
+  for (const CounterEntry& e : kCounters) {
+    const std::string name(e.name);
+    EXPECT_TRUE(seen.insert(name).second) << name;
+    EXPECT_EQ((e.count != nullptr) + (e.value != nullptr), 1) << name;
+    if (e.kind == CounterKind::internal) continue;
+    EXPECT_NE(doc.find("| `" + name + "`"), std::string::npos) << name << " not in output.md";
+    if (e.kind == CounterKind::both)
+      EXPECT_NE(doc.find("| `measured_" + name + "`"), std::string::npos) << name;
+  }
+}
 
 }  // namespace
 }  // namespace chute

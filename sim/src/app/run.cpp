@@ -58,34 +58,24 @@ void write_state(H5Writer& w, const State<D>& s) {
   w.dataset("/state/waiting", waiting, {N}, "1");
 }
 
+// The counters of core/counters.hpp as its registry says: totals, measured values, both.
 void write_counters(H5Writer& w, const Counters& c, const Counters& at_warmup) {
-  auto put = [&](const char* name, long long v) {
-    w.attr("/run", name, static_cast<std::int64_t>(v));
-  };
-  put("events", c.events);
-  put("collisions", c.collisions);
-  put("measured_events", c.events - at_warmup.events);
-  put("measured_collisions", c.collisions - at_warmup.collisions);
-  put("face_hits", c.face_hits);
-  put("cube_exits", c.cube_exits);
-  put("stale_events", c.stale);
-  put("tc_elastic", c.tc_elastic);
-  put("floor_rests", c.rests);
-  put("apex_events", c.apexes);
-  put("grazing", c.grazing);
-  put("overlapping_collisions", c.overlapping);
-  put("collide_now", c.collide_now);
-  put("sieve_reentries", c.reentries);
-  put("rebases", c.rebases);
-  put("sieve_entry_retries", c.entry_retries);
-  put("sieve_blocked", c.entry_blocked);
-  put("sieve_waiting_max", c.waiting_max);
-  put("sleeps", c.sleeps);
-  put("wakes", c.wakes);
-  put("sleeper_hits", c.sleeper_hits);
-  put("sleep_landings", c.landings);
-  w.attr("/run", "max_overlap", c.max_overlap);
-  w.attr("/run", "sieve_feed_momentum", c.feed_momentum - at_warmup.feed_momentum);
+  for (const CounterEntry& e : kCounters) {
+    const std::string name(e.name);
+    if (e.kind == CounterKind::internal) continue;
+    if (e.count != nullptr) {
+      if (e.kind != CounterKind::measured)
+        w.attr("/run", name, static_cast<std::int64_t>(c.*e.count));
+      if (e.kind != CounterKind::total)
+        w.attr("/run", e.kind == CounterKind::both ? "measured_" + name : name,
+               static_cast<std::int64_t>(c.*e.count - at_warmup.*e.count));
+    } else {
+      if (e.kind != CounterKind::measured) w.attr("/run", name, c.*e.value);
+      if (e.kind != CounterKind::total)
+        w.attr("/run", e.kind == CounterKind::both ? "measured_" + name : name,
+               c.*e.value - at_warmup.*e.value);
+    }
+  }
 }
 
 // Checkpoints are taken at every m-th clock rebase after the first, m = ceil(every / rebase_every);

@@ -1,9 +1,11 @@
 // What an engine is built from: the box and its faces, the laws, and the grains' state.
-// Built once from a Scene (io/build.hpp); the engine never reads the scene itself.
+// Built once from a Scene (io/build.hpp); the engine never reads the scene itself. The counters:
+// core/counters.hpp.
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "core/counters.hpp"
 #include "core/error.hpp"
 #include "core/vec.hpp"
 #include "effects/restitution.hpp"
@@ -41,28 +43,6 @@ struct State {
   std::vector<std::uint8_t> waiting;  // 1: in the sieve's waiting line (empty: none waiting)
   int size() const { return static_cast<int>(r.size()); }
   bool in_box(int i) const { return waiting.empty() || !waiting[i]; }
-};
-
-struct Counters {
-  long long events = 0, collisions = 0, face_hits = 0, cube_exits = 0, stale = 0;
-  long long tc_elastic = 0, rests = 0, apexes = 0, grazing = 0, reentries = 0, rebases = 0;
-  // Pair collisions at which the centres, advanced to the predicted time, are closer than contact:
-  // round-off in the predicted time, by any amount up to overlap_tolerance (about half of the
-  // collisions of a dense chute).
-  long long overlapping = 0;
-  // Pair collisions made at once because their prediction found the pair overlapping by round-off
-  // and approaching: the collide-now rule of core/roots.hpp acting (not counted when stale).
-  long long collide_now = 0;
-  long long entry_retries = 0;      // failed entry attempts from the sieve's waiting line
-  long long entry_blocked = 0;      // capped re-entry: transmissions reflected, no spot free
-  long long waiting_max = 0;        // most grains ever waiting at once
-  long long sleeps = 0, wakes = 0;  // rest rule: grains put to sleep, sleepers woken
-  long long sleeper_hits = 0;       // collisions with a sleeping grain that did not wake it
-  long long landings = 0;           // sleeps of grains that met a sleeper at v_n <= sleep_speed
-  double waiting_time = 0.0;        // sum of the waits of grains that have entered (grain x time)
-  double waiting_mass_time = 0.0;   // the same weighted by mass (M x time): gravity's deficit / g
-  double feed_momentum = 0.0;  // y-momentum the sieve's drop gave re-entering grains (M sqrt(g a))
-  double max_overlap = 0.0;
 };
 
 // One grain-grain collision as observers see it: q is the unit normal from i to j, the impulse on

@@ -14,46 +14,34 @@
 namespace chute {
 namespace {
 
-const char* const kFormat = "chute checkpoint 1";
+// 2: the counters under their /run names (core/counters.hpp).
+const char* const kFormat = "chute checkpoint 2";
 
-constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
-    {"events", &Counters::events},
-    {"collisions", &Counters::collisions},
-    {"face_hits", &Counters::face_hits},
-    {"cube_exits", &Counters::cube_exits},
-    {"stale", &Counters::stale},
-    {"tc_elastic", &Counters::tc_elastic},
-    {"rests", &Counters::rests},
-    {"apexes", &Counters::apexes},
-    {"grazing", &Counters::grazing},
-    {"reentries", &Counters::reentries},
-    {"overlapping", &Counters::overlapping},
-    {"collide_now", &Counters::collide_now},
-    {"entry_retries", &Counters::entry_retries},
-    {"entry_blocked", &Counters::entry_blocked},
-    {"waiting_max", &Counters::waiting_max},
-    {"sleeps", &Counters::sleeps},
-    {"wakes", &Counters::wakes},
-    {"sleeper_hits", &Counters::sleeper_hits},
-    {"landings", &Counters::landings},
-    {"rebases", &Counters::rebases}};
+[[noreturn]] void corrupt(const H5Reader& r, const std::string& what) {
+  throw InputError(r.file() + ": corrupt checkpoint: " + what);
+}
 
+// Every counter of the registry (core/counters.hpp) under its /run name, as it stands.
 void write_counters(H5Writer& w, const std::string& g, const Counters& c) {
   w.group(g);
-  for (const auto& [name, field] : kCounts) w.attr(g, name, static_cast<std::int64_t>(c.*field));
-  w.attr(g, "max_overlap", c.max_overlap);
-  w.attr(g, "waiting_time", c.waiting_time);
-  w.attr(g, "waiting_mass_time", c.waiting_mass_time);
-  w.attr(g, "feed_momentum", c.feed_momentum);
+  for (const CounterEntry& e : kCounters) {
+    if (e.count != nullptr)
+      w.attr(g, std::string(e.name), static_cast<std::int64_t>(c.*e.count));
+    else
+      w.attr(g, std::string(e.name), c.*e.value);
+  }
 }
 
 Counters read_counters(const H5Reader& r, const std::string& g) {
   Counters c;
-  for (const auto& [name, field] : kCounts) c.*field = r.attr_int64(g, name);
-  c.max_overlap = r.attr_double(g, "max_overlap");
-  c.waiting_time = r.attr_double(g, "waiting_time");
-  c.waiting_mass_time = r.attr_double(g, "waiting_mass_time");
-  c.feed_momentum = r.attr_double(g, "feed_momentum");
+  for (const CounterEntry& e : kCounters) {
+    const std::string name(e.name);
+    if (!r.has_attr(g, name)) corrupt(r, "no counter '" + g + "@" + name + "'");
+    if (e.count != nullptr)
+      c.*e.count = r.attr_int64(g, name);
+    else
+      c.*e.value = r.attr_double(g, name);
+  }
   return c;
 }
 
@@ -90,10 +78,6 @@ std::string first_difference(const std::string& here, const std::string& there) 
       return "resolved scene line " + std::to_string(line) + ": '" + la + "' here, '" + lb +
              "' in the checkpoint";
   }
-}
-
-[[noreturn]] void corrupt(const H5Reader& r, const std::string& what) {
-  throw InputError(r.file() + ": corrupt checkpoint: " + what);
 }
 
 }  // namespace
@@ -148,14 +132,17 @@ void write_progress(H5Writer& w, const Progress& p) {
 
 H5Reader open_checkpoint(const std::string& path, const Scene& s) {
   H5Reader r(path);
-  bool ours = false;
+  std::string format;
   try {  // an output's `format` is its integer layout version, not a string
-    ours = r.has_attr("/", "format") && r.attr_string("/", "format") == kFormat;
+    if (r.has_attr("/", "format")) format = r.attr_string("/", "format");
   } catch (const InputError&) {
   }
-  if (!ours)
+  if (format.rfind("chute checkpoint ", 0) != 0)
     throw InputError(path + ": not a chute checkpoint (no root attribute format = '" +
                      std::string(kFormat) + "')");
+  if (format != kFormat)
+    throw InputError(path + ": checkpoint written by another build of chute (format '" + format +
+                     "', this build reads '" + kFormat + "'): remove it to run from the start");
   const std::string commit = r.has_attr("/", "git_commit") ? r.attr_string("/", "git_commit") : "";
   if (commit != git_describe())
     throw InputError(path + ": checkpoint written by another build of chute (commit '" + commit +
