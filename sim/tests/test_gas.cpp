@@ -12,7 +12,7 @@
 
 #include "core/engine.hpp"
 #include "core/prepare.hpp"
-#include "effects/walls.hpp"
+#include "core/walls.hpp"
 #include "helpers.hpp"
 #include "io/scene.hpp"
 #include "kinetic_theory.hpp"

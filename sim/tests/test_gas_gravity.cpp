@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/engine.hpp"
-#include "effects/walls.hpp"
+#include "core/walls.hpp"
 #include "helpers.hpp"
 #include "kinetic_theory.hpp"
 

@@ -121,8 +121,7 @@ void dropped_grain_wakes_locally() {
   im.v.push_back(Vec<D>::Zero());
   im.R.push_back(1.0);
   im.mass.push_back(1.0);
-  im.last.push_back(-1e300);
-  im.rest_since.push_back(0.0);
+  for (ImageColumn& c : im.columns) c.values.push_back(c.initial);
   im.id.push_back(n);
   im.count.push_back(0);
   im.resting.push_back(0);

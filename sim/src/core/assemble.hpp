@@ -1,5 +1,5 @@
 // The engine of a world: a Kernel with the event loop of exactly the effects the world has
-// (core/assembly.hpp; instantiated in assemble_2d.cpp, assemble_3d.cpp).
+// (effects/assembly.hpp; instantiated in assemble_2d.cpp, assemble_3d.cpp).
 #pragma once
 #include <memory>
 

@@ -1,7 +1,7 @@
 // The engine: grains moving between events under the effects of a world. Built from a World and
 // a State (or the image of a rebased engine), it is assembled from the effects that world has
-// (core/assembly.hpp): the event loop (core/loop.hpp) reaches each effect through the hooks of
-// effects/effect.hpp and is compiled without the optional effects the world lacks (pair law, TC,
+// (effects/assembly.hpp): the event loop (core/loop.hpp) reaches each effect through the hooks of
+// core/effect.hpp and is compiled without the optional effects the world lacks (pair law, TC,
 // sieve and waiting line, rest rule; the stateless face responses are always there). This handle
 // owns the assembly: one virtual call per run_until(), none per event.
 #pragma once

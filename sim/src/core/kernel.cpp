@@ -4,18 +4,39 @@
 #include "core/kernel.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "core/predict.hpp"
 
 namespace chute {
+namespace {
+
+// kRestSince, then the effects' columns; a name may appear once.
+std::vector<GrainColumn> all_columns(const GrainColumn& own, const std::vector<GrainColumn>& fx) {
+  std::vector<GrainColumn> out{own};
+  for (const GrainColumn& c : fx) {
+    for (const GrainColumn& o : out)
+      if (o.name == c.name)
+        throw std::logic_error("two per-grain columns named '" + std::string(c.name) + "'");
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
 
 template <int D, Mode M>
-Kernel<D, M>::Kernel(const World<D>& w_, const State<D>& s) : w(w_), n(s.size()) {
+Kernel<D, M>::Kernel(const World<D>& w_, const State<D>& s,
+                     const std::vector<GrainColumn>& effect_columns)
+    : w(w_),
+      n(s.size()),
+      column_specs(all_columns(kRestSince, effect_columns)),
+      columns(column_specs.size()),
+      rest_since(columns[0]) {
   grains.resize(n);
   mass = s.mass;
-  last.assign(n, -1e300);
-  rest_since.assign(n, 0.0);
+  for (std::size_t c = 0; c < columns.size(); ++c) columns[c].assign(n, column_specs[c].initial);
   count.assign(n, 0);
   status.assign(n, kInPlay);
   near.assign(n, 0);
@@ -41,8 +62,13 @@ Kernel<D, M>::Kernel(const World<D>& w_, const State<D>& s) : w(w_), n(s.size())
 }
 
 template <int D, Mode M>
-Kernel<D, M>::Kernel(const World<D>& w_, const EngineImage<D>& im) requires(M != Mode::growth)
-    : w(w_), n(im.size()) {
+Kernel<D, M>::Kernel(const World<D>& w_, const EngineImage<D>& im,
+                     const std::vector<GrainColumn>& effect_columns) requires(M != Mode::growth)
+    : w(w_),
+      n(im.size()),
+      column_specs(all_columns(kRestSince, effect_columns)),
+      columns(column_specs.size()),
+      rest_since(columns[0]) {
   grains.resize(n);
   for (int i = 0; i < n; ++i) {
     grains[i].r = im.r[i];
@@ -52,8 +78,18 @@ Kernel<D, M>::Kernel(const World<D>& w_, const EngineImage<D>& im) requires(M !=
     rmax = std::max(rmax, grains[i].R);
   }
   mass = im.mass;
-  last = im.last;
-  rest_since = im.rest_since;
+  for (const ImageColumn& c : im.columns)
+    if (std::none_of(column_specs.begin(), column_specs.end(),
+                     [&](const GrainColumn& g) { return g.name == c.name; }))
+      throw InputError("the engine's image has a per-grain column '" + c.name +
+                       "' that no effect of this engine keeps");
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const ImageColumn* c = im.column(column_specs[k].name);
+    if (c == nullptr || std::ssize(c->values) != n)
+      throw InputError("the engine's image has no per-grain column '" +
+                       std::string(column_specs[k].name) + "' of " + std::to_string(n) + " values");
+    columns[k] = c->values;
+  }
   id = im.id;
   count = im.count;
   status = im.resting;
@@ -82,8 +118,11 @@ EngineImage<D> Kernel<D, M>::image() const {
     im.R[i] = grains[i].R;
   }
   im.mass = mass;
-  im.last = last;
-  im.rest_since = rest_since;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const GrainColumn& c = column_specs[k];
+    im.columns.push_back(
+        {std::string(c.name), c.initial, c.clock, std::string(c.units), columns[k]});
+  }
   im.id = id;
   im.count = count;
   im.resting = status;
@@ -218,11 +257,10 @@ void Kernel<D, M>::rebase(double t) {
     if (status[i] != kWaiting) advance_grain(i);
   origin += t;
   scale0 = scale_at(t);
-  for (int i = 0; i < n; ++i) {
-    grains[i].t = 0.0;
-    last[i] -= t;
-    rest_since[i] -= t;
-  }
+  for (int i = 0; i < n; ++i) grains[i].t = 0.0;
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (column_specs[k].clock)
+      for (double& x : columns[k]) x -= t;
   now = 0.0;
   if constexpr (kGrowth) {
     thermostat();
@@ -290,10 +328,9 @@ void Kernel<D, M>::sort_by_cell() {
   };
   permute(grains);
   permute(mass);
-  permute(last);
+  for (std::vector<double>& c : columns) permute(c);
   permute(count);
   permute(status);
-  permute(rest_since);
   permute(id);
 }
 

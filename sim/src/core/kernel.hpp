@@ -3,7 +3,7 @@
 // prediction, cube exits, clock rebases and new drifts, the state and the image. The event loop
 // (core/loop.hpp) and the effects (effects/) work on these parts through the public members;
 // nothing else sees a Kernel: the engine handle (core/engine.hpp) owns one, assembled from the
-// world's effects (core/assembly.hpp).
+// world's effects (effects/assembly.hpp).
 #pragma once
 #include <array>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/calendar.hpp"
+#include "core/columns.hpp"
 #include "core/engine_image.hpp"
 #include "core/flight.hpp"
 #include "core/neighbours.hpp"
@@ -46,9 +47,15 @@ class Kernel {
     bool at_once = false;  // kPair: the pair overlaps (round-off) and approaches; collide now
   };
 
+  // The kernel's own per-grain column, columns[0]: when a grain's rest (kOnFloor, kAsleep) or its
+  // wait (kWaiting) began.
+  static constexpr GrainColumn kRestSince{"rest_since", 0.0, true, "sqrt(a/g)"};
+
   // The assembly completes construction: rebase(0) from a State, resync(false) from an image.
-  Kernel(const World<D>& w, const State<D>& s);
-  Kernel(const World<D>& w, const EngineImage<D>& im) requires(M != Mode::growth);
+  // effect_columns: the per-grain columns its effects declare (core/columns.hpp), in its order.
+  Kernel(const World<D>& w, const State<D>& s, const std::vector<GrainColumn>& effect_columns);
+  Kernel(const World<D>& w, const EngineImage<D>& im,
+         const std::vector<GrainColumn>& effect_columns) requires(M != Mode::growth);
   virtual ~Kernel() = default;
   Kernel(const Kernel&) = delete;
   Kernel& operator=(const Kernel&) = delete;
@@ -112,10 +119,16 @@ class Kernel {
   World<D> w;
   int n = 0;
   std::vector<Grain<D>> grains;
-  std::vector<double> mass, last, rest_since;  // last: the TC model's last pair collision
-  std::vector<std::int32_t> id;                // grain identity (input order)
-  std::vector<std::uint32_t> count;            // events per grain: prediction tags, RNG counters
-  std::vector<std::uint8_t> status, near;      // near: bit f set when face f is within reach
+  std::vector<double> mass;
+  // Per-grain columns (core/columns.hpp), each in storage order: kRestSince first, then those of
+  // the effects (an effect reaches its own through the loop's column<E>(k)). The kernel moves
+  // them with the grains, shifts those on the clock at a rebase and images them by name.
+  std::vector<GrainColumn> column_specs;
+  std::vector<std::vector<double>> columns;
+  std::vector<double>& rest_since;         // columns[0]
+  std::vector<std::int32_t> id;            // grain identity (input order)
+  std::vector<std::uint32_t> count;        // events per grain: prediction tags, RNG counters
+  std::vector<std::uint8_t> status, near;  // near: bit f set when face f is within reach
   std::vector<Event> ev;
   Calendar cal;
   Neighbours<D> nb;

@@ -1,14 +1,17 @@
-// The event loop of one assembly of effects Fx (core/assembly.hpp): pop the earliest grain event,
-// skip it if its partner has moved on (counters), advance the grains it names, apply it, predict
-// again. What a pair collision (paper Eq. 1) and a face hit do beyond the kinematics is asked of
-// the effects through the hooks of effects/effect.hpp; an effect that is not in Fx is not compiled.
+// The event loop of one assembly of effects Fx (effects/assembly.hpp): pop the earliest grain
+// event, skip it if its partner has moved on (counters), advance the grains it names, apply it,
+// predict again. What a pair collision (paper Eq. 1) and a face hit do beyond the kinematics is
+// asked of the effects through the hooks of core/effect.hpp; an effect that is not in Fx is not
+// compiled.
 #pragma once
 #include <cstddef>
+#include <iterator>
 #include <tuple>
 #include <type_traits>
+#include <vector>
 
+#include "core/effect.hpp"
 #include "core/kernel.hpp"
-#include "effects/effect.hpp"
 
 namespace chute {
 
@@ -23,11 +26,18 @@ class Loop final : public Kernel<D, M> {
       K::on_ticks;
   using typename K::Event;
 
-  Loop(const World<D>& w_, const State<D>& s) : K(w_, s), fx_(make<Fx>(w_)...) {
+  Loop(const World<D>& w_, const State<D>& s) : K(w_, s, effect_columns()), fx_(make<Fx>(w_)...) {
     this->rebase(0.0);
   }
-  Loop(const World<D>& w_, const EngineImage<D>& im) : K(w_, im), fx_(make<Fx>(w_)...) {
+  Loop(const World<D>& w_, const EngineImage<D>& im)
+      : K(w_, im, effect_columns()), fx_(make<Fx>(w_)...) {
     this->resync(false);
+  }
+
+  // Column k of those effect E declares (E::columns; core/columns.hpp), in storage order.
+  template <class E>
+  double* column(int k) {
+    return this->columns[column_base<E>() + k].data();
   }
 
   void run_until(double t_abs) override {
@@ -157,6 +167,32 @@ class Loop final : public Kernel<D, M> {
   template <class E>
   static constexpr int index_of() {
     return index_of<E>(std::index_sequence_for<Fx...>{});
+  }
+
+  // The per-grain columns of the effects, in the assembly's order, after the kernel's one.
+  static std::vector<GrainColumn> effect_columns() {
+    std::vector<GrainColumn> out;
+    auto add = [&]<class E>(E*) {
+      if constexpr (HasColumns<E>)
+        out.insert(out.end(), std::begin(E::columns), std::end(E::columns));
+    };
+    (add(static_cast<Fx*>(nullptr)), ...);
+    return out;
+  }
+  template <class E>
+  static constexpr int column_count() {
+    if constexpr (HasColumns<E>)
+      return static_cast<int>(std::size(E::columns));
+    else
+      return 0;
+  }
+  template <class E>
+  static constexpr int column_base() {
+    static_assert((std::is_same_v<E, Fx> || ...), "column<E>: E is not in this assembly");
+    int base = 1;  // columns[0]: the kernel's rest_since
+    bool found = false;
+    ((found = found || std::is_same_v<E, Fx>, base += found ? 0 : column_count<Fx>()), ...);
+    return base;
   }
 
   // The face hit of grain i at face f (apex: i was inside the face by round-off and turned back

@@ -7,9 +7,9 @@
 
 #include "core/counters.hpp"
 #include "core/error.hpp"
+#include "core/restitution.hpp"
 #include "core/vec.hpp"
-#include "effects/restitution.hpp"
-#include "effects/walls.hpp"
+#include "core/walls.hpp"
 
 namespace chute {
 

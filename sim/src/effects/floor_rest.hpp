@@ -3,7 +3,7 @@
 // on the plane exactly with v_y = 0; it slides, feeling no gravity, until a pair collision lifts
 // it (Kernel::lift). Counted per face (FaceTally::rests) and in Counters::rests.
 #pragma once
-#include "effects/walls.hpp"
+#include "core/walls.hpp"
 
 namespace chute {
 

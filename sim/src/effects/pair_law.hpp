@@ -1,4 +1,4 @@
-// The restitution law of pair collisions (effects/restitution.hpp): mu = Law(v_n). An elastic
+// The restitution law of pair collisions (core/restitution.hpp): mu = Law(v_n). An elastic
 // world has none, and mu stays 1.
 #pragma once
 #include "core/world.hpp"

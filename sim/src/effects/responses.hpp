@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/effect.hpp"
+#include "core/walls.hpp"
 #include "core/world.hpp"
-#include "effects/effect.hpp"
-#include "effects/walls.hpp"
 
 namespace chute {
 

@@ -1,6 +1,7 @@
 // Checkpoint layout: root attributes `format`, `scene`, `chute_version`, `git_commit`,
 // `dimension`; /engine (the image, storage order, flat datasets; counters and clock as
-// attributes); /progress (attributes; /progress/at_warmup the counters); /observers/<name>.
+// attributes; /engine/columns/<name> the per-grain columns, listed in its attribute `names`);
+// /progress (attributes; /progress/at_warmup the counters); /observers/<name>.
 #include "io/checkpoint.hpp"
 
 #include <algorithm>
@@ -14,7 +15,8 @@
 namespace chute {
 namespace {
 
-// 2: the counters under their /run names (core/counters.hpp).
+// 2: the counters under their /run names (core/counters.hpp), per-grain columns under
+// /engine/columns.
 const char* const kFormat = "chute checkpoint 2";
 
 [[noreturn]] void corrupt(const H5Reader& r, const std::string& what) {
@@ -94,8 +96,16 @@ void write_checkpoint_state(H5Writer& w, const Scene& s, const EngineImage<D>& i
   w.dataset("/engine/v", flat<D>(im.v), {n, D}, "sqrt(g a)");
   w.dataset("/engine/R", im.R, {n}, "a");
   w.dataset("/engine/mass", im.mass, {n}, "M");
-  w.dataset("/engine/last", im.last, {n}, "sqrt(a/g)");
-  w.dataset("/engine/rest_since", im.rest_since, {n}, "sqrt(a/g)");
+  std::string names;  // the per-grain columns, by name (core/columns.hpp)
+  w.group("/engine/columns");
+  for (const ImageColumn& c : im.columns) {
+    const std::string path = "/engine/columns/" + c.name;
+    w.dataset(path, c.values, {n}, c.units);
+    w.attr(path, "initial", c.initial);
+    w.attr(path, "clock", static_cast<std::int64_t>(c.clock));
+    names += (names.empty() ? "" : " ") + c.name;
+  }
+  w.attr("/engine/columns", "names", names);
   w.dataset("/engine/id", std::vector<std::int64_t>(im.id.begin(), im.id.end()), {n}, "1");
   w.dataset("/engine/count", std::vector<std::uint64_t>(im.count.begin(), im.count.end()), {n},
             "count");
@@ -160,11 +170,20 @@ EngineImage<D> read_image(const H5Reader& r, int n) {
   EngineImage<D> im;
   im.r = rows<D>(r, "/engine/r", n);
   im.v = rows<D>(r, "/engine/v", n);
-  for (auto* x : {&im.R, &im.mass, &im.last, &im.rest_since}) x->resize(n);
+  for (auto* x : {&im.R, &im.mass}) x->resize(n);
   r.fill("/engine/R", im.R);
   r.fill("/engine/mass", im.mass);
-  r.fill("/engine/last", im.last);
-  r.fill("/engine/rest_since", im.rest_since);
+  std::istringstream names(r.attr_string("/engine/columns", "names"));
+  for (std::string name; names >> name;) {
+    const std::string path = "/engine/columns/" + name;
+    ImageColumn& c = im.columns.emplace_back();
+    c.name = name;
+    c.values.resize(n);
+    r.fill(path, c.values);
+    c.initial = r.attr_double(path, "initial");
+    c.clock = r.attr_int64(path, "clock") != 0;
+    c.units = r.attr_string(path, "units");
+  }
   std::vector<std::int64_t> id(n), resting(n);
   std::vector<std::uint64_t> count(n);
   r.fill("/engine/id", id);

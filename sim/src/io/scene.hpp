@@ -10,8 +10,8 @@
 
 #include "core/error.hpp"
 #include "core/grains.hpp"
-#include "effects/restitution.hpp"
-#include "effects/walls.hpp"
+#include "core/restitution.hpp"
+#include "core/walls.hpp"
 
 namespace chute {
 

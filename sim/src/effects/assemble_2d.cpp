@@ -1,5 +1,5 @@
-// The engines of dimension D = 2: every assembly of effects (core/assembly.hpp) for each mode.
-#include "core/assembly.hpp"
+// The engines of dimension D = 2: every assembly of effects (effects/assembly.hpp) for each mode.
+#include "effects/assembly.hpp"
 
 namespace chute {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "effects/restitution.hpp"
+#include "core/restitution.hpp"
 
 namespace chute {
 

@@ -1,6 +1,6 @@
 // The one interface between the event loop (core/loop.hpp) and an effect. An effect is a type
 // with any of the hooks below; the loop calls each hook of each effect of its assembly
-// (core/assembly.hpp) in the assembly's order, and compiles nothing for a hook no effect has.
+// (effects/assembly.hpp) in the assembly's order, and compiles nothing for a hook no effect has.
 // No hook is virtual. L is the loop: a Kernel<D, M> (core/kernel.hpp) that also has collide(i, j),
 // restitution(i, j, v_n), contact(i, j) and schedule<E>(i, t); i, j are grains in storage order.
 //
@@ -19,17 +19,29 @@
 //   event          void event(L&, int i): the event the effect scheduled for grain i is due
 //   resync         void resync(L&): every event was predicted afresh from the state (a rebase)
 //
+// An effect with per-grain state declares it, and the kernel keeps it (core/columns.hpp):
+//   columns        static constexpr GrainColumn columns[]: name, initial value, whether it holds
+//                  times on the rebased clock, units; read and written as L::column<E>(k)[i]
+//
 // An effect is built from the world, E(const World<D>&), or default-constructed.
 #pragma once
 #include <concepts>
+#include <cstddef>
+#include <iterator>
 
-#include "effects/walls.hpp"
+#include "core/columns.hpp"
+#include "core/walls.hpp"
 
 namespace chute {
 
 template <class... E>
 struct List {};  // effect types, as the assembly lists them
 
+template <class E>
+concept HasColumns = requires {
+  { std::size(E::columns) } -> std::convertible_to<std::size_t>;
+  { E::columns[0] } -> std::convertible_to<GrainColumn>;
+};
 template <class E, class L>
 concept FaceResponse = requires(E& e, L& l, const Face& f) {
   { E::kind } -> std::convertible_to<WallKind>;
