@@ -3,6 +3,9 @@
 // core/counters.hpp.
 #pragma once
 #include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/counters.hpp"
@@ -34,6 +37,14 @@ struct World {
   double rebase_every = 100.0;
   double overlap_tolerance = 1e-9;
   double entry_retry = 0.05;  // sieve's waiting line: time between entry attempts
+  // Parameters of effects without a field of their own, by name ("effect.key"): an effect reads
+  // its own with param() (the example effect of docs/adding-an-effect.md, built in its test).
+  std::vector<std::pair<std::string, double>> params;
+  double param(std::string_view key) const {
+    for (const auto &[k, v] : params)
+      if (k == key) return v;
+    throw InputError("the world has no parameter '" + std::string(key) + "'");
+  }
 };
 
 template <int D>
