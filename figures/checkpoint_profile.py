@@ -12,6 +12,11 @@ import numpy as np
 
 from figures import runs
 
+# The sieve's counters shown, by their names in checkpoints of format 1 (the committed ones of
+# paper/data/checkpoints/) and, from format 2 on, as /run names them.
+COUNTERS = {"entry_blocked": "sieve_blocked", "reentries": "sieve_reentries",
+            "waiting_max": "sieve_waiting_max"}
+
 
 def profile(path, dy=25.0):
     """(time, rows of (y0, phi, v_y), sieve counters) of a checkpoint."""
@@ -20,7 +25,7 @@ def profile(path, dy=25.0):
     r, v, radius = e["r"], e["v"], e["R"]
     t = float(runs.attributes(path, "engine")["origin"])
     c = runs.attributes(path, "engine/counters")
-    counters = {k: int(c[k]) for k in ("entry_blocked", "reentries", "waiting_max")}
+    counters = {k: int(c[new] if new in c else c[k]) for k, new in COUNTERS.items()}
     box, dim = scene.box, scene.D
     vol = (4.0 / 3.0 * math.pi * radius ** 3) if dim == 3 else math.pi * radius ** 2
     area = box[0] * (box[2] if dim == 3 else 1.0)

@@ -59,9 +59,9 @@ def committed_dir(w):
 
 
 def flux_dirs(w):
-    """The committed folders a rule's Fig. S4 reads: its long runs, and under the line the 2D
-    chutes along the flux (paper/data/flux2d/<variant>/)."""
-    extra = sorted(glob.glob("paper/data/flux2d/*/")) if w.committed == "committed" else []
+    """The committed folders a rule's Fig. S4 reads: its long runs, and the 2D chutes along the
+    flux (<its folder>/flux2d/<variant>/: paper/data/flux2d/, paper/data/capped/flux2d/)."""
+    extra = sorted(glob.glob(f"{committed_dir(w)}/flux2d/*/"))
     return [committed_dir(w)] + [d.rstrip("/") for d in extra]
 
 

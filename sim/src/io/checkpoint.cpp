@@ -1,6 +1,7 @@
 // Checkpoint layout: root attributes `format`, `scene`, `chute_version`, `git_commit`,
 // `dimension`; /engine (the image, storage order, flat datasets; counters and clock as
-// attributes); /progress (attributes; /progress/at_warmup the counters); /observers/<name>.
+// attributes; /engine/columns/<name> the per-grain columns, listed in its attribute `names`);
+// /progress (attributes; /progress/at_warmup the counters); /observers/<name>.
 #include "io/checkpoint.hpp"
 
 #include <algorithm>
@@ -14,46 +15,35 @@
 namespace chute {
 namespace {
 
-const char* const kFormat = "chute checkpoint 1";
+// 2: the counters under their /run names (core/counters.hpp), per-grain columns under
+// /engine/columns.
+const char* const kFormat = "chute checkpoint 2";
 
-constexpr std::pair<const char*, long long Counters::*> kCounts[] = {
-    {"events", &Counters::events},
-    {"collisions", &Counters::collisions},
-    {"face_hits", &Counters::face_hits},
-    {"cube_exits", &Counters::cube_exits},
-    {"stale", &Counters::stale},
-    {"tc_elastic", &Counters::tc_elastic},
-    {"rests", &Counters::rests},
-    {"apexes", &Counters::apexes},
-    {"grazing", &Counters::grazing},
-    {"reentries", &Counters::reentries},
-    {"overlapping", &Counters::overlapping},
-    {"collide_now", &Counters::collide_now},
-    {"entry_retries", &Counters::entry_retries},
-    {"entry_blocked", &Counters::entry_blocked},
-    {"waiting_max", &Counters::waiting_max},
-    {"sleeps", &Counters::sleeps},
-    {"wakes", &Counters::wakes},
-    {"sleeper_hits", &Counters::sleeper_hits},
-    {"landings", &Counters::landings},
-    {"rebases", &Counters::rebases}};
+[[noreturn]] void corrupt(const H5Reader& r, const std::string& what) {
+  throw InputError(r.file() + ": corrupt checkpoint: " + what);
+}
 
+// Every counter of the registry (core/counters.hpp) under its /run name, as it stands.
 void write_counters(H5Writer& w, const std::string& g, const Counters& c) {
   w.group(g);
-  for (const auto& [name, field] : kCounts) w.attr(g, name, static_cast<std::int64_t>(c.*field));
-  w.attr(g, "max_overlap", c.max_overlap);
-  w.attr(g, "waiting_time", c.waiting_time);
-  w.attr(g, "waiting_mass_time", c.waiting_mass_time);
-  w.attr(g, "feed_momentum", c.feed_momentum);
+  for (const CounterEntry& e : kCounters) {
+    if (e.count != nullptr)
+      w.attr(g, std::string(e.name), static_cast<std::int64_t>(c.*e.count));
+    else
+      w.attr(g, std::string(e.name), c.*e.value);
+  }
 }
 
 Counters read_counters(const H5Reader& r, const std::string& g) {
   Counters c;
-  for (const auto& [name, field] : kCounts) c.*field = r.attr_int64(g, name);
-  c.max_overlap = r.attr_double(g, "max_overlap");
-  c.waiting_time = r.attr_double(g, "waiting_time");
-  c.waiting_mass_time = r.attr_double(g, "waiting_mass_time");
-  c.feed_momentum = r.attr_double(g, "feed_momentum");
+  for (const CounterEntry& e : kCounters) {
+    const std::string name(e.name);
+    if (!r.has_attr(g, name)) corrupt(r, "no counter '" + g + "@" + name + "'");
+    if (e.count != nullptr)
+      c.*e.count = r.attr_int64(g, name);
+    else
+      c.*e.value = r.attr_double(g, name);
+  }
   return c;
 }
 
@@ -92,10 +82,6 @@ std::string first_difference(const std::string& here, const std::string& there) 
   }
 }
 
-[[noreturn]] void corrupt(const H5Reader& r, const std::string& what) {
-  throw InputError(r.file() + ": corrupt checkpoint: " + what);
-}
-
 }  // namespace
 
 template <int D>
@@ -110,8 +96,16 @@ void write_checkpoint_state(H5Writer& w, const Scene& s, const EngineImage<D>& i
   w.dataset("/engine/v", flat<D>(im.v), {n, D}, "sqrt(g a)");
   w.dataset("/engine/R", im.R, {n}, "a");
   w.dataset("/engine/mass", im.mass, {n}, "M");
-  w.dataset("/engine/last", im.last, {n}, "sqrt(a/g)");
-  w.dataset("/engine/rest_since", im.rest_since, {n}, "sqrt(a/g)");
+  std::string names;  // the per-grain columns, by name (core/columns.hpp)
+  w.group("/engine/columns");
+  for (const ImageColumn& c : im.columns) {
+    const std::string path = "/engine/columns/" + c.name;
+    w.dataset(path, c.values, {n}, c.units);
+    w.attr(path, "initial", c.initial);
+    w.attr(path, "clock", static_cast<std::int64_t>(c.clock));
+    names += (names.empty() ? "" : " ") + c.name;
+  }
+  w.attr("/engine/columns", "names", names);
   w.dataset("/engine/id", std::vector<std::int64_t>(im.id.begin(), im.id.end()), {n}, "1");
   w.dataset("/engine/count", std::vector<std::uint64_t>(im.count.begin(), im.count.end()), {n},
             "count");
@@ -148,14 +142,17 @@ void write_progress(H5Writer& w, const Progress& p) {
 
 H5Reader open_checkpoint(const std::string& path, const Scene& s) {
   H5Reader r(path);
-  bool ours = false;
+  std::string format;
   try {  // an output's `format` is its integer layout version, not a string
-    ours = r.has_attr("/", "format") && r.attr_string("/", "format") == kFormat;
+    if (r.has_attr("/", "format")) format = r.attr_string("/", "format");
   } catch (const InputError&) {
   }
-  if (!ours)
+  if (format.rfind("chute checkpoint ", 0) != 0)
     throw InputError(path + ": not a chute checkpoint (no root attribute format = '" +
                      std::string(kFormat) + "')");
+  if (format != kFormat)
+    throw InputError(path + ": checkpoint written by another build of chute (format '" + format +
+                     "', this build reads '" + kFormat + "'): remove it to run from the start");
   const std::string commit = r.has_attr("/", "git_commit") ? r.attr_string("/", "git_commit") : "";
   if (commit != git_describe())
     throw InputError(path + ": checkpoint written by another build of chute (commit '" + commit +
@@ -173,11 +170,20 @@ EngineImage<D> read_image(const H5Reader& r, int n) {
   EngineImage<D> im;
   im.r = rows<D>(r, "/engine/r", n);
   im.v = rows<D>(r, "/engine/v", n);
-  for (auto* x : {&im.R, &im.mass, &im.last, &im.rest_since}) x->resize(n);
+  for (auto* x : {&im.R, &im.mass}) x->resize(n);
   r.fill("/engine/R", im.R);
   r.fill("/engine/mass", im.mass);
-  r.fill("/engine/last", im.last);
-  r.fill("/engine/rest_since", im.rest_since);
+  std::istringstream names(r.attr_string("/engine/columns", "names"));
+  for (std::string name; names >> name;) {
+    const std::string path = "/engine/columns/" + name;
+    ImageColumn& c = im.columns.emplace_back();
+    c.name = name;
+    c.values.resize(n);
+    r.fill(path, c.values);
+    c.initial = r.attr_double(path, "initial");
+    c.clock = r.attr_int64(path, "clock") != 0;
+    c.units = r.attr_string(path, "units");
+  }
   std::vector<std::int64_t> id(n), resting(n);
   std::vector<std::uint64_t> count(n);
   r.fill("/engine/id", id);
