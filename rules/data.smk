@@ -90,3 +90,37 @@ rule length_table:
         CONDA
     shell:
         "{params.py} -m figures.length --tex {output} > {log} 2>&1"
+
+
+# The states of committed 3D chutes (figures/states.py; docs/model.md, "States of the chute"):
+# the size study's widths and the 16a chute under each rule, named for the article's macros; and
+# the state of the letter's chute at its committed checkpoint (figures/checkpoint_profile.py).
+STATE_RUNS = {
+    "widtheight": "paper/data/claims/claim_width08/spheres3d_poly15_s1.h5",
+    "widthtwentyfour": "paper/data/claims/claim_width24/spheres3d_poly15_s1.h5",
+    "widththirtytwo": "paper/data/claims/claim_width32/spheres3d_poly15_s1.h5",
+    "line": "paper/data/spheres3d_poly15_s1.h5",
+    "capped": "paper/data/capped/spheres3d_poly15_s1.h5",
+}
+
+
+rule states_table:
+    input:
+        runs=[ancient(p) for p in STATE_RUNS.values()],
+        checkpoint=ancient("paper/data/checkpoints/letter32_capped/spheres3d_poly15_s1.h5.ckpt"),
+        script="figures/states.py",
+        reader="figures/checkpoint_profile.py",
+    output:
+        states="paper/generated/states.tex",
+        checkpoint="paper/generated/checkpoint.tex",
+    log:
+        "results/committed/logs/states_table.log",
+    params:
+        py=PY,
+        names=" ".join(STATE_RUNS),
+    conda:
+        CONDA
+    shell:
+        "({params.py} -m figures.states {input.runs} --tex {output.states} "
+        "--names {params.names} && {params.py} -m figures.checkpoint_profile "
+        "{input.checkpoint} --tex {output.checkpoint} lettercapped) > {log} 2>&1"

@@ -7,6 +7,7 @@ localrules:
     figure_flux,
     seeds_committed,
     length_table,
+    states_table,
 
 
 rule flux_committed:

@@ -61,6 +61,7 @@ rule paper:
         size_study=rules.figure_size.output,
         flux_figure=rules.figure_flux.output,
         length=rules.length_table.output,
+        states=rules.states_table.output,
     output:
         "paper/main.pdf",
     log:
