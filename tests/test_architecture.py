@@ -51,7 +51,8 @@ def test_every_named_file_exists():
 
 # The Python of figures/ and rules/ is two packages of the repository root (figures, with the
 # analysis package figures.analysis; rules), imported as such: the workflow runs the scripts as
-# modules (`python -m figures.measure`), pytest.ini puts the root on the path of the tests.
+# modules (`python -m figures.measure`), and tests/__init__.py makes pytest put the root on the
+# path of the tests.
 PATH_EDIT = re.compile(r"\bsys\.path\s*(\.\s*(insert|append|extend)\s*\(|\+=|\[)")
 # The layer that reads and measures run files: it imports nothing from the workflow (rules/).
 MEASURING = ("figures.runs", "figures.checks_profiles", "figures.checks_collisions",
