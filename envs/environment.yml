@@ -29,5 +29,6 @@ dependencies:
   - tomli-w            # rules/scenes.py writes the scenes
   - pytest
   - flake8             # the Python lint (.flake8)
+  - black              # the Python format (black --line-length 100)
   # paper (texlive-core has no journal classes; a system TeX Live may be needed)
   - texlive-core        # linux-64 and osx only

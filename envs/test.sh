@@ -49,6 +49,7 @@ total0=$(now_ns)
 
 stage setup bash envs/setup.sh
 stage format bash -c 'clang-format --dry-run -Werror $(git ls-files "*.cpp" "*.hpp")'
+stage black black --check --line-length 100 figures rules tests sim/bench
 stage lint flake8 figures rules tests sim/bench
 stage smk-lint /usr/bin/snakemake --lint --nolock
 stage configure cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

@@ -63,8 +63,16 @@ def fluid_region(d, run, prof=None):
 
 
 def fit_dict(fit, **extra):
-    return dict(alpha=fit.alpha, alpha_err=fit.alpha_err, xmin=fit.xmin, xmax=fit.xmax,
-                ks=fit.ks, n_tail=fit.n_tail, n_total=fit.n_total, **extra)
+    return dict(
+        alpha=fit.alpha,
+        alpha_err=fit.alpha_err,
+        xmin=fit.xmin,
+        xmax=fit.xmax,
+        ks=fit.ks,
+        n_tail=fit.n_tail,
+        n_total=fit.n_total,
+        **extra,
+    )
 
 
 def power_law(edges, blocks, min_tail=200):
@@ -79,13 +87,25 @@ def power_law(edges, blocks, min_tail=200):
     flat = slopes.plateau(edges, total, fit.alpha, fit.xmin, fit.xmax)
     # cross-check: weighted least squares of ln density against ln tau over the same bins
     sel = (edges[:-1] >= fit.xmin * (1 - 1e-9)) & (edges[1:] <= fit.xmax * (1 + 1e-9)) & (total > 0)
-    wls = -np.polyfit(np.log(binning.centres(edges)[sel]),
-                      np.log(total[sel] / np.diff(edges)[sel]), 1, w=np.sqrt(total[sel]))[0]
+    wls = -np.polyfit(
+        np.log(binning.centres(edges)[sel]),
+        np.log(total[sel] / np.diff(edges)[sel]),
+        1,
+        w=np.sqrt(total[sel]),
+    )[0]
     err = max(fit.alpha_err, boot.err if np.isfinite(boot.err) else 0.0)
-    return dict(fit_dict(fit), alpha_err=err, alpha_err_fit=fit.alpha_err,
-                alpha_err_bootstrap=boot.err, xmin_boot_16=ks.xmin_lo, xmin_boot_84=ks.xmin_hi,
-                plateau_slope=flat.slope,
-                plateau_slope_err=flat.slope_err, flat=bool(flat.flat), alpha_wls=float(wls))
+    return dict(
+        fit_dict(fit),
+        alpha_err=err,
+        alpha_err_fit=fit.alpha_err,
+        alpha_err_bootstrap=boot.err,
+        xmin_boot_16=ks.xmin_lo,
+        xmin_boot_84=ks.xmin_hi,
+        plateau_slope=flat.slope,
+        plateau_slope_err=flat.slope_err,
+        flat=bool(flat.flat),
+        alpha_wls=float(wls),
+    )
 
 
 def slope_crossing(edges, counts, slope, window=5):
@@ -93,8 +113,13 @@ def slope_crossing(edges, counts, slope, window=5):
     through -slope from above; NaN if it never does."""
     ls = slopes.local_slope(edges, counts, window=window)
     s, x = ls.slope, ls.x
-    k = np.where(np.isfinite(s[:-1]) & np.isfinite(s[1:]) & (s[:-1] > -slope) & (s[1:] <= -slope)
-                 & (x[:-1] > x[np.nanargmax(counts[:len(x)])]))[0]
+    k = np.where(
+        np.isfinite(s[:-1])
+        & np.isfinite(s[1:])
+        & (s[:-1] > -slope)
+        & (s[1:] <= -slope)
+        & (x[:-1] > x[np.nanargmax(counts[: len(x)])])
+    )[0]
     return float(x[k[0] + 1]) if len(k) else float("nan")
 
 
@@ -107,8 +132,12 @@ def tau_power_law(d, run, region):
     if fit is None:
         return None
     total = blocks.sum(axis=0)
-    return dict(fit, region=region, tau_slope_285=slope_crossing(edges, total, 2.85),
-                decades=float(np.log10(fit["xmax"] / fit["xmin"])))
+    return dict(
+        fit,
+        region=region,
+        tau_slope_285=slope_crossing(edges, total, 2.85),
+        decades=float(np.log10(fit["xmax"] / fit["xmin"])),
+    )
 
 
 def exponential_ks(edges, c, k):
@@ -116,9 +145,10 @@ def exponential_ks(edges, c, k):
     above the bin edge k."""
     ex = fits.fit_exponential_binned(edges, c, xmin=edges[k])
     cdf_data = np.cumsum(c[k:]) / c[k:].sum()
-    hi = np.minimum(edges[k + 1:], ex.xmax)
-    cdf_fit = (1 - np.exp(-(hi - edges[k]) / ex.scale)) / (1 - np.exp(-(ex.xmax - edges[k])
-                                                                      / ex.scale))
+    hi = np.minimum(edges[k + 1 :], ex.xmax)
+    cdf_fit = (1 - np.exp(-(hi - edges[k]) / ex.scale)) / (
+        1 - np.exp(-(ex.xmax - edges[k]) / ex.scale)
+    )
     return ex, float(np.max(np.abs(cdf_data - cdf_fit)))
 
 
@@ -135,7 +165,7 @@ def exponential_tail(edges, c, start=0, min_tail=200):
     return best
 
 
-KS_CRITICAL = 1.36   # sqrt(n) D at the 5% level (asymptotic Kolmogorov distribution)
+KS_CRITICAL = 1.36  # sqrt(n) D at the 5% level (asymptotic Kolmogorov distribution)
 
 
 def tail_start(edges, c, min_tail=200, critical=KS_CRITICAL):
@@ -167,10 +197,21 @@ def judge_whole(edges, c):
     whole = fits.fit_exponential_binned(edges, c, xmin=lo)
     pl = fits.fit_power_law_binned(edges, c, xmin=lo)
     cmp = fits.compare_exponential_power_law(edges, c, lo)
-    return dict(xmin=lo, xmax=float(whole.xmax), scale=whole.scale, scale_err=whole.scale_err,
-                n=whole.n, n_total=float(c.sum()), R=cmp.R, z=cmp.z, p=cmp.p,
-                preferred=cmp.preferred, alpha_whole=pl.alpha, alpha_whole_err=pl.alpha_err,
-                mean_tau=mean_tau(edges, c[None, :]))
+    return dict(
+        xmin=lo,
+        xmax=float(whole.xmax),
+        scale=whole.scale,
+        scale_err=whole.scale_err,
+        n=whole.n,
+        n_total=float(c.sum()),
+        R=cmp.R,
+        z=cmp.z,
+        p=cmp.p,
+        preferred=cmp.preferred,
+        alpha_whole=pl.alpha,
+        alpha_whole_err=pl.alpha_err,
+        mean_tau=mean_tau(edges, c[None, :]),
+    )
 
 
 def fluid_exponential(d, run, region):
@@ -186,9 +227,17 @@ def fluid_exponential(d, run, region):
     if tail is not None:
         k, ex, ks = tail
         ct = fits.compare_exponential_power_law(edges, c, edges[k])
-        out.update(tail_xmin=float(edges[k]), tail_xmax=float(ex.xmax), tail_scale=ex.scale,
-                   tail_scale_err=ex.scale_err, tail_n=ex.n, tail_ks=ks, tail_R=ct.R,
-                   tail_p=ct.p, tail_preferred=ct.preferred)
+        out.update(
+            tail_xmin=float(edges[k]),
+            tail_xmax=float(ex.xmax),
+            tail_scale=ex.scale,
+            tail_scale_err=ex.scale_err,
+            tail_n=ex.n,
+            tail_ks=ks,
+            tail_R=ct.R,
+            tail_p=ct.p,
+            tail_preferred=ct.preferred,
+        )
     return out
 
 
@@ -204,11 +253,21 @@ def impulse_tail(d, run, region, min_tail=200):
         return None
     k, ex, ks = tail
     cmp = fits.compare_exponential_power_law(edges, c, edges[k])
-    return dict(region=region, jc=float(edges[k]), scale=ex.scale, scale_err=ex.scale_err,
-                ks=ks, n=ex.n, R=cmp.R, p=cmp.p, preferred=cmp.preferred,
-                mode=float(np.sqrt(edges[mode] * edges[mode + 1])),
-                fraction_above=float(ex.n / c.sum()), rule=how,
-                ks_sqrt_n=float(np.sqrt(ex.n) * ks))
+    return dict(
+        region=region,
+        jc=float(edges[k]),
+        scale=ex.scale,
+        scale_err=ex.scale_err,
+        ks=ks,
+        n=ex.n,
+        R=cmp.R,
+        p=cmp.p,
+        preferred=cmp.preferred,
+        mode=float(np.sqrt(edges[mode] * edges[mode + 1])),
+        fraction_above=float(ex.n / c.sum()),
+        rule=how,
+        ks_sqrt_n=float(np.sqrt(ex.n) * ks),
+    )
 
 
 def impulse_upturn(d, run, region, mode):
@@ -221,8 +280,12 @@ def impulse_upturn(d, run, region, mode):
     x = np.sqrt(edges[:-1] * edges[1:])[sel]
     dens = c[sel] / np.diff(edges)[sel]
     slope, cov = np.polyfit(np.log(x), np.log(dens), 1, w=np.sqrt(c[sel]), cov=True)
-    return dict(beta=float(-slope[0]), beta_err=float(np.sqrt(cov[0, 0])),
-                xmax=float(0.1 * mode), n=float(c[sel].sum()))
+    return dict(
+        beta=float(-slope[0]),
+        beta_err=float(np.sqrt(cov[0, 0])),
+        xmax=float(0.1 * mode),
+        n=float(c[sel].sum()),
+    )
 
 
 def stored_cutoff(d, run, jc):
@@ -242,15 +305,29 @@ def window_or_fit(edges, counts, window):
     counts = np.asarray(counts, float)
     if counts.ndim == 2 and counts.shape[0] >= 2:
         w = running.window_alpha(edges, counts, *window)
-        return dict(alpha=w.alpha, alpha_err=w.err, lo=w.lo, hi=w.hi, n=w.n,
-                    err_from="blocks", blocks=int(counts.shape[0]))
+        return dict(
+            alpha=w.alpha,
+            alpha_err=w.err,
+            lo=w.lo,
+            hi=w.hi,
+            n=w.n,
+            err_from="blocks",
+            blocks=int(counts.shape[0]),
+        )
     c = counts.reshape(-1, counts.shape[-1]).sum(axis=0)
     e = np.asarray(edges, float)
     a = e[np.searchsorted(e, window[0] * (1 - 1e-9))]
     b = e[np.searchsorted(e, window[1] * (1 + 1e-9)) - 1]
     fit = fits.fit_power_law_binned(edges, c, xmin=a, xmax=b)
-    return dict(alpha=float(fit.alpha), alpha_err=float(fit.alpha_err), lo=float(a), hi=float(b),
-                n=float(fit.n_tail), err_from="asymptotic", blocks=1)
+    return dict(
+        alpha=float(fit.alpha),
+        alpha_err=float(fit.alpha_err),
+        lo=float(a),
+        hi=float(b),
+        n=float(fit.n_tail),
+        err_from="asymptotic",
+        blocks=1,
+    )
 
 
 def cutoff_reading_a(d, run, region, jc, window):
@@ -273,8 +350,11 @@ def cutoff_reading_a(d, run, region, jc, window):
         per_seed.append(a[..., k:].sum(axis=-1))
     if not per_seed:
         return None
-    stack = (np.concatenate(per_seed) if blocked else
-             np.sum([s.reshape(-1, s.shape[-1]).sum(axis=0) for s in per_seed], axis=0))
+    stack = (
+        np.concatenate(per_seed)
+        if blocked
+        else np.sum([s.reshape(-1, s.shape[-1]).sum(axis=0) for s in per_seed], axis=0)
+    )
     total = stack.sum(axis=0) if stack.ndim == 2 else stack
     if total.sum() < 200:
         return None
@@ -283,12 +363,24 @@ def cutoff_reading_a(d, run, region, jc, window):
         ks = fits.fit_power_law_binned(edges, total, min_tail=200)
     except ValueError:
         return None
-    return dict(w, jc=float(j_edges[k]), region=region, reading="A", n_above=float(total.sum()),
-                mean_tau=float(np.sum(total * binning.centres(edges)) / total.sum()),
-                alpha_ks=float(ks.alpha), alpha_ks_err=float(ks.alpha_err), xmin_ks=float(ks.xmin),
-                xmax_ks=float(ks.xmax), n_tail_ks=float(ks.n_tail),
-                err_note=("block bootstrap" if w["err_from"] == "blocks" else
-                          "asymptotic only: the (tau, |J|) table is summed over time blocks"))
+    return dict(
+        w,
+        jc=float(j_edges[k]),
+        region=region,
+        reading="A",
+        n_above=float(total.sum()),
+        mean_tau=float(np.sum(total * binning.centres(edges)) / total.sum()),
+        alpha_ks=float(ks.alpha),
+        alpha_ks_err=float(ks.alpha_err),
+        xmin_ks=float(ks.xmin),
+        xmax_ks=float(ks.xmax),
+        n_tail_ks=float(ks.n_tail),
+        err_note=(
+            "block bootstrap"
+            if w["err_from"] == "blocks"
+            else "asymptotic only: the (tau, |J|) table is summed over time blocks"
+        ),
+    )
 
 
 def cutoff_reading_b(d, run, region, c, window):
@@ -312,11 +404,25 @@ def cutoff_reading_b(d, run, region, c, window):
     except ValueError:
         return None
     ks = power_law(edges, stack)
-    extra = {} if ks is None else dict(alpha_ks=ks["alpha"], alpha_ks_err=ks["alpha_err"],
-                                       xmin_ks=ks["xmin"], xmax_ks=ks["xmax"])
-    return dict(w, jc=float(cut[c]), region=region, reading="B", n_total=float(stack.sum()),
-                mean_tau=mean_tau(edges, stack),
-                **extra)
+    extra = (
+        {}
+        if ks is None
+        else dict(
+            alpha_ks=ks["alpha"],
+            alpha_ks_err=ks["alpha_err"],
+            xmin_ks=ks["xmin"],
+            xmax_ks=ks["xmax"],
+        )
+    )
+    return dict(
+        w,
+        jc=float(cut[c]),
+        region=region,
+        reading="B",
+        n_total=float(stack.sum()),
+        mean_tau=mean_tau(edges, stack),
+        **extra,
+    )
 
 
 def tau_blocks(d, run, region):
@@ -337,8 +443,12 @@ def tau_running(d, run, region):
         return None
     r = running.running_alpha(e, b)
     ok = np.isfinite(r.alpha)
-    return dict(tau=r.x[ok].tolist(), alpha=r.alpha[ok].tolist(), err=r.err[ok].tolist(),
-                mean_tau=mean_tau(e, b))
+    return dict(
+        tau=r.x[ok].tolist(),
+        alpha=r.alpha[ok].tolist(),
+        err=r.err[ok].tolist(),
+        mean_tau=mean_tau(e, b),
+    )
 
 
 def tau_window(d, run, region, window):
@@ -354,9 +464,18 @@ def tau_window(d, run, region, window):
         rel = running.window_alpha(e, b, 3 * m, 30 * m)
     except ValueError:
         return None
-    return dict(alpha=w.alpha, alpha_err=w.err, lo=w.lo, hi=w.hi, n=w.n, mean_tau=m,
-                slope_change=t.d, slope_change_err=t.err, alpha_relative_window=rel.alpha,
-                alpha_relative_window_err=rel.err)
+    return dict(
+        alpha=w.alpha,
+        alpha_err=w.err,
+        lo=w.lo,
+        hi=w.hi,
+        n=w.n,
+        mean_tau=m,
+        slope_change=t.d,
+        slope_change_err=t.err,
+        alpha_relative_window=rel.alpha,
+        alpha_relative_window_err=rel.err,
+    )
 
 
 def tau_decade(d, run, region):
@@ -367,5 +486,13 @@ def tau_decade(d, run, region):
     t = running.best_decade(e, b, mean_tau(e, b))
     if t is None:
         return dict(found=False)
-    return dict(found=True, holds=t.holds, lo=t.lo, hi=10 * t.lo, d=t.d, d_err=t.err,
-                alpha_lower=t.alpha_lower, alpha_upper=t.alpha_upper)
+    return dict(
+        found=True,
+        holds=t.holds,
+        lo=t.lo,
+        hi=10 * t.lo,
+        d=t.d,
+        d_err=t.err,
+        alpha_lower=t.alpha_lower,
+        alpha_upper=t.alpha_upper,
+    )

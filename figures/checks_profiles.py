@@ -11,9 +11,9 @@ from figures import runs
 from figures.analysis import balance
 from figures.analysis.errors import Measured
 
-GLASS_DROP = 0.015   # glass: slabs within this of the plateau packing fraction
-TRIM = 0.1           # fraction of the glass left out at each end for its averages
-PHI_C = 0.64         # jamming packing fraction of Eq. (pressure): random close packing
+GLASS_DROP = 0.015  # glass: slabs within this of the plateau packing fraction
+TRIM = 0.1  # fraction of the glass left out at each end for its averages
+PHI_C = 0.64  # jamming packing fraction of Eq. (pressure): random close packing
 
 
 def profile(d, run):
@@ -59,16 +59,20 @@ def phi_glass(prof):
     i0, i1 = glass_range(prof)
     if i1 - i0 < 2:
         return np.nan, np.nan, np.nan
-    y, phi, err = prof["y"][0][i0:i1 + 1], prof["phi"][0][i0:i1 + 1], prof["phi"][1][i0:i1 + 1]
+    y, phi, err = (
+        prof["y"][0][i0 : i1 + 1],
+        prof["phi"][0][i0 : i1 + 1],
+        prof["phi"][1][i0 : i1 + 1],
+    )
     slope = np.polyfit(y, phi, 1)[0]
-    seed_err = np.sqrt(np.sum(err ** 2)) / len(err)  # NaN with one seed
+    seed_err = np.sqrt(np.sum(err**2)) / len(err)  # NaN with one seed
     return float(phi.mean()), float(seed_err), float(slope)
 
 
 def phi_bulk_min(prof):
     """Smallest slab phi over the (trimmed) glass: 'above 0.64 over the bulk'."""
     i0, i1 = glass_range(prof)
-    return float(np.min(prof["phi"][0][i0:i1 + 1])) if i1 >= i0 else np.nan
+    return float(np.min(prof["phi"][0][i0 : i1 + 1])) if i1 >= i0 else np.nan
 
 
 def falling_slabs(prof):
@@ -89,8 +93,11 @@ def free_fall(prof):
     if sel.sum() < 3:
         return np.nan, np.nan, int(sel.sum())
     a, e = prof["acceleration_y"]
-    return (float(np.mean(a[sel]) / prof["g"]),
-            float(np.sqrt(np.sum(e[sel] ** 2)) / sel.sum() / prof["g"]), int(sel.sum()))
+    return (
+        float(np.mean(a[sel]) / prof["g"]),
+        float(np.sqrt(np.sum(e[sel] ** 2)) / sel.sum() / prof["g"]),
+        int(sel.sum()),
+    )
 
 
 def fluid_layer(prof):
@@ -101,7 +108,7 @@ def fluid_layer(prof):
     if i1 < i0 or sel.sum() < 3:
         return np.nan, [np.nan, np.nan]
     y, phi = prof["y"][0], prof["phi"][0]
-    phig, phif = np.mean(phi[i0:i1 + 1]), np.median(phi[sel])
+    phig, phif = np.mean(phi[i0 : i1 + 1]), np.median(phi[sel])
     hi_level, lo_level = phif + 0.9 * (phig - phif), phif + 0.1 * (phig - phif)
     above = np.arange(len(y)) > i1
     band = above & (phi <= hi_level) & (phi >= lo_level)
@@ -126,21 +133,28 @@ def top_load(prof):
     v1 = 4.0 / 3.0 * np.pi if prof["D"] == 3 else np.pi
     y, phi, vy = prof["y"][0], prof["phi"][0], prof["velocity"][0][:, 1]
     pyy = prof["pressure"][0][:, 1, 1]
-    flux2 = phi / v1 * vy ** 2
+    flux2 = phi / v1 * vy**2
     k = int(np.nanargmax(pyy))
-    stream, glass = float(np.nanmax(flux2[sel])), float(np.nanmean(flux2[i0:i1 + 1]))
-    return dict(ram_stream=stream, ram_glass=glass, ram_jump=stream - glass,
-                pyy_peak=float(pyy[k]), pyy_peak_y=float(y[k]), pyy_floor=float(pyy[0]))
+    stream, glass = float(np.nanmax(flux2[sel])), float(np.nanmean(flux2[i0 : i1 + 1]))
+    return dict(
+        ram_stream=stream,
+        ram_glass=glass,
+        ram_jump=stream - glass,
+        pyy_peak=float(pyy[k]),
+        pyy_peak_y=float(y[k]),
+        pyy_floor=float(pyy[0]),
+    )
 
 
 def wall_weight(d, run):
     """Share of the weight carried by the side walls (all seeds) and its seed error."""
     per_seed = [runs.weight_on_walls(d, run, seed=k) for k in range(runs.info(d, run)["seeds"])]
-    return Measured(float(runs.weight_on_walls(d, run)),
-                    float(runs.mean_err(np.array(per_seed))[1]))
+    return Measured(
+        float(runs.weight_on_walls(d, run)), float(runs.mean_err(np.array(per_seed))[1])
+    )
 
 
-WALL_HEIGHTS = (50.0, 100.0, 150.0, 200.0)   # the paper's glass heights of Fig. 2
+WALL_HEIGHTS = (50.0, 100.0, 150.0, 200.0)  # the paper's glass heights of Fig. 2
 
 
 def seed_balance(path, D, heights, glass):
@@ -184,11 +198,16 @@ def wall_weight_local(d, run, heights=WALL_HEIGHTS):
     fe = np.array([[s[h]["f_wall_err"] for h in used] for s in per])
     cl = np.array([[s[h]["closure"] for h in used] for s in per])
     mean, err = runs.mean_err(f.mean(axis=1))
-    detail = dict(heights=used, seeds=len(per), f_wall_h=f.mean(axis=0).tolist(),
-                  closure_h=cl.mean(axis=0).tolist(), closure=float(cl.mean()),
-                  err_fit=float(np.sqrt(np.sum(fe ** 2)) / fe.size),
-                  dpyy_dy_h=np.mean([[s[h]["dpyy_dy"] for h in used] for s in per], 0).tolist(),
-                  dpxy_dx_h=np.mean([[s[h]["dpxy_dx"] for h in used] for s in per], 0).tolist())
+    detail = dict(
+        heights=used,
+        seeds=len(per),
+        f_wall_h=f.mean(axis=0).tolist(),
+        closure_h=cl.mean(axis=0).tolist(),
+        closure=float(cl.mean()),
+        err_fit=float(np.sqrt(np.sum(fe**2)) / fe.size),
+        dpyy_dy_h=np.mean([[s[h]["dpyy_dy"] for h in used] for s in per], 0).tolist(),
+        dpxy_dx_h=np.mean([[s[h]["dpxy_dx"] for h in used] for s in per], 0).tolist(),
+    )
     return float(mean), float(err), detail
 
 
@@ -242,7 +261,7 @@ def plug_chi2(d, run, heights=(50.0, 100.0, 150.0, 200.0), normalised=True):
     if normalised:
         level = np.nanmean(v, axis=1, keepdims=True)
         v, e = v / level, e / np.abs(level)
-    e = np.broadcast_to(np.sqrt(np.mean(e ** 2, axis=0)), v.shape)
+    e = np.broadcast_to(np.sqrt(np.mean(e**2, axis=0)), v.shape)
     mean = v.mean(axis=0)
     ok = np.all(np.isfinite(v) & np.isfinite(e) & (e > 0), axis=0)
     if ok.sum() == 0:
@@ -256,7 +275,7 @@ def reduced_pressure(prof):
     <V> of the uniform radius distribution (<r^3> = 1 + delta^2, disks <r^2> = 1 + delta^2/3)."""
     D = prof["D"]
     delta = prof["info"]["scene"].polydispersity
-    v_grain = 4.0 / 3.0 * np.pi * (1 + delta ** 2) if D == 3 else np.pi * (1 + delta ** 2 / 3)
+    v_grain = 4.0 / 3.0 * np.pi * (1 + delta**2) if D == 3 else np.pi * (1 + delta**2 / 3)
     phi = prof["phi"][0]
     P = np.trace(prof["pressure"][0], axis1=1, axis2=2) / D
     kT = np.mean(prof["fluctuation"][0], axis=1)
@@ -273,14 +292,15 @@ def pressure_jamming(prof, phi_c=PHI_C):
         return np.nan, None
     phi, Z = reduced_pressure(prof)
     R = Z * (1 - phi / phi_c)
-    phig = np.mean(phi[i0:i1 + 1])
+    phig = np.mean(phi[i0 : i1 + 1])
     sel = (np.arange(len(phi)) > i1) & (phi > 0.5) & (phi < phig - GLASS_DROP) & np.isfinite(R)
     if sel.sum() < 1:
         return np.nan, None
     # the phi_c at which Eq. (Donev) would hold exactly in each slab: phi / (1 - 1/Z)
     phi_c_slab = phi[sel] / (1 - 1 / Z[sel])
-    return float(np.mean(R[sel])), dict(phi=phi[sel].tolist(), ratio=R[sel].tolist(),
-                                        phi_c_effective=float(np.mean(phi_c_slab)))
+    return float(np.mean(R[sel])), dict(
+        phi=phi[sel].tolist(), ratio=R[sel].tolist(), phi_c_effective=float(np.mean(phi_c_slab))
+    )
 
 
 def glass_velocities(d, run, glass=None):
@@ -298,8 +318,11 @@ def glass_velocities(d, run, glass=None):
         return None
     s = slice(i0, i1 + 1)
     var = prof["fluctuation"][0][s]
-    return (float(np.mean(np.abs(prof["velocity"][0][s, 1]))),
-            float(np.mean(np.sqrt(var.sum(axis=1)))), float(np.mean(np.sqrt(var[:, 1]))))
+    return (
+        float(np.mean(np.abs(prof["velocity"][0][s, 1]))),
+        float(np.mean(np.sqrt(var.sum(axis=1)))),
+        float(np.mean(np.sqrt(var[:, 1]))),
+    )
 
 
 def log_slope(x, y):
@@ -322,15 +345,24 @@ def glass_velocity_errors(d, run, glass):
         g = runs.datasets(p, "observers/profiles", ("y", "velocity", "fluctuation"))
         y, v, var = g["y"], g["velocity"], g["fluctuation"]
         sel = (y >= glass[0]) & (y <= glass[1])
-        if v.ndim == 3:        # (B, slabs, 3): one point per time block
+        if v.ndim == 3:  # (B, slabs, 3): one point per time block
             blocked = True
             for b in range(v.shape[0]):
-                per.append((np.mean(np.abs(v[b][sel, 1])),
-                            np.mean(np.sqrt(var[b][sel].sum(axis=1))),
-                            np.mean(np.sqrt(var[b][sel, 1]))))
+                per.append(
+                    (
+                        np.mean(np.abs(v[b][sel, 1])),
+                        np.mean(np.sqrt(var[b][sel].sum(axis=1))),
+                        np.mean(np.sqrt(var[b][sel, 1])),
+                    )
+                )
         else:
-            per.append((np.mean(np.abs(v[sel, 1])), np.mean(np.sqrt(var[sel].sum(axis=1))),
-                        np.mean(np.sqrt(var[sel, 1]))))
+            per.append(
+                (
+                    np.mean(np.abs(v[sel, 1])),
+                    np.mean(np.sqrt(var[sel].sum(axis=1))),
+                    np.mean(np.sqrt(var[sel, 1])),
+                )
+            )
     if len(per) < 2:
         return None, "none: one seed and the profiles keep no time blocks"
     err = np.std(np.array(per), axis=0, ddof=1) / np.sqrt(len(per))
@@ -352,9 +384,13 @@ def sweep_slopes(vy, dv, dv_err=None):
         e = np.asarray(dv_err, float)[ok][order]
         if np.all(np.isfinite(e) & (e > 0)):
             sy = e / (dv[ok][order] * np.log(10))
-    out = dict(points=int(ok.sum()), vy_min=float(10 ** x[0]) if x.size else np.nan,
-               vy_max=float(10 ** x[-1]) if x.size else np.nan,
-               decades=float(x[-1] - x[0]) if x.size else np.nan, weighted=sy is not None)
+    out = dict(
+        points=int(ok.sum()),
+        vy_min=float(10 ** x[0]) if x.size else np.nan,
+        vy_max=float(10 ** x[-1]) if x.size else np.nan,
+        decades=float(x[-1] - x[0]) if x.size else np.nan,
+        weighted=sy is not None,
+    )
     if x.size >= 3:
         if sy is not None:
             (s, c), cov = np.polyfit(x, y, 1, w=1 / sy, cov="unscaled")
@@ -365,8 +401,14 @@ def sweep_slopes(vy, dv, dv_err=None):
         out.update(slope=np.nan, slope_err=np.nan, intercept=np.nan)
     dx = np.diff(x)
     nb = np.where(dx > 0, np.diff(y) / np.where(dx > 0, dx, 1), np.nan)
-    nb_err = (np.sqrt(sy[1:] ** 2 + sy[:-1] ** 2) / np.where(dx > 0, dx, np.nan)
-              if sy is not None else np.full(nb.shape, np.nan))
-    out.update(neighbour_vy=[[float(10 ** a), float(10 ** b)] for a, b in zip(x[:-1], x[1:])],
-               neighbour_slopes=nb.tolist(), neighbour_slope_errs=nb_err.tolist())
+    nb_err = (
+        np.sqrt(sy[1:] ** 2 + sy[:-1] ** 2) / np.where(dx > 0, dx, np.nan)
+        if sy is not None
+        else np.full(nb.shape, np.nan)
+    )
+    out.update(
+        neighbour_vy=[[float(10**a), float(10**b)] for a, b in zip(x[:-1], x[1:])],
+        neighbour_slopes=nb.tolist(),
+        neighbour_slope_errs=nb_err.tolist(),
+    )
     return out

@@ -7,9 +7,31 @@ import numpy as np
 
 from figures import runs
 from figures.claims_rules import (  # noqa
-    CONTRADICTED, CRYSTAL_PHI_3D, CUTOFF_WALL, GEOMETRIES, ISOTROPIC, MIN_TAIL, NOT_RUN, RELATIVE,
-    SIGMAS, SUPPORTED, TAU_WINDOW, UNRESOLVED, cc, check, combine, cp, equal, narrow_3d, pm,
-    result, seeds_to_decide, tail_verdict, threshold, window)
+    CONTRADICTED,
+    CRYSTAL_PHI_3D,
+    CUTOFF_WALL,
+    GEOMETRIES,
+    ISOTROPIC,
+    MIN_TAIL,
+    NOT_RUN,
+    RELATIVE,
+    SIGMAS,
+    SUPPORTED,
+    TAU_WINDOW,
+    UNRESOLVED,
+    cc,
+    check,
+    combine,
+    cp,
+    equal,
+    narrow_3d,
+    pm,
+    result,
+    seeds_to_decide,
+    tail_verdict,
+    threshold,
+    window,
+)
 from figures.analysis import running
 from figures.checks_collisions import glass_region
 
@@ -20,13 +42,15 @@ def geometries(data, nums):
     ks = {g: check(nums, f"alpha_glass_{g}") for g in GEOMETRIES}
     if not all(m.measured for m in a.values()):
         return result(NOT_RUN, "not measured")
-    pairs = [(g, h) for i, g in enumerate(GEOMETRIES) for h in GEOMETRIES[i + 1:]]
+    pairs = [(g, h) for i, g in enumerate(GEOMETRIES) for h in GEOMETRIES[i + 1 :]]
     ok = all(equal(*a[g], *a[h]) for g, h in pairs)
     spread = max(m.value for m in a.values()) - min(m.value for m in a.values())
-    text = ("; ".join(f"{g} {pm(*a[g])}" for g in GEOMETRIES) + f" (spread {spread:.2f}); "
-            "KS tails " + ", ".join(pm(*ks[g]) for g in GEOMETRIES))
-    return result(SUPPORTED if ok else CONTRADICTED, text, alpha={g: a[g] for g in GEOMETRIES},
-                  spread=spread)
+    text = "; ".join(
+        f"{g} {pm(*a[g])}" for g in GEOMETRIES
+    ) + f" (spread {spread:.2f}); " "KS tails " + ", ".join(pm(*ks[g]) for g in GEOMETRIES)
+    return result(
+        SUPPORTED if ok else CONTRADICTED, text, alpha={g: a[g] for g in GEOMETRIES}, spread=spread
+    )
 
 
 def polydispersity(data, nums):
@@ -41,16 +65,20 @@ def polydispersity(data, nums):
         v = SUPPORTED
     else:
         v = UNRESOLVED if phi_mono <= CRYSTAL_PHI_3D else CONTRADICTED
-    text = (f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a.value - b.value):.2f}, "
-            f"bound {threshold(a.err, b.err):.2f}); mono smallest bulk phi {phi_mono:.3f}; "
-            "(a) not yet run")
+    text = (
+        f"(b) alpha 1% {pm(*a)}, mono {pm(*b)} (|diff| {abs(a.value - b.value):.2f}, "
+        f"bound {threshold(a.err, b.err):.2f}); mono smallest bulk phi {phi_mono:.3f}; "
+        "(a) not yet run"
+    )
     return result(combine([v, NOT_RUN]), text, alpha_poly01=a, alpha_mono=b, phi_mono=phi_mono)
 
 
 def region_bands(d, run):
     """{region: (y0, y1)} of a run's collision-time regions."""
-    return {k: tuple(map(float, a["y"]))
-            for k, a in runs.subgroups(runs.seed_files(d, run)[0], runs.CT).items()}
+    return {
+        k: tuple(map(float, a["y"]))
+        for k, a in runs.subgroups(runs.seed_files(d, run)[0], runs.CT).items()
+    }
 
 
 def location_one(d, run):
@@ -60,8 +88,9 @@ def location_one(d, run):
         return {}, None
     y0, y1 = cp.glass_y(prof)
     bands = region_bands(d, run)
-    inside = sorted((r for r, (a, b) in bands.items() if y0 <= a and b <= y1),
-                    key=lambda r: bands[r][0])
+    inside = sorted(
+        (r for r, (a, b) in bands.items() if y0 <= a and b <= y1), key=lambda r: bands[r][0]
+    )
     al = {r: window(d, run, r) for r in inside}
     al = {r: v for r, v in al.items() if v.measured}
     if len(al) < 2:
@@ -81,8 +110,9 @@ def location(data, nums):
             continue
         parts.append(SUPPORTED if ok else CONTRADICTED)
         lo, hi = min(al, key=lambda r: al[r].value), max(al, key=lambda r: al[r].value)
-        texts.append(f"{g}: {len(al)} regions, alpha {pm(*al[lo])} ({lo}) to {pm(*al[hi])} "
-                     f"({hi})")
+        texts.append(
+            f"{g}: {len(al)} regions, alpha {pm(*al[lo])} ({lo}) to {pm(*al[hi])} " f"({hi})"
+        )
     return result(combine(parts), "; ".join(texts), alphas=detail)
 
 
@@ -99,18 +129,25 @@ def distance_one(d, run):
     if region is None:
         return None
     out = {}
-    for kind, edges_name, counts_name in (("tau", "tau_log_edges", "tau_log_counts"),
-                                          ("distance", "distance_edges", "distance_counts")):
+    for kind, edges_name, counts_name in (
+        ("tau", "tau_log_edges", "tau_log_counts"),
+        ("distance", "distance_edges", "distance_counts"),
+    ):
         e = runs.edges(d, run, edges_name)
         b = cc.block_stack(d, run, region, counts_name)
         if e is None or b is None:
             return None
         (a, err), mean = relative_alpha(e, b)
         ks = cc.power_law(e, b)
-        out[kind] = dict(alpha=a, err=err, mean=mean,
-                         ks=(ks["alpha"], ks["alpha_err"]) if ks else (math.nan, math.nan))
-    out["equal"] = equal(out["tau"]["alpha"], out["tau"]["err"], out["distance"]["alpha"],
-                         out["distance"]["err"])
+        out[kind] = dict(
+            alpha=a,
+            err=err,
+            mean=mean,
+            ks=(ks["alpha"], ks["alpha_err"]) if ks else (math.nan, math.nan),
+        )
+    out["equal"] = equal(
+        out["tau"]["alpha"], out["tau"]["err"], out["distance"]["alpha"], out["distance"]["err"]
+    )
     out["region"] = region
     return out
 
@@ -126,8 +163,10 @@ def distance(data, nums):
             continue
         parts.append(SUPPORTED if r["equal"] else CONTRADICTED)
         t, x = r["tau"], r["distance"]
-        texts.append(f"{g}: tau {pm(t['alpha'], t['err'])}, distance {pm(x['alpha'], x['err'])}"
-                     f" (KS tails {pm(*t['ks'])}, {pm(*x['ks'])})")
+        texts.append(
+            f"{g}: tau {pm(t['alpha'], t['err'])}, distance {pm(x['alpha'], x['err'])}"
+            f" (KS tails {pm(*t['ks'])}, {pm(*x['ks'])})"
+        )
     return result(combine(parts), "; ".join(texts), detail=detail)
 
 
@@ -159,12 +198,16 @@ def crystal(data, nums):
                 v, why = UNRESOLVED, why + " (no crystal; order the walls')"
         elif v == UNRESOLVED:
             n, t = seeds_to_decide(*k), runs.info(data, run)["scene"].duration
-            why = (f" (within {SIGMAS:g} errors of the tolerance; would resolve: {run}, about {n}"
-                   f" seeds of {t:.0f} time units, {n} x {run_minutes(data, run):.0f} min by "
-                   "the committed timing)")
+            why = (
+                f" (within {SIGMAS:g} errors of the tolerance; would resolve: {run}, about {n}"
+                f" seeds of {t:.0f} time units, {n} x {run_minutes(data, run):.0f} min by "
+                "the committed timing)"
+            )
         parts.append(v)
-        texts.append(f"{g}: KS tail {pm(*k)} from tau = {xmin:.2g}{why}; window {pm(*w)} "
-                     "(beside; it lies mostly below the tail)")
+        texts.append(
+            f"{g}: KS tail {pm(*k)} from tau = {xmin:.2g}{why}; window {pm(*w)} "
+            "(beside; it lies mostly below the tail)"
+        )
     texts.append("spheres in 2D not yet run")
     return result(combine(parts), "; ".join(texts))
 
@@ -174,10 +217,13 @@ def impulses(data, nums):
     shape = nums["checks"].get("impulse_shape_spheres2d") or {}
     beta = check(nums, "impulse_shape_spheres2d")
     up = nums["fits"].get("impulse_upturn_spheres2d") or {}
-    part_a = (NOT_RUN if not shape.get("measured") else
-              SUPPORTED if shape.get("pass") else CONTRADICTED)
-    texts = [f"(a) beta {pm(beta.value, up.get('beta_err', math.nan))} below a tenth of the "
-             f"mode ({'upturn' if beta.value > 0 else 'no upturn'})"]
+    part_a = (
+        NOT_RUN if not shape.get("measured") else SUPPORTED if shape.get("pass") else CONTRADICTED
+    )
+    texts = [
+        f"(a) beta {pm(beta.value, up.get('beta_err', math.nan))} below a tenth of the "
+        f"mode ({'upturn' if beta.value > 0 else 'no upturn'})"
+    ]
     parts_b = []
     for run in ("spheres3d_poly15", "spheres2d_poly15"):
         _, region = cc.fluid_region(data, run)
@@ -187,9 +233,11 @@ def impulses(data, nums):
             continue
         ok = t["rule"] == "ks_test" and t["preferred"] == "exponential"
         parts_b.append(SUPPORTED if ok else CONTRADICTED)
-        texts.append(f"(b) {run} fluid ({region}): tail from |J| = {t['jc']:.2g} by "
-                     f"{t['rule']}, scale {pm(t['scale'], t['scale_err'], 3)}, preferred "
-                     f"{t['preferred']} (p = {t['p']:.2g})")
+        texts.append(
+            f"(b) {run} fluid ({region}): tail from |J| = {t['jc']:.2g} by "
+            f"{t['rule']}, scale {pm(t['scale'], t['scale_err'], 3)}, preferred "
+            f"{t['preferred']} (p = {t['p']:.2g})"
+        )
     return result(combine([part_a] + parts_b), "; ".join(texts), part_a=part_a, parts_b=parts_b)
 
 
@@ -225,8 +273,11 @@ def zone_means(d, run, fn):
     if prof is None:
         return None
     per = seed_profiles(d, run)
-    return {z: tuple(float(x) for x in runs.mean_err(np.array([fn(s, m) for s in per])))
-            for z, m in zones(prof).items() if m.sum() > 0}
+    return {
+        z: tuple(float(x) for x in runs.mean_err(np.array([fn(s, m) for s in per])))
+        for z, m in zones(prof).items()
+        if m.sum() > 0
+    }
 
 
 def outside_band(v, e, band):
@@ -239,10 +290,14 @@ def anisotropy(data, nums):
     m = zone_means(data, "spheres3d_poly15", lambda s, sel: anisotropy_ratio(s[0], sel))
     if m is None or len(m) < 3:
         return result(NOT_RUN, "not measured")
-    ok = (ISOTROPIC[0] <= m["fluid"][0] <= ISOTROPIC[1] and outside_band(*m["glass"], ISOTROPIC)
-          and outside_band(*m["free_fall"], ISOTROPIC))
-    text = "A = " + ", ".join(f"{z.replace('_', ' ')} {pm(*m[z])}"
-                              for z in ("glass", "fluid", "free_fall"))
+    ok = (
+        ISOTROPIC[0] <= m["fluid"][0] <= ISOTROPIC[1]
+        and outside_band(*m["glass"], ISOTROPIC)
+        and outside_band(*m["free_fall"], ISOTROPIC)
+    )
+    text = "A = " + ", ".join(
+        f"{z.replace('_', ' ')} {pm(*m[z])}" for z in ("glass", "fluid", "free_fall")
+    )
     return result(SUPPORTED if ok else CONTRADICTED, text, ratios=m)
 
 
@@ -271,10 +326,12 @@ def kurtosis(data, nums):
         return result(NOT_RUN, "not measured")
     k, e = m["glass"]
     share = profile_share(data, run, cp.glass_y(cp.profile(data, run)))
-    text = (f"K about the slab mean: glass {pm(k, e)}" +
-            (f", fluid {pm(*m['fluid'])}" if "fluid" in m else "") +
-            f"; the x-profile of the mean v_y carries {100 * share:.0f}% of the glass's v_y "
-            "variance; no fourth moment about a local mean is written")
+    text = (
+        f"K about the slab mean: glass {pm(k, e)}"
+        + (f", fluid {pm(*m['fluid'])}" if "fluid" in m else "")
+        + f"; the x-profile of the mean v_y carries {100 * share:.0f}% of the glass's v_y "
+        "variance; no fourth moment about a local mean is written"
+    )
     return result(UNRESOLVED, text, kurtosis=m, profile_share=share)
 
 
@@ -283,10 +340,12 @@ def pressure(data, nums):
     c = nums["checks"].get("pressure_jamming") or {}
     if not c.get("measured"):
         return result(NOT_RUN, "not measured")
-    return result(SUPPORTED if c.get("pass") else CONTRADICTED,
-                  f"P / Donev {c['value']:.2f} (no error bar: one profile of both seeds; "
-                  f"phi_c that fits exactly {c.get('phi_c_effective') or math.nan:.3f})",
-                  ratio=c["value"])
+    return result(
+        SUPPORTED if c.get("pass") else CONTRADICTED,
+        f"P / Donev {c['value']:.2f} (no error bar: one profile of both seeds; "
+        f"phi_c that fits exactly {c.get('phi_c_effective') or math.nan:.3f})",
+        ratio=c["value"],
+    )
 
 
 def wall_cutoff_stack(d, run, region, c):
@@ -327,27 +386,46 @@ def wall_hits(data, nums):
     sel = (e[:-1] >= lo * (1 - 1e-9)) & (e[1:] <= hi * (1 + 1e-9))
     n_in = int(cb.sum(axis=0)[sel].sum())
     win = cc.window_or_fit(e, cb, TAU_WINDOW)
-    text = (f"{region}: J_c = {stored[1]:.2g} ({how}); mean interval {mean:.2g} (uncut "
-            f"{cc.mean_tau(e, ub):.2g}) against the window's top {TAU_WINDOW[1]:g}; over "
-            f"[{lo:.2g}, {hi:.2g}]: {n_in} intervals")
+    text = (
+        f"{region}: J_c = {stored[1]:.2g} ({how}); mean interval {mean:.2g} (uncut "
+        f"{cc.mean_tau(e, ub):.2g}) against the window's top {TAU_WINDOW[1]:g}; over "
+        f"[{lo:.2g}, {hi:.2g}]: {n_in} intervals"
+    )
     if n_in < MIN_TAIL:
         info = runs.info(data, run)
         t = info["scene"]
         length = t.duration * MIN_TAIL / max(n_in, 1)
         mins = run_minutes(data, run) * (t.warmup + length) / (t.warmup + t.duration)
-        return result(UNRESOLVED, text + f" (fewer than {MIN_TAIL}); would resolve: {run}, "
-                      f"{info['seeds']} seeds of about {length:.0f} "
-                      f"time units, about {mins:.0f} min each by the committed timing; the "
-                      f"window gives {pm(win['alpha'], win['alpha_err'])} (beside)",
-                      n_tail=n_in, mean_tau=mean)
+        return result(
+            UNRESOLVED,
+            text + f" (fewer than {MIN_TAIL}); would resolve: {run}, "
+            f"{info['seeds']} seeds of about {length:.0f} "
+            f"time units, about {mins:.0f} min each by the committed timing; the "
+            f"window gives {pm(win['alpha'], win['alpha_err'])} (beside)",
+            n_tail=n_in,
+            mean_tau=mean,
+        )
     (a, err), _ = relative_alpha(e, cb)
     v = tail_verdict(a, err, CUTOFF_WALL)
-    return result(v, text + f", alpha {pm(a, err)}; the window gives "
-                  f"{pm(win['alpha'], win['alpha_err'])} (beside)", alpha=(a, err),
-                  n_tail=n_in, mean_tau=mean)
+    return result(
+        v,
+        text + f", alpha {pm(a, err)}; the window gives "
+        f"{pm(win['alpha'], win['alpha_err'])} (beside)",
+        alpha=(a, err),
+        n_tail=n_in,
+        mean_tau=mean,
+    )
 
 
-COMMITTED = dict(geometries=geometries, polydispersity=polydispersity, location=location,
-                 distance=distance, crystal=crystal, impulses=impulses,
-                 anisotropy=anisotropy, kurtosis=kurtosis, pressure=pressure,
-                 wall_hits=wall_hits)
+COMMITTED = dict(
+    geometries=geometries,
+    polydispersity=polydispersity,
+    location=location,
+    distance=distance,
+    crystal=crystal,
+    impulses=impulses,
+    anisotropy=anisotropy,
+    kurtosis=kurtosis,
+    pressure=pressure,
+    wall_hits=wall_hits,
+)

@@ -14,9 +14,27 @@ from figures import runs
 from figures.claims_committed import polydispersity as poly_committed
 from figures.claims_committed import region_bands
 from figures.claims_rules import (
-    ALPHA_CRYSTAL, CONTRADICTED, CRYSTAL_PHI_3D, DISORDERED, NOT_RUN, ORDER, ORDER_HALF, ORDERED,
-    SUPPORTED, UNRESOLVED, cc, combine, equal, narrow_3d, one_seed, pm, result, tail_verdict,
-    threshold, window)
+    ALPHA_CRYSTAL,
+    CONTRADICTED,
+    CRYSTAL_PHI_3D,
+    DISORDERED,
+    NOT_RUN,
+    ORDER,
+    ORDER_HALF,
+    ORDERED,
+    SUPPORTED,
+    UNRESOLVED,
+    cc,
+    combine,
+    equal,
+    narrow_3d,
+    one_seed,
+    pm,
+    result,
+    tail_verdict,
+    threshold,
+    window,
+)
 from figures.analysis.errors import Measured
 from figures.checks_collisions import glass_region
 from figures.published import ALPHA_GLASS
@@ -69,11 +87,14 @@ def restitution(data, nums):
         mu = variant_mu(data, v, run)
         detail[mu] = a
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
-        texts.append(f"mu = {mu} {pm(*a)} (diff {a.value - base.value:+.2f}, bound "
-                     f"{threshold(a.err, base.err):.2f})")
+        texts.append(
+            f"mu = {mu} {pm(*a)} (diff {a.value - base.value:+.2f}, bound "
+            f"{threshold(a.err, base.err):.2f})"
+        )
     texts.append(f"beside: committed Eq. 2 (no TC, 1500 time units, 2 seeds) {pm(*committed)}")
-    return result(combine(parts), "; ".join(texts), alpha_eq2=base, alpha_mu=detail,
-                  alpha_committed=committed)
+    return result(
+        combine(parts), "; ".join(texts), alpha_eq2=base, alpha_mu=detail, alpha_committed=committed
+    )
 
 
 def polydispersity(data, nums):
@@ -88,8 +109,9 @@ def polydispersity(data, nums):
             continue
         a, base = glass_alpha(d, run), glass_alpha(data, run)
         parts.append(SUPPORTED if equal(*a, *base) else CONTRADICTED)
-        texts.append(f"(a) {g}: 7.5% {pm(*a)}, 15% {pm(*base)} (bound "
-                     f"{threshold(a.err, base.err):.2f})")
+        texts.append(
+            f"(a) {g}: 7.5% {pm(*a)}, 15% {pm(*base)} (bound " f"{threshold(a.err, base.err):.2f})"
+        )
     return result(combine(parts), "; ".join(texts))
 
 
@@ -98,8 +120,12 @@ def reading(d, run):
     prof, _ = glass_region(d, run)
     top = column_top(prof) if prof is not None else math.nan
     glass = glass_order(d, run)
-    return dict(alpha=glass_alpha(d, run), phi=cp.phi_glass(prof)[0] if prof is not None else
-                math.nan, top=top, ordered=glass)
+    return dict(
+        alpha=glass_alpha(d, run),
+        phi=cp.phi_glass(prof)[0] if prof is not None else math.nan,
+        top=top,
+        ordered=glass,
+    )
 
 
 def column_top(prof):
@@ -128,7 +154,8 @@ def poly_reading(data, nums):
     text = "; ".join(
         f"{name}: alpha {pm(*r['alpha'])} ({dist[k]:.0f} tolerances from 2.81), phi "
         f"{r['phi']:.3f}, column top {r['top']:.0f}a, ordered {r['ordered'][0]:.2f}"
-        for k, name, r in (("ours", "a(1 +- 0.15)", ours), ("std", "std 15%", other)))
+        for k, name, r in (("ours", "a(1 +- 0.15)", ours), ("std", "std 15%", other))
+    )
     return result(v, text, ours=ours, std=other)
 
 
@@ -150,8 +177,7 @@ def region_order(d, run):
         centres = bond_order.region_centres(path)
         for k in inside:
             out[k].append(bond_order.fraction_near(r, mask, centres[k], ORDER_HALF))
-    return {k: (float(np.nanmean([f for f, _ in v])), sum(n for _, n in v))
-            for k, v in out.items()}
+    return {k: (float(np.nanmean([f for f, _ in v])), sum(n for _, n in v)) for k, v in out.items()}
 
 
 def glass_order(d, run):
@@ -163,14 +189,28 @@ def glass_order(d, run):
 
 
 # (claim variant or None for the committed runs, run) of the claims 'order' and 'states'
-ORDER_RUNS = [(None, r) for r in ("disks_mono", "disks_poly15", "spheres2d_poly15",
-                                  "spheres3d_mono", "spheres3d_poly01", "spheres3d_poly15")] + [
-    ("claim_poly075", "disks_poly15"), ("claim_poly075", "spheres2d_poly15"),
-    ("claim_poly26", "disks_poly15"), ("claim_eq2tc", "spheres2d_poly15"),
+ORDER_RUNS = [
+    (None, r)
+    for r in (
+        "disks_mono",
+        "disks_poly15",
+        "spheres2d_poly15",
+        "spheres3d_mono",
+        "spheres3d_poly01",
+        "spheres3d_poly15",
+    )
+] + [
+    ("claim_poly075", "disks_poly15"),
+    ("claim_poly075", "spheres2d_poly15"),
+    ("claim_poly26", "disks_poly15"),
+    ("claim_eq2tc", "spheres2d_poly15"),
     ("claim_mu05", "spheres2d_poly15"),
-    ("claim_mu07", "spheres2d_poly15"), ("claim_mu09", "spheres2d_poly15"),
-    ("claim_width08", "spheres3d_poly15"), ("claim_width24", "spheres3d_poly15"),
-    ("claim_width32", "spheres3d_poly15")]
+    ("claim_mu07", "spheres2d_poly15"),
+    ("claim_mu09", "spheres2d_poly15"),
+    ("claim_width08", "spheres3d_poly15"),
+    ("claim_width24", "spheres3d_poly15"),
+    ("claim_width32", "spheres3d_poly15"),
+]
 
 
 def tail_alpha(d, run, regions):
@@ -179,8 +219,10 @@ def tail_alpha(d, run, regions):
     fits = [f for f in fits if f]
     if not fits:
         return math.nan, math.nan
-    return (float(np.mean([f["alpha"] for f in fits])),
-            float(np.sqrt(np.mean([f["alpha_err"] ** 2 for f in fits]))))
+    return (
+        float(np.mean([f["alpha"] for f in fits])),
+        float(np.sqrt(np.mean([f["alpha_err"] ** 2 for f in fits]))),
+    )
 
 
 def order_one(d, run):
@@ -221,8 +263,9 @@ def order(data, nums):
         parts.append(v)
         texts.append(f"{variant}: {text}" if variant else text)
         detail[f"{variant}/{run}" if variant else run] = o
-    return result(combine(parts), "; ".join(texts), regions=detail,
-                  tolerance=ALPHA_CRYSTAL["tolerance"])
+    return result(
+        combine(parts), "; ".join(texts), regions=detail, tolerance=ALPHA_CRYSTAL["tolerance"]
+    )
 
 
 def is_crystal(d, run, frac):
@@ -248,8 +291,13 @@ def states(data, nums):
             continue
         frac, _ = glass_order(d, run)
         g = run.split("_")[0]
-        kind = ("glass" if frac < DISORDERED and "mono" not in run else
-                "crystal" if is_crystal(d, run, frac) else None)
+        kind = (
+            "glass"
+            if frac < DISORDERED and "mono" not in run
+            else "crystal"
+            if is_crystal(d, run, frac)
+            else None
+        )
         low = found.setdefault(g, {}).get("least")
         if low is None or frac < low[1]:
             found[g]["least"] = (f"{variant + '/' if variant else ''}{run}", frac)
@@ -258,15 +306,23 @@ def states(data, nums):
     text = [f"fluid: exponential preferred = {bool(fluid.get('pass'))}"]
     parts = [] if fluid.get("pass") else [CONTRADICTED]
     for g, f in found.items():
-        text.append(f"{g}: least ordered glass {f['least'][0]} ({f['least'][1]:.2f})"
-                    + ("" if "crystal" in f else ", no crystal"))
+        text.append(
+            f"{g}: least ordered glass {f['least'][0]} ({f['least'][1]:.2f})"
+            + ("" if "crystal" in f else ", no crystal")
+        )
         if "glass" in f and "crystal" in f:
-            a, b = (tail_alpha(dd, r, [glass_region(dd, r)[1]]) for dd, r in
-                    (f["glass"], f["crystal"]))
+            a, b = (
+                tail_alpha(dd, r, [glass_region(dd, r)[1]]) for dd, r in (f["glass"], f["crystal"])
+            )
             parts.append(CONTRADICTED if equal(*a, *b) else SUPPORTED)
             text[-1] += f"; KS tails glass {pm(*a)}, crystal {pm(*b)}"
     return result(combine(parts or [UNRESOLVED]), "; ".join(text), geometries=found)
 
 
-EXPERIMENTS = dict(restitution=restitution, polydispersity=polydispersity,
-                   poly_reading=poly_reading, order=order, states=states)
+EXPERIMENTS = dict(
+    restitution=restitution,
+    polydispersity=polydispersity,
+    poly_reading=poly_reading,
+    order=order,
+    states=states,
+)

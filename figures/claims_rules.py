@@ -22,12 +22,12 @@ from figures.published import ALPHA_CRYSTAL, TAU_WINDOW
 
 SIGMAS = 3.0
 RESOLUTION = 0.12
-ISOTROPIC = (0.8, 1.25)   # A = dv_y^2 / mean(dv_x^2, dv_z^2) within 25% of 1: "nearly isotropic"
-MAXWELL_KURTOSIS = 3.0    # <c^4>/<c^2>^2 of a Gaussian component
+ISOTROPIC = (0.8, 1.25)  # A = dv_y^2 / mean(dv_x^2, dv_z^2) within 25% of 1: "nearly isotropic"
+MAXWELL_KURTOSIS = 3.0  # <c^4>/<c^2>^2 of a Gaussian component
 KURTOSIS_RESOLUTION = 0.3  # |K - 3| above a tenth of 3: "not Maxwellian"
-CRYSTAL_PHI_3D = 0.64     # published phi_bulk_poly01: a 3D column above random close packing
+CRYSTAL_PHI_3D = 0.64  # published phi_bulk_poly01: a 3D column above random close packing
 CUTOFF_WALL = (1.4, 1.6)  # published alpha_cutoff tolerance on the experiment's 1.5
-RELATIVE = (3.0, 30.0)    # window [3, 30] <x> of a histogram, in units of its own mean
+RELATIVE = (3.0, 30.0)  # window [3, 30] <x> of a histogram, in units of its own mean
 GEOMETRIES = ("disks", "spheres2d", "spheres3d")
 SUPPORTED, CONTRADICTED = "supported", "contradicted"
 UNRESOLVED, NOT_RUN = "not resolved at this size", "not yet run"
@@ -37,20 +37,27 @@ SEEDS = "seeds 1, 2"
 # 3D: q_6m(i) over the same neighbours; a bond i-j is solid if the normalised q_6(i).q_6(j)* >
 # 0.7; a grain is ordered with at least 8 solid bonds (ten Wolde, Ruiz-Montero and Frenkel).
 ORDER = dict(neighbour=1.3, psi6=0.7, bond=0.7, solid_bonds=8)
-ORDER_HALF = 5.0           # a: half-side of the square (cube) about a region's centre
+ORDER_HALF = 5.0  # a: half-side of the square (cube) about a region's centre
 ORDERED, DISORDERED = 0.5, 0.2  # ordered fraction of a region: ordered above, disordered below
 # Fixed before the tail readings below were computed: a 3D chute narrower than WALL_TEMPLATE_3D
 # (every grain within 4a of a side wall at 8a) holds order its walls template, not a crystal.
 WALL_TEMPLATE_3D = 16.0
-MIN_TAIL = 200             # intervals a relative window needs before its exponent is read
+MIN_TAIL = 200  # intervals a relative window needs before its exponent is read
 # The size study (figures/size_study.py): the 3D chute of spheres3d_poly15 at widths 8a, 16a
 # (committed), 24a and 32a. Each number q is fitted as q(W) = q_inf + c / W (weighted least
 # squares; a width with one seed takes the largest seed error of that number at any width); the
 # table gives q at each width, the fit at 32a with its error, and per deviation: "reproduced at
 # 32a" if the 32a value lies in the published tolerance, else "shrinks" if c moves q toward the
 # tolerance as W grows with |c| > 2 err_c, "grows" if away with |c| > 2 err_c, else "flat".
-SIZE_NUMBERS = ("freefall_accel", "wall_weight", "wall_weight_local", "phi_glass_poly15",
-                "alpha_window_spheres3d", "alpha_glass_spheres3d", "fluid_layer")
+SIZE_NUMBERS = (
+    "freefall_accel",
+    "wall_weight",
+    "wall_weight_local",
+    "phi_glass_poly15",
+    "alpha_window_spheres3d",
+    "alpha_glass_spheres3d",
+    "fluid_layer",
+)
 SIZE_WIDTHS = (8.0, 16.0, 24.0, 32.0)
 # Added after the 32a run was seen (it formed no column: a third of its grains wait in the
 # sieve's line and the box holds a uniform stream at phi ~ 0.3): a width whose glass phi is below
@@ -61,7 +68,7 @@ COLUMN_PHI = 0.5
 
 def threshold(ea, eb):
     """The shared rule's bound on |a - b|."""
-    s = math.sqrt(ea ** 2 + eb ** 2) if all(map(math.isfinite, (ea, eb))) else 0.0
+    s = math.sqrt(ea**2 + eb**2) if all(map(math.isfinite, (ea, eb))) else 0.0
     return max(SIGMAS * s, RESOLUTION)
 
 
@@ -81,8 +88,9 @@ def check(nums, key):
     """A published check as measured (value, err; NaN where not measured)."""
     c = nums["checks"].get(key) or {}
     v, e = c.get("value"), c.get("err")
-    return Measured(float(v) if v is not None else math.nan,
-                    float(e) if e is not None else math.nan)
+    return Measured(
+        float(v) if v is not None else math.nan, float(e) if e is not None else math.nan
+    )
 
 
 def pm(v, e, digits=2):

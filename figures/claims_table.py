@@ -13,9 +13,21 @@ from figures.claims_rules import CONTRADICTED, NOT_RUN, SUPPORTED, UNRESOLVED
 
 def tex(s):
     """Plain text of this module as LaTeX text mode."""
-    for a, b in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("#", r"\#"),
-                 ("_", r"\_"), ("--", "-{}-"), ("^", r"\^{}"), ("~", r"\~{}"), ("+-", r"$\pm$"),
-                 ("<=", r"$\le$"), ("<", r"$<$"), (">", r"$>$"), ("|", r"$|$")):
+    for a, b in (
+        ("\\", r"\textbackslash{}"),
+        ("&", r"\&"),
+        ("%", r"\%"),
+        ("#", r"\#"),
+        ("_", r"\_"),
+        ("--", "-{}-"),
+        ("^", r"\^{}"),
+        ("~", r"\~{}"),
+        ("+-", r"$\pm$"),
+        ("<=", r"$\le$"),
+        ("<", r"$<$"),
+        (">", r"$>$"),
+        ("|", r"$|$"),
+    ):
         s = s.replace(a, b)
     return s
 
@@ -46,6 +58,7 @@ def planner_minutes(run, settings):
 
     from figures import plan
     from rules import scenes
+
     s = dict(scales.settings(run, "long", 1), **{k: v for k, v in settings.items()})
     if "width3d" in settings:
         s["width"] = settings["width3d"]
@@ -70,9 +83,11 @@ def resolve_text(c):
         size = f" at {settings['width3d']:g}a" if "width3d" in settings else ""
         s = dict(scales.settings(run, "long", 1), **settings)
         size += f", {s['warmup']:g} + {s['duration']:g} time units"
-        out.append(f"{run}{size}, {n} seed{'s' if n > 1 else ''}: " +
-                   (f"planner {n} x {m:.0f} min" if m is not None else "planner: no estimate")
-                   + "".join(f" ({x})" for x in notes + ([note] if note else [])))
+        out.append(
+            f"{run}{size}, {n} seed{'s' if n > 1 else ''}: "
+            + (f"planner {n} x {m:.0f} min" if m is not None else "planner: no estimate")
+            + "".join(f" ({x})" for x in notes + ([note] if note else []))
+        )
     return "would resolve: " + "; ".join(out) if out else ""
 
 
@@ -83,17 +98,31 @@ def runs_text(data, c):
     out, plan = [], predicted(data)
     for v in c.get("variants", []):
         d = os.path.join(data, "claims", v)
-        took = [m for r in scales.VARIANTS[v]["runs"] for m in run_minutes(d, r)] \
-            if os.path.isdir(d) else []
+        took = (
+            [m for r in scales.VARIANTS[v]["runs"] for m in run_minutes(d, r)]
+            if os.path.isdir(d)
+            else []
+        )
         pred = [m for k, m in plan.items() if k.startswith(v + "/")]
-        p = (f"predicted {sum(pred):.0f} min" if pred and None not in pred else
-             "no prediction (outside the planner's runs)")
-        out.append(f"{v}: {len(took) or len(pred)} runs, {p}, "
-                   + (f"took {sum(took):.0f} min" if took else "not yet run"))
+        p = (
+            f"predicted {sum(pred):.0f} min"
+            if pred and None not in pred
+            else "no prediction (outside the planner's runs)"
+        )
+        out.append(
+            f"{v}: {len(took) or len(pred)} runs, {p}, "
+            + (f"took {sum(took):.0f} min" if took else "not yet run")
+        )
     for r, n in c.get("runs", []):
         m = run_minutes(data, r.split()[0].rstrip(","))
-        out.append(r + (f" ({n} x {sum(m) / len(m):.0f} min)" if m else
-                        f" ({n} runs; no committed run of the scene to time)"))
+        out.append(
+            r
+            + (
+                f" ({n} x {sum(m) / len(m):.0f} min)"
+                if m
+                else f" ({n} runs; no committed run of the scene to time)"
+            )
+        )
     return "cost: " + "; ".join(out) if out else ""
 
 
@@ -103,8 +132,10 @@ def row(data, claims, key, r):
     if r["verdict"] == UNRESOLVED:
         parts.append(resolve_text(c))
     exp = "; ".join(x for x in parts if x)
-    return (f"{tex(c['claim'])} & {tex(exp)} & {tex(r['result']) or '---'} & "
-            f"{tex(r['verdict'])} \\\\")
+    return (
+        f"{tex(c['claim'])} & {tex(exp)} & {tex(r['result']) or '---'} & "
+        f"{tex(r['verdict'])} \\\\"
+    )
 
 
 HEAD = r"""\begin{table*}
@@ -127,29 +158,45 @@ claim & experiment & measured & verdict \\
 TAIL = "\\bottomrule\n\\end{tabular}\n\\end{table*}\n"
 
 
-CONTINUED = (r"""\begin{table*}
+CONTINUED = (
+    r"""\begin{table*}
 \caption{Table~\ref{tab:claims}, continued.}
 \label{tab:claims-b}
-""" + HEAD[HEAD.index(r"\scriptsize"):])
+"""
+    + HEAD[HEAD.index(r"\scriptsize") :]
+)
 
 
 def table(data, claims, results):
     """Two floats, so that each fits a page (the first claims have the longer rows)."""
     rows = [row(data, claims, k, results[k]) for k in claims]
     half = len(rows) // 2 - 1
-    return (HEAD + "\n".join(rows[:half]) + "\n" + TAIL + "\n" + CONTINUED
-            + "\n".join(rows[half:]) + "\n" + TAIL)
+    return (
+        HEAD
+        + "\n".join(rows[:half])
+        + "\n"
+        + TAIL
+        + "\n"
+        + CONTINUED
+        + "\n".join(rows[half:])
+        + "\n"
+        + TAIL
+    )
 
 
 def summary(claims, results):
     """LaTeX macros \\claimsSupported, \\claimsContradicted, \\claimsUnresolved and
     \\claimsNotRun: the short names of the claims with each verdict, joined into a list."""
-    names = dict(Supported=SUPPORTED, Contradicted=CONTRADICTED, Unresolved=UNRESOLVED,
-                 NotRun=NOT_RUN)
+    names = dict(
+        Supported=SUPPORTED, Contradicted=CONTRADICTED, Unresolved=UNRESOLVED, NotRun=NOT_RUN
+    )
     out = []
     for macro, verdict in names.items():
         keys = [claims[k]["short"] for k, r in results.items() if r["verdict"] == verdict]
-        text = (", ".join(keys[:-1]) + " and " + keys[-1]) if len(keys) > 1 else \
-            (keys[0] if keys else "none")
+        text = (
+            (", ".join(keys[:-1]) + " and " + keys[-1])
+            if len(keys) > 1
+            else (keys[0] if keys else "none")
+        )
         out.append(f"\\newcommand{{\\claims{macro}}}{{{text}}}")
     return "\n".join(out) + "\n"

@@ -56,8 +56,14 @@ def headline(d, run=DISKS, glass=None):
     y = cp.glass_y(prof) if glass is None else list(glass)
     ys, phi = prof["y"][0], prof["phi"][0]
     inside = (ys >= y[0]) & (ys <= y[1])
-    out = dict(alpha=math.nan, alpha_err=math.nan, phi=float(np.mean(phi[inside])),
-               wall=cp.wall_weight(d, run).value, region=None, glass_y=y)
+    out = dict(
+        alpha=math.nan,
+        alpha_err=math.nan,
+        phi=float(np.mean(phi[inside])),
+        wall=cp.wall_weight(d, run).value,
+        region=None,
+        glass_y=y,
+    )
     region = cc.middle_region(d, run, y)  # the glass rule (cc.glass_region) on a given glass
     fit = cc.tau_power_law(d, run, region)
     out.update(region=region)
@@ -81,9 +87,14 @@ def sweep_glass(d):
 
 def attrs(path):
     a = runs.attributes(path)
-    return dict(wall_seconds=float(a["wall_seconds"]), events=int(a["events"]),
-                collisions=int(a["collisions"]), sim_time=float(a["sim_time"]),
-                duration=float(a["duration"]), grains=grains_of(path))
+    return dict(
+        wall_seconds=float(a["wall_seconds"]),
+        events=int(a["events"]),
+        collisions=int(a["collisions"]),
+        sim_time=float(a["sim_time"]),
+        duration=float(a["duration"]),
+        grains=grains_of(path),
+    )
 
 
 def grains_of(path):
@@ -127,22 +138,38 @@ def collect(runs_dir, scratch):
     names = [f"{DISKS}_s{k + 1}.h5" for k in range(len(design.REFERENCES["disks"]))]
     ref_d = linked(scratch, design.REFERENCES["disks"], names)
     ref = headline(ref_d)
-    ref_sweep_d = linked(scratch, design.REFERENCES["sweep"],
-                         [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
+    ref_sweep_d = linked(
+        scratch, design.REFERENCES["sweep"], [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P]
+    )
     glass = sweep_glass(ref_sweep_d)
     ref_sweep = slope(ref_sweep_d, glass)
-    reference = dict(files=design.REFERENCES, alpha=ref["alpha"], alpha_err=ref["alpha_err"],
-                     phi=ref["phi"], wall=ref["wall"], slope=ref_sweep, region=ref["region"],
-                     glass_y=ref["glass_y"],
-                     duration=[attrs(f)["duration"] for f in design.REFERENCES["disks"]])
+    reference = dict(
+        files=design.REFERENCES,
+        alpha=ref["alpha"],
+        alpha_err=ref["alpha_err"],
+        phi=ref["phi"],
+        wall=ref["wall"],
+        slope=ref_sweep,
+        region=ref["region"],
+        glass_y=ref["glass_y"],
+        duration=[attrs(f)["duration"] for f in design.REFERENCES["disks"]],
+    )
 
     records = []
     for name, pt in design.POINTS.items():
         for s in design.seeds_of(pt["warm"]):
             path = os.path.join(runs_dir, f"{name}_s{s}.h5")
-            rec = dict(name=name, seed=s, warm=pt["warm"], T=pt["T"], shortcut=pt["shortcut"],
-                       warmup=pt["warmup"], width=design.WARM[pt["warm"]]["width"],
-                       height=design.WARM[pt["warm"]]["height"], **attrs(path))
+            rec = dict(
+                name=name,
+                seed=s,
+                warm=pt["warm"],
+                T=pt["T"],
+                shortcut=pt["shortcut"],
+                warmup=pt["warmup"],
+                width=design.WARM[pt["warm"]]["width"],
+                height=design.WARM[pt["warm"]]["height"],
+                **attrs(path),
+            )
             if name.startswith("disks"):
                 d = linked(scratch, [path], [f"{DISKS}_s1.h5"])
                 f = rec["height"] / 400.0
@@ -153,17 +180,25 @@ def collect(runs_dir, scratch):
     sweeps = []
     for T in design.LENGTHS_SWEEP:
         for s in design.SEEDS:
-            files = [os.path.join(runs_dir, f"sweep8_p{p:g}_T{T:g}_s{s}.h5")
-                     for p in design.SWEEP_P]
+            files = [
+                os.path.join(runs_dir, f"sweep8_p{p:g}_T{T:g}_s{s}.h5") for p in design.SWEEP_P
+            ]
             d = linked(scratch, files, [f"sweep8_p{p:g}_s1.h5" for p in design.SWEEP_P])
-            sweeps.append(dict(T=T, seed=s, slope=slope(d, glass),
-                               wall_seconds=sum(attrs(f)["wall_seconds"] for f in files)))
+            sweeps.append(
+                dict(
+                    T=T,
+                    seed=s,
+                    slope=slope(d, glass),
+                    wall_seconds=sum(attrs(f)["wall_seconds"] for f in files),
+                )
+            )
 
     # N(tau) in the reference's glass region: the exact T = 50 runs and each TC run, all seeds.
     exact = f"disks32x400_T{design.SHORTCUT_T:g}"
     tau = {}
-    for label, point in [("exact", exact)] + [(c, f"{exact}_{c}") for c in design.SHORTCUTS
-                                              if c.startswith("tc")]:
+    for label, point in [("exact", exact)] + [
+        (c, f"{exact}_{c}") for c in design.SHORTCUTS if c.startswith("tc")
+    ]:
         files = [os.path.join(runs_dir, f"{point}_s{s}.h5") for s in design.SEEDS]
         d = linked(scratch, files, [f"{DISKS}_s{s}.h5" for s in design.SEEDS])
         e, c = tau_glass(d, DISKS, ref["region"])
@@ -175,20 +210,41 @@ def collect(runs_dir, scratch):
     long_nu = []
     for path in sorted(glob.glob(os.path.join(ROOT, "paper", "data", "*_s*.h5"))):
         sc, ra = runs.scene(path), runs.attributes(path)
-        long_nu.append(dict(name=os.path.basename(path)[:-3], D=sc.D, box=list(sc.box),
-                            p=sc.p if sc.sieve else 0.0, grains=sc.grains,
-                            polydispersity=sc.polydispersity,
-                            nu=float(ra["measured_events"]) / (sc.grains * float(ra["duration"]))))
-    warm = [dict(name=w, seed=s, **attrs(design.warm_file(w, s)))
-            for w in design.WARM for s in design.seeds_of(w)]
-    out = dict(reference=reference, runs=records, sweep=sweeps, tau_glass=tau, warm=warm,
-               long_nu=long_nu,
-               design=dict(seeds=design.SEEDS, lengths_disks=design.LENGTHS_DISKS,
-                           lengths_sweep=design.LENGTHS_SWEEP, shortcut_T=design.SHORTCUT_T,
-                           shortcut_warmup=design.SHORTCUT_WARMUP, sweep_p=design.SWEEP_P,
-                           shortcuts={k: dict(restitution=v[0], every=v[1])
-                                      for k, v in design.SHORTCUTS.items()},
-                           sampling=design.SAMPLING, sweep_sampling=design.SWEEP_SAMPLING))
+        long_nu.append(
+            dict(
+                name=os.path.basename(path)[:-3],
+                D=sc.D,
+                box=list(sc.box),
+                p=sc.p if sc.sieve else 0.0,
+                grains=sc.grains,
+                polydispersity=sc.polydispersity,
+                nu=float(ra["measured_events"]) / (sc.grains * float(ra["duration"])),
+            )
+        )
+    warm = [
+        dict(name=w, seed=s, **attrs(design.warm_file(w, s)))
+        for w in design.WARM
+        for s in design.seeds_of(w)
+    ]
+    out = dict(
+        reference=reference,
+        runs=records,
+        sweep=sweeps,
+        tau_glass=tau,
+        warm=warm,
+        long_nu=long_nu,
+        design=dict(
+            seeds=design.SEEDS,
+            lengths_disks=design.LENGTHS_DISKS,
+            lengths_sweep=design.LENGTHS_SWEEP,
+            shortcut_T=design.SHORTCUT_T,
+            shortcut_warmup=design.SHORTCUT_WARMUP,
+            sweep_p=design.SWEEP_P,
+            shortcuts={k: dict(restitution=v[0], every=v[1]) for k, v in design.SHORTCUTS.items()},
+            sampling=design.SAMPLING,
+            sweep_sampling=design.SWEEP_SAMPLING,
+        ),
+    )
     return out
 
 

@@ -44,8 +44,10 @@ def main(a_dir, b_dir):
             z = f"{(cb['value'] - ca['value']) / math.hypot(ca['err'], cb['err']):+.2f}"
         same = ca.get("pass") == cb.get("pass")
         flips += not same
-        print(f"{key:32s} {cell(ca):>20s} {cell(cb):>20s} {z:>9s}  "
-              f"{ca.get('pass')} -> {cb.get('pass')}{'' if same else '  CHANGED'}")
+        print(
+            f"{key:32s} {cell(ca):>20s} {cell(cb):>20s} {z:>9s}  "
+            f"{ca.get('pass')} -> {cb.get('pass')}{'' if same else '  CHANGED'}"
+        )
     print(f"# {flips} of {len(CHECKS)} verdicts differ")
 
 

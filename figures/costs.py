@@ -85,8 +85,9 @@ def main():
         for scale in ("smoke", "quick"):
             s, n, want = measured(scale, fig, "reduced")
             cells.append(human(s) + ("" if n == want else f" ({n} of {want} runs)"))
-        long_files = [f.replace("results/long/reduced/", "paper/data/")
-                      for f in scales.run_files("long", fig)]
+        long_files = [
+            f.replace("results/long/reduced/", "paper/data/") for f in scales.run_files("long", fig)
+        ]
         s = sum(wall(os.path.join(ROOT, f)) for f in long_files) * share
         cells.append(human(s))
         cells.append(human(predicted_paper(fig, cm)))

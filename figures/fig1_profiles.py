@@ -24,10 +24,21 @@ def grains(ax, inf, snap, y=(-np.inf, np.inf)):
     lx, ly, lz = inf["box"]
     pos, r = snap["position"], snap["radius"]
     keep = (np.abs(pos[:, 2] - lz / 2) < SLAB) & (pos[:, 1] + r > y[0]) & (pos[:, 1] - r < y[1])
-    ax.add_collection(EllipseCollection(
-        2 * r[keep], 2 * r[keep], 0, units="xy", offsets=pos[keep, :2],
-        offset_transform=ax.transData, array=pos[keep, 2], cmap="Greys",
-        clim=(lz / 2 - 2 * SLAB, lz / 2 + SLAB), edgecolors="k", linewidths=0.1))
+    ax.add_collection(
+        EllipseCollection(
+            2 * r[keep],
+            2 * r[keep],
+            0,
+            units="xy",
+            offsets=pos[keep, :2],
+            offset_transform=ax.transData,
+            array=pos[keep, 2],
+            cmap="Greys",
+            clim=(lz / 2 - 2 * SLAB, lz / 2 + SLAB),
+            edgecolors="k",
+            linewidths=0.1,
+        )
+    )
     for x in (0, lx):
         ax.plot([x, x], [0, ly], "k", lw=0.8)
 
@@ -43,8 +54,11 @@ def column_top(prof):
 def chute(ax, zoom, runs_dir, run):
     """(a): the whole chute in ax, at true aspect; in `zoom` the window of its width (and of the
     zoom axes' aspect) centred on the top of the dense column, its place marked in ax."""
-    inf, snap, prof = (runs.info(runs_dir, run), runs.snapshot(runs_dir, run),
-                       cp.profile(runs_dir, run))
+    inf, snap, prof = (
+        runs.info(runs_dir, run),
+        runs.snapshot(runs_dir, run),
+        cp.profile(runs_dir, run),
+    )
     if snap is None:
         for x in (ax, zoom):
             x.set_xticks([]), x.set_yticks([])
@@ -66,8 +80,18 @@ def chute(ax, zoom, runs_dir, run):
     zoom.yaxis.set_label_position("right"), zoom.yaxis.tick_right()
     ax.add_patch(Rectangle((-0.5, y0), lx + 1, height, fill=False, ec=style.COLOURS[2], lw=0.8))
     for yy in (y0, y0 + height):
-        ax.figure.add_artist(ConnectionPatch((lx + 0.5, yy), (-0.5, yy), "data", "data", axesA=ax,
-                                             axesB=zoom, color=style.COLOURS[2], lw=0.5))
+        ax.figure.add_artist(
+            ConnectionPatch(
+                (lx + 0.5, yy),
+                (-0.5, yy),
+                "data",
+                "data",
+                axesA=ax,
+                axesB=zoom,
+                color=style.COLOURS[2],
+                lw=0.5,
+            )
+        )
 
 
 def curve(ax, y, m, e, **kw):
@@ -91,16 +115,31 @@ def jamming_inset(ax, prof, nums):
     ins.set_xlabel(r"$\phi$", fontsize=style.SMALL, labelpad=1)
     ins.set_ylabel(r"$P/(Dnk_BT)$", fontsize=style.SMALL, labelpad=1)
     ins.set_xlim(0, 0.7), ins.set_xticks([0, 0.3, 0.6])
-    ins.text(0.06, 0.94, rf"$\phi_c={phic:.3g}$" + ("" if fit else " (assumed)"),
-             transform=ins.transAxes, fontsize=style.SMALL, va="top")
+    ins.text(
+        0.06,
+        0.94,
+        rf"$\phi_c={phic:.3g}$" + ("" if fit else " (assumed)"),
+        transform=ins.transAxes,
+        fontsize=style.SMALL,
+        va="top",
+    )
 
 
 def main():
     a = runs.arguments(__doc__)
     nums = runs.numbers(a.numbers)
     fig = style.figure("full", 4.3)
-    gs = fig.add_gridspec(2, 3, width_ratios=[0.5, 1, 1], wspace=0.4, hspace=0.35,
-                          left=0.06, right=0.98, bottom=0.1, top=0.95)
+    gs = fig.add_gridspec(
+        2,
+        3,
+        width_ratios=[0.5, 1, 1],
+        wspace=0.4,
+        hspace=0.35,
+        left=0.06,
+        right=0.98,
+        bottom=0.1,
+        top=0.95,
+    )
     sub = gs[:, 0].subgridspec(1, 2, wspace=0.3, width_ratios=[1, 3])
     a_whole, a_zoom = (fig.add_subplot(c) for c in sub)
     ax = [fig.add_subplot(gs[i, j]) for i in (0, 1) for j in (1, 2)]
@@ -110,8 +149,14 @@ def main():
     p15 = poly["spheres3d_poly15"]
     for k, ls, c in (("spheres3d_poly01", "--", 1), ("spheres3d_poly15", "-", 0)):
         if poly[k]:
-            curve(ax[0], poly[k]["y"][0], *poly[k]["phi"], ls=ls, color=style.COLOURS[c],
-                  label=style.run_name(k))
+            curve(
+                ax[0],
+                poly[k]["y"][0],
+                *poly[k]["phi"],
+                ls=ls,
+                color=style.COLOURS[c],
+                label=style.run_name(k),
+            )
     if any(poly.values()):
         ax[0].legend(loc="lower left")
     ax[0].set_ylim(bottom=0)
@@ -126,16 +171,16 @@ def main():
         ins.set_ylabel(r"$|a_y|$ ($g$)", fontsize=style.SMALL, labelpad=1)
         pr, pe = p15["pressure"]
         curve(ax[3], y, pr[:, 0, 0], pe[:, 0, 0], color="k", label=r"$P_{xx}$")
-        curve(ax[3], y, pr[:, 1, 1], pe[:, 1, 1], color=style.COLOURS[1], ls="--",
-              label=r"$P_{yy}$")
+        curve(
+            ax[3], y, pr[:, 1, 1], pe[:, 1, 1], color=style.COLOURS[1], ls="--", label=r"$P_{yy}$"
+        )
         ax[3].legend(loc="center right", bbox_to_anchor=(1, 0.32))
         jamming_inset(ax[3], p15, nums)
     else:
         for x in ax[1:]:
             style.note(x, "no spheres3d_poly15 run")
     ax[2].axhline(-1, color="0.6", ls=":", lw=0.7)
-    ylab = [r"$\phi$", r"$v_y$ ($\sqrt{ga}$)", r"$dv_y/dt$ ($g$)",
-            r"$P$ ($Mg/a^2$)"]
+    ylab = [r"$\phi$", r"$v_y$ ($\sqrt{ga}$)", r"$dv_y/dt$ ($g$)", r"$P$ ($Mg/a^2$)"]
     for i, x in enumerate(ax):
         x.set_ylabel(ylab[i]), x.set_xlabel(r"$y$ ($a$)"), style.label(x, "bcde"[i])
     style.save(fig, a.out, style.source(a.numbers))

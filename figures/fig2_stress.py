@@ -28,17 +28,28 @@ def points(ax, x, m, e, i, filled, look, label, samples):
     grain centre only, +- the seed error."""
     ok = np.isfinite(m[i]) & (samples[i] > 0)
     c, mk = look["color"], look["marker"]
-    ax.errorbar(x[ok], m[i][ok], yerr=e[i][ok] if np.isfinite(e[i][ok]).any() else None,
-                fmt=mk, ms=2.8, color=c, mfc=c if filled else "white", mew=0.6, ls="none",
-                elinewidth=0.5, label=label)
+    ax.errorbar(
+        x[ok],
+        m[i][ok],
+        yerr=e[i][ok] if np.isfinite(e[i][ok]).any() else None,
+        fmt=mk,
+        ms=2.8,
+        color=c,
+        mfc=c if filled else "white",
+        mew=0.6,
+        ls="none",
+        elinewidth=0.5,
+        label=label,
+    )
 
 
 def main():
     a = runs.arguments(__doc__)
     nums = runs.numbers(a.numbers)
     fig = style.figure("full", 2.7)
-    ax = fig.subplots(1, 2, gridspec_kw=dict(wspace=0.28, left=0.08, right=0.98, bottom=0.16,
-                                             top=0.85))
+    ax = fig.subplots(
+        1, 2, gridspec_kw=dict(wspace=0.28, left=0.08, right=0.98, bottom=0.16, top=0.85)
+    )
     for x, letter in zip(ax, "ab"):
         style.label(x, letter)
         x.set_xlabel(r"$x$ ($a$)")

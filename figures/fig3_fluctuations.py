@@ -15,9 +15,17 @@ import numpy as np
 from figures import runs
 from figures import style
 
-SERIES = (("full", "*", r"$\delta v=(\delta v_x^2+\delta v_y^2+\delta v_z^2)^{1/2}$", 5, "-",
-           style.COLOURS[0]),
-          ("y", "^", r"$\delta v=\delta v_y$", 3.5, "--", style.COLOURS[1]))
+SERIES = (
+    (
+        "full",
+        "*",
+        r"$\delta v=(\delta v_x^2+\delta v_y^2+\delta v_z^2)^{1/2}$",
+        5,
+        "-",
+        style.COLOURS[0],
+    ),
+    ("y", "^", r"$\delta v=\delta v_y$", 3.5, "--", style.COLOURS[1]),
+)
 
 
 def glass_point(prof, y_range):
@@ -30,8 +38,11 @@ def glass_point(prof, y_range):
     var, vy = prof["fluctuation"][0][sel], prof["velocity"][0][sel, 1]
     if not np.isfinite(var).all(axis=1).any():
         return np.nan, np.nan, np.nan
-    return (np.nanmean(np.abs(vy)), np.nanmean(np.sqrt(var.sum(axis=1))),
-            np.nanmean(np.sqrt(var[:, 1])))
+    return (
+        np.nanmean(np.abs(vy)),
+        np.nanmean(np.sqrt(var.sum(axis=1))),
+        np.nanmean(np.sqrt(var[:, 1])),
+    )
 
 
 def main():
@@ -51,15 +62,35 @@ def main():
     glass = np.array([sp.get(p, {}).get("glass", True) for p in pts[:, 0]], bool)
     for col, (name, marker, lab, ms, ls, c) in enumerate(SERIES, start=2):
         good = ok & (pts[:, col] > 0)
-        ax.loglog(pts[good & glass, 1], pts[good & glass, col], marker, color=c, ms=ms,
-                  ls="none", label=lab)
-        ax.loglog(pts[good & ~glass, 1], pts[good & ~glass, col], marker, color=c, mfc="white",
-                  ms=ms, ls="none")
+        ax.loglog(
+            pts[good & glass, 1],
+            pts[good & glass, col],
+            marker,
+            color=c,
+            ms=ms,
+            ls="none",
+            label=lab,
+        )
+        ax.loglog(
+            pts[good & ~glass, 1],
+            pts[good & ~glass, col],
+            marker,
+            color=c,
+            mfc="white",
+            ms=ms,
+            ls="none",
+        )
         f = runs.fit(nums, f"slope_dv_vy_{name}", "slope", "intercept")
         if f and good.any():
             v = np.geomspace(pts[good, 1].min(), pts[good, 1].max(), 20)
-            ax.loglog(v, 10 ** f["intercept"] * v ** f["slope"], color=c, ls=ls, lw=0.7,
-                      label=f"fit: slope ${style.pm(f['slope'], f.get('slope_err'))}$")
+            ax.loglog(
+                v,
+                10 ** f["intercept"] * v ** f["slope"],
+                color=c,
+                ls=ls,
+                lw=0.7,
+                label=f"fit: slope ${style.pm(f['slope'], f.get('slope_err'))}$",
+            )
     if ok.any():
         x0, y0 = np.exp(np.mean(np.log(pts[ok, 1]))), np.exp(np.mean(np.log(pts[ok, 2])))
         span = np.log10(pts[ok, 1].max() / pts[ok, 1].min())
@@ -68,15 +99,28 @@ def main():
             above = k % 2 == 0
             r = sp.get(p, {}).get("reflected")
             text = f"{p:g}" + (f"/{r:.2f}" if r is not None and abs(r - p) > 0.02 else "")
-            ax.annotate(text, (v, full if above else dvy), xytext=(0, 5 if above else -5),
-                        textcoords="offset points", fontsize=style.SMALL, ha="center",
-                        va="bottom" if above else "top")
+            ax.annotate(
+                text,
+                (v, full if above else dvy),
+                xytext=(0, 5 if above else -5),
+                textcoords="offset points",
+                fontsize=style.SMALL,
+                ha="center",
+                va="bottom" if above else "top",
+            )
     else:
         style.note(ax, "no sweep runs with a glass", x=0.5, y=0.5, ha="center")
     ax.set_xlabel(r"$|v_y|$ ($\sqrt{ga}$)")
     ax.set_ylabel(r"$\delta v$ ($\sqrt{ga}$)")
-    title = ("sweep runs " + ", ".join(f"${s}\\,a^2$" for s in sorted(sections)) +
-             "; labels: sieve $p$/reflected fraction") if sections else None
+    title = (
+        (
+            "sweep runs "
+            + ", ".join(f"${s}\\,a^2$" for s in sorted(sections))
+            + "; labels: sieve $p$/reflected fraction"
+        )
+        if sections
+        else None
+    )
     if ok.any():  # room for the labels above the top star and the legend below the points
         ax.set_ylim(pts[ok, 3].min() / 6, pts[ok, 2].max() * 1.6)
     ax.legend(loc="lower right", title=title)

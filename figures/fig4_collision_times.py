@@ -37,16 +37,24 @@ def merged(e, n, width):
 
 def exponentials(ax, f, lo_x, hi_x):
     """The exponential fits of all the intervals and of the tail, within [lo_x, hi_x]."""
-    for (t0, lo, hi, cnt), ls, what in (((f["scale"], f["xmin"], f["xmax"], f["n"]), "-",
-                                         "all intervals"),
-                                        ((f.get("tail_scale"), f.get("tail_xmin"),
-                                          f.get("tail_xmax"), f.get("tail_n")), "--", "tail")):
+    for (t0, lo, hi, cnt), ls, what in (
+        ((f["scale"], f["xmin"], f["xmax"], f["n"]), "-", "all intervals"),
+        (
+            (f.get("tail_scale"), f.get("tail_xmin"), f.get("tail_xmax"), f.get("tail_n")),
+            "--",
+            "tail",
+        ),
+    ):
         if not all(runs.finite(v) for v in (t0, lo, hi, cnt)) or max(lo, lo_x) >= min(hi, hi_x):
             continue
         t = np.linspace(max(lo, lo_x), min(hi, hi_x), 100)
         amp = cnt / (t0 * -np.expm1(-(hi - lo) / t0))
-        ax.semilogy(t, amp * np.exp(-(t - lo) / t0), **dict(style.FIT, ls=ls),
-                    label=rf"exp., {what}: $\tau_0={t0:.3g}$")
+        ax.semilogy(
+            t,
+            amp * np.exp(-(t - lo) / t0),
+            **dict(style.FIT, ls=ls),
+            label=rf"exp., {what}: $\tau_0={t0:.3g}$",
+        )
 
 
 def fluid_panel(ax, a, nums):
@@ -56,8 +64,10 @@ def fluid_panel(ax, a, nums):
     run = "spheres3d_poly15"
     reg = runs.region(nums, "fluid_region", run, "h280")
     f = runs.fit(nums, "exp_fluid_spheres3d", "scale", "xmin", "xmax", "n")
-    n, e = (runs.counts(a.runs, run, reg, "tau_log_counts"),
-            runs.edges(a.runs, run, "tau_log_edges"))
+    n, e = (
+        runs.counts(a.runs, run, reg, "tau_log_counts"),
+        runs.edges(a.runs, run, "tau_log_edges"),
+    )
     if n is None or e is None or not n.sum():
         style.note(ax, f"no intervals in {style.run_name(run, reg)}", x=0.5, y=0.5, ha="center")
         return
@@ -67,12 +77,18 @@ def fluid_panel(ax, a, nums):
     tau0 = f["scale"] if f else float(np.sum(n * mid) / n.sum())  # else the mean interval
     e, n = merged(e, n, tau0 / PER_TAU0)
     last = np.nonzero(n)[0][-1] + 1
-    e, n = e[:last + 1], n[:last]
+    e, n = e[: last + 1], n[:last]
     N = runs.density(n, e)
     ins = style.inset(ax, [0.56, 0.56, 0.41, 0.41])
     for x, hi in ((ax, SPAN * tau0), (ins, e[-1])):
-        x.stairs(N, e, color="k", lw=0.7, baseline=None,
-                 label=f"{style.run_name(run, reg)}\nbins $\\geq\\tau_0/{PER_TAU0}$ wide")
+        x.stairs(
+            N,
+            e,
+            color="k",
+            lw=0.7,
+            baseline=None,
+            label=f"{style.run_name(run, reg)}\nbins $\\geq\\tau_0/{PER_TAU0}$ wide",
+        )
         if f:
             exponentials(x, f, 0, hi)
         shown = np.isfinite(N) & (e[:-1] < hi)
@@ -95,8 +111,10 @@ def log_panel(ax, a, nums, poly, kind, slope, title):
         tau, N = np.sqrt(e[:-1] * e[1:]), runs.density(n, e)
         shift = 10.0 ** (2 * k - np.round(np.log10(n.sum())))  # ~ density x 100^k
         f = runs.fit(nums, f"alpha_{kind}_{geom}", "alpha", "xmin", "xmax", "n_tail")
-        lab = (f"{style.GEOMETRY[geom]}, {style.region_name(reg)}, "
-               rf"$\times10^{{{np.log10(shift):.0f}}}$")
+        lab = (
+            f"{style.GEOMETRY[geom]}, {style.region_name(reg)}, "
+            rf"$\times10^{{{np.log10(shift):.0f}}}$"
+        )
         if f:
             lab += "\n" + rf"$\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$"
         ax.loglog(tau, N * shift, color=style.COLOURS[c], ls=ls, label=lab)
@@ -123,8 +141,9 @@ def main():
     a = runs.arguments(__doc__)
     nums = runs.numbers(a.numbers)
     fig = style.figure("full", 2.6)
-    ax = fig.subplots(1, 3, gridspec_kw=dict(wspace=0.3, left=0.07, right=0.99, bottom=0.16,
-                                             top=0.93))
+    ax = fig.subplots(
+        1, 3, gridspec_kw=dict(wspace=0.3, left=0.07, right=0.99, bottom=0.16, top=0.93)
+    )
     fluid_panel(ax[0], a, nums)
     log_panel(ax[1], a, nums, "poly15", "glass", -2.85, "15% poly.")
     log_panel(ax[2], a, nums, "mono", "crystal", -4, "monodisperse")

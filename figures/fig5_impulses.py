@@ -18,8 +18,11 @@ RUN = "spheres2d_poly15"
 
 def cutoff(nums, je, nj):
     """(J_c, where it comes from): the fit's jc, the tail's start, else the median |J|."""
-    for name, key in (("alpha_cutoff_spheres2d", "jc"), ("impulse_tail_spheres2d", "jc"),
-                      ("impulse_tail_spheres2d", "xmin")):
+    for name, key in (
+        ("alpha_cutoff_spheres2d", "jc"),
+        ("impulse_tail_spheres2d", "jc"),
+        ("impulse_tail_spheres2d", "xmin"),
+    ):
         f = runs.fit(nums, name, key)
         if f:
             return f[key], "the stored cut-off nearest\nthe exp. tail's start"
@@ -63,8 +66,14 @@ def impulses(ax, je, nj, nums):
         amp = runs.power_law_amplitude(nj[sel].sum() / nj.sum(), up["beta"], lo, up["xmax"])
         x = np.geomspace(lo, up["xmax"], 20)
         ins.loglog(x, amp * x ** -up["beta"], **style.FIT)
-        ins.text(0.05, 0.05, rf"$|J|^{{{-up['beta']:.2f}}}$", transform=ins.transAxes,
-                 fontsize=style.SMALL, color=style.FIT["color"])
+        ins.text(
+            0.05,
+            0.05,
+            rf"$|J|^{{{-up['beta']:.2f}}}$",
+            transform=ins.transAxes,
+            fontsize=style.SMALL,
+            color=style.FIT["color"],
+        )
     ax.set_xlim(0, je[np.nonzero(nj)[0][-1] + 1])
 
 
@@ -84,14 +93,23 @@ def above_cutoff(ax, te, je, tj, jc, nums, b_counts=None):
         if f:
             t = np.geomspace(f["lo"], f["hi"], 50)
             amp = runs.power_law_amplitude(f["n"], f["alpha"], f["lo"], f["hi"])
-            ax.loglog(t, amp * t ** -f["alpha"], **dict(style.FIT, ls=ls),
-                      label=rf"{f.get('reading', '')} "
-                            rf"$\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$")
+            ax.loglog(
+                t,
+                amp * t ** -f["alpha"],
+                **dict(style.FIT, ls=ls),
+                label=rf"{f.get('reading', '')} "
+                rf"$\alpha={style.pm(f['alpha'], f.get('alpha_err'))}$",
+            )
     if n.sum():
         median = tau[np.searchsorted(np.cumsum(n), 0.5 * n.sum())]
         full = np.isfinite(N)
-        style.guide(ax, -1.5, median, 3 * N[full][np.argmin(np.abs(np.log(tau[full] / median)))],
-                    label="slope $-1.5$")
+        style.guide(
+            ax,
+            -1.5,
+            median,
+            3 * N[full][np.argmin(np.abs(np.log(tau[full] / median)))],
+            label="slope $-1.5$",
+        )
     ax.legend(loc="lower left")
 
 
@@ -99,18 +117,23 @@ def main():
     a = runs.arguments(__doc__)
     nums = runs.numbers(a.numbers)
     fig = style.figure("full", 2.6)
-    ax = fig.subplots(1, 3, gridspec_kw=dict(wspace=0.5, left=0.07, right=0.99, bottom=0.16,
-                                             top=0.88))
+    ax = fig.subplots(
+        1, 3, gridspec_kw=dict(wspace=0.5, left=0.07, right=0.99, bottom=0.16, top=0.88)
+    )
     reg = runs.region(nums, "glass_region", RUN, "h100")
-    fig.text(0.5, 0.99, f"{style.run_name(RUN)}: the glass region at {style.region_name(reg)}",
-             ha="center", va="top")
+    fig.text(
+        0.5,
+        0.99,
+        f"{style.run_name(RUN)}: the glass region at {style.region_name(reg)}",
+        ha="center",
+        va="top",
+    )
     te, je = runs.edges(a.runs, RUN, "tau_log_edges"), runs.edges(a.runs, RUN, "impulse_edges")
     tj = runs.counts(a.runs, RUN, reg, "tau_impulse_counts")
     nj = runs.counts(a.runs, RUN, reg, "impulse_counts")
     if tj is None or not tj.sum() or not nj.sum():
         for x in ax:
-            style.note(x, f"no collisions in {style.run_name(RUN, reg)}", x=0.5, y=0.5,
-                       ha="center")
+            style.note(x, f"no collisions in {style.run_name(RUN, reg)}", x=0.5, y=0.5, ha="center")
     else:
         jc, origin = cutoff(nums, je, nj)
         joint(ax[0], te, je, tj, jc)
@@ -123,10 +146,16 @@ def main():
             bc = runs.counts(a.runs, RUN, reg, "cutoff_tau_counts")[k]
         above_cutoff(ax[2], te, je, tj, jc, nums, bc)
         style.note(ax[0], f"$J_c={jc:.3g}$: {origin}", x=0.03, y=0.03, ha="left", va="bottom")
-    for x, letter, xl, yl in zip(ax, "abc", (r"$\tau$ ($\sqrt{a/g}$)", r"$|J|$ ($M\sqrt{ga}$)",
-                                             r"$\tau$ ($\sqrt{a/g}$)"),
-                                 (r"$|J|$ ($M\sqrt{ga}$)", r"$P(|J|)$ ($1/M\sqrt{ga}$)",
-                                  r"$N(\tau)$ (counts per unit $\tau$)")):
+    for x, letter, xl, yl in zip(
+        ax,
+        "abc",
+        (r"$\tau$ ($\sqrt{a/g}$)", r"$|J|$ ($M\sqrt{ga}$)", r"$\tau$ ($\sqrt{a/g}$)"),
+        (
+            r"$|J|$ ($M\sqrt{ga}$)",
+            r"$P(|J|)$ ($1/M\sqrt{ga}$)",
+            r"$N(\tau)$ (counts per unit $\tau$)",
+        ),
+    ):
         style.label(x, letter)
         x.set(xlabel=xl, ylabel=yl)
     style.save(fig, a.out, style.source(a.numbers))

@@ -26,17 +26,38 @@ def error_panel(ax, study, key, em):
     n = np.array([errs[t][3] for t in T])
     wall = np.array([errs[t][2] for t in T])
     held = [t for t in T if f"{cost.MAIN}_T{t:g}" in cost.HELD_OUT]
-    ax.errorbar(wall, rms, yerr=rms / np.sqrt(2 * n), fmt="o", color="k", ms=3,
-                label="grid (rms over seeds)")
+    ax.errorbar(
+        wall,
+        rms,
+        yerr=rms / np.sqrt(2 * n),
+        fmt="o",
+        color="k",
+        ms=3,
+        label="grid (rms over seeds)",
+    )
     for t in held:
         k = list(T).index(t)
-        ax.plot(wall[k], rms[k], "o", mfc="none", mec=style.COLOURS[2], mew=1, ms=6,
-                label="held out of the fit")
+        ax.plot(
+            wall[k],
+            rms[k],
+            "o",
+            mfc="none",
+            mec=style.COLOURS[2],
+            mew=1,
+            ms=6,
+            label="held out of the fit",
+        )
     x = np.geomspace(wall.min() / 1.5, wall.max() * 3, 50)
     ax.plot(x, rms[0] * np.sqrt(wall[0] / x), **style.GUIDE, label=r"$\propto T^{-1/2}$")
     tt = x / wall[-1] * T[-1]
-    ax.plot(x, [em.rms(key, t) for t in tt], "--", color=style.COLOURS[1], lw=0.8,
-            label="model $A/T + B^2$")
+    ax.plot(
+        x,
+        [em.rms(key, t) for t in tt],
+        "--",
+        color=style.COLOURS[1],
+        lw=0.8,
+        label="model $A/T + B^2$",
+    )
     ref_err = study["reference"].get(f"{key}_err")
     if ref_err:
         ax.axhline(ref_err, color="0.5", lw=0.6, ls=":", label="reference's own error")
@@ -46,20 +67,32 @@ def error_panel(ax, study, key, em):
 
 def cost_panel(ax, study, cm):
     for k, (prefix, lab) in enumerate((("disks", "disks"), ("sweep", r"3D sweep, $8a\times8a$"))):
-        rs = [r for r in study["runs"]
-              if r["name"].startswith(prefix) and r["shortcut"] is None and r["T"] >= 15]
+        rs = [
+            r
+            for r in study["runs"]
+            if r["name"].startswith(prefix) and r["shortcut"] is None and r["T"] >= 15
+        ]
         N = np.array([r["grains"] for r in rs])
         c = np.array([r["wall_seconds"] / r["sim_time"] for r in rs])
         ax.plot(N, c, ls="none", mfc="none", **style.series(k), label=lab)
     rs = [r for r in study["runs"] if r["name"].startswith("disks") and r["shortcut"] is None]
     Ns = np.geomspace(min(r["grains"] for r in rs) / 1.3, max(r["grains"] for r in rs) * 1.3, 30)
-    ax.plot(Ns, [cm.wall(n, 1.0, 32 * n / 2400, 400) - cm.per_event[2]["t0"] for n in Ns],
-            "--", color=style.COLOURS[1], lw=0.8, label="cost model, height $400a$")
+    ax.plot(
+        Ns,
+        [cm.wall(n, 1.0, 32 * n / 2400, 400) - cm.per_event[2]["t0"] for n in Ns],
+        "--",
+        color=style.COLOURS[1],
+        lw=0.8,
+        label="cost model, height $400a$",
+    )
     at = next(r for r in rs if r["warm"] == cost.MAIN)
-    ax.plot(Ns, at["wall_seconds"] / at["sim_time"] * Ns / at["grains"], **style.GUIDE,
-            label=r"$\propto N$")
-    ax.set(xscale="log", yscale="log", xlabel="grains $N$",
-           ylabel="wall-clock s per time unit")
+    ax.plot(
+        Ns,
+        at["wall_seconds"] / at["sim_time"] * Ns / at["grains"],
+        **style.GUIDE,
+        label=r"$\propto N$",
+    )
+    ax.set(xscale="log", yscale="log", xlabel="grains $N$", ylabel="wall-clock s per time unit")
 
 
 def shortcut_colours(study):
@@ -77,15 +110,26 @@ def shortcut_panel(ax, study, sh):
         sd = [e[key][2] for e in sh.values()][0]
         for c, e in sh.items():
             bias, err, _ = e[key]
-            ax.errorbar(abs(bias) / sd, e["speedup"], xerr=err / sd, fmt=MARK[key], ms=3.5,
-                        mfc="none", mew=0.9, color=colour[c])
+            ax.errorbar(
+                abs(bias) / sd,
+                e["speedup"],
+                xerr=err / sd,
+                fmt=MARK[key],
+                ms=3.5,
+                mfc="none",
+                mew=0.9,
+                color=colour[c],
+            )
     for c in sh:
         ax.plot([], [], "o", color=colour[c], label=style.shortcut_name(c))
     for key, m in MARK.items():
         ax.plot([], [], m, mfc="none", color="k", label=SHORT[key])
     ax.axvline(1.0, color="0.6", lw=0.6, ls=":")
-    ax.set(xscale="symlog", ylabel="speed-up",
-           xlabel="|bias| / seed spread at $T = %g$" % study["design"]["shortcut_T"])
+    ax.set(
+        xscale="symlog",
+        ylabel="speed-up",
+        xlabel="|bias| / seed spread at $T = %g$" % study["design"]["shortcut_T"],
+    )
     ax.set_xlim(left=0)
 
 
@@ -100,13 +144,22 @@ def tau_panel(ax, study):
         c = np.array(t[label], dtype=float)
         dens = np.where(c > 0, c / np.diff(e) / c.sum(), np.nan)
         colour = colours[label]
-        ax.plot(x, dens, color=colour, lw=0.9,
-                label="exact" if label == "exact" else style.shortcut_name(label))
+        ax.plot(
+            x,
+            dens,
+            color=colour,
+            lw=0.9,
+            label="exact" if label == "exact" else style.shortcut_name(label),
+        )
         if label != "exact":
             tc = study["design"]["shortcuts"][label]["restitution"]["tc"]
             ax.axvline(tc, color=colour, lw=0.6, ls=":")
-    ax.set(xscale="log", yscale="log", xlabel=r"$\tau$ ($\sqrt{a/g}$)",
-           ylabel=r"$N(\tau)/n$ ($\sqrt{g/a}$)")
+    ax.set(
+        xscale="log",
+        yscale="log",
+        xlabel=r"$\tau$ ($\sqrt{a/g}$)",
+        ylabel=r"$N(\tau)/n$ ($\sqrt{g/a}$)",
+    )
     ax.set_title("glass, TC model", loc="right")
 
 
@@ -127,18 +180,28 @@ def main():
     sh = cost.shortcuts(study, records)
     shortcut_panel(axes[5], study, sh)
     h, lab = axes[5].get_legend_handles_labels()  # the shortcuts' colours, then the markers
-    axes[5].legend(h[len(sh):], lab[len(sh):], loc="center right")
+    axes[5].legend(h[len(sh) :], lab[len(sh) :], loc="center right")
     tau_panel(axes[6], study)
     axes[6].legend(loc="lower left")
     # the legend of (a)-(d) above them; the last cell holds those of (e) and of (f)'s shortcuts
-    fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncol=5,
-               title="(a)-(d)")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncol=5, title="(a)-(d)")
     axes[7].axis("off")
-    top = axes[7].legend(*axes[4].get_legend_handles_labels(), loc="upper left", title="(e)",
-                         bbox_to_anchor=(-0.1, 1.1), labelspacing=0.3)
+    top = axes[7].legend(
+        *axes[4].get_legend_handles_labels(),
+        loc="upper left",
+        title="(e)",
+        bbox_to_anchor=(-0.1, 1.1),
+        labelspacing=0.3,
+    )
     axes[7].add_artist(top)
-    axes[7].legend(h[:len(sh)], lab[:len(sh)], loc="lower left", title="(f) shortcuts",
-                   bbox_to_anchor=(-0.1, -0.18), labelspacing=0.3)
+    axes[7].legend(
+        h[: len(sh)],
+        lab[: len(sh)],
+        loc="lower left",
+        title="(f) shortcuts",
+        bbox_to_anchor=(-0.1, -0.18),
+        labelspacing=0.3,
+    )
     for ax, letter in zip(axes[:7], "abcdefg"):
         style.label(ax, letter)
     fig.tight_layout(rect=(0, 0, 1, 0.93))

@@ -28,8 +28,15 @@ ORDER_RUN = "spheres3d_mono"  # the run of panel (c): ordered and disordered gla
 
 def band(ax, lo, hi, text):
     ax.axhspan(lo, hi, color="0.85", lw=0, zorder=0)
-    ax.text(0.02, hi, text, transform=ax.get_yaxis_transform(), fontsize=style.SMALL,
-            color="0.4", va="bottom")
+    ax.text(
+        0.02,
+        hi,
+        text,
+        transform=ax.get_yaxis_transform(),
+        fontsize=style.SMALL,
+        color="0.4",
+        va="bottom",
+    )
 
 
 def seed1_alpha(d, run="spheres2d_poly15"):
@@ -45,11 +52,18 @@ def restitution_panel(ax, data):
     if base:
         ax.axhspan(base.value - 0.12, base.value + 0.12, color=style.COLOURS[1], alpha=0.15, lw=0)
         ax.axhline(base.value, color=style.COLOURS[1], lw=0.8, label="Eq. 2, TC (seed 1)")
-    pts = [(ce.variant_mu(data, v), a) for v in ce.MU
-           if (a := seed1_alpha(ce.variant_dir(data, v)))]
+    pts = [
+        (ce.variant_mu(data, v), a) for v in ce.MU if (a := seed1_alpha(ce.variant_dir(data, v)))
+    ]
     if pts:
-        ax.errorbar([m for m, _ in pts], [a for _, (a, _) in pts], [e for _, (_, e) in pts],
-                    ls="none", **style.series(0), label=r"constant $\mu$ (seed 1)")
+        ax.errorbar(
+            [m for m, _ in pts],
+            [a for _, (a, _) in pts],
+            [e for _, (_, e) in pts],
+            ls="none",
+            **style.series(0),
+            label=r"constant $\mu$ (seed 1)",
+        )
     else:
         style.note(ax, "constant-mu runs not yet made")
     band(ax, *ALPHA_GLASS["tolerance"], "letter: 2.81")
@@ -60,8 +74,11 @@ def restitution_panel(ax, data):
 def spread_panel(ax, data):
     for k, g in enumerate(("disks", "spheres2d")):
         run, pts = f"{g}_poly15", []
-        for d in (ce.variant_dir(data, "claim_poly075"), data,
-                  ce.variant_dir(data, "claim_poly26")):
+        for d in (
+            ce.variant_dir(data, "claim_poly075"),
+            data,
+            ce.variant_dir(data, "claim_poly26"),
+        ):
             if ce.has(d, run):
                 a = ce.glass_alpha(d, run)
                 half = runs.info(d, run)["scene"].polydispersity  # from the stored scene
@@ -92,6 +109,7 @@ def column_order(d, run):
     import numpy as np
     from figures import order
     from figures.claims_rules import ORDER, ORDER_HALF
+
     prof = cp.profile(d, run)
     path = runs.seed_files(d, run)[0]
     got = order.ordered(path, ORDER)
@@ -116,8 +134,13 @@ def order_panel(ax, data):
     histogram(ax, data, ORDER_RUN, lo, 2, f"{style.region_name(lo)}, ordered {o[lo][0]:.2f}")
     ax.axvspan(*TAU_WINDOW, color="0.92", lw=0, zorder=0)
     style.guide(ax, -4.0, 0.05, 3.0, decades=1.0, text=r"$\tau^{-4}$")
-    ax.set(xscale="log", yscale="log", xlabel=r"$\tau\ (\sqrt{a/g})$", ylabel=r"$N(\tau)$",
-           title="monodisperse 3D spheres")
+    ax.set(
+        xscale="log",
+        yscale="log",
+        xlabel=r"$\tau\ (\sqrt{a/g})$",
+        ylabel=r"$N(\tau)$",
+        title="monodisperse 3D spheres",
+    )
     ax.legend(loc="lower left")
 
 
@@ -128,8 +151,13 @@ def collapse_panel(ax, data):
         if region:
             histogram(ax, data, run, region, k, style.GEOMETRY[g], scale=True)
     style.guide(ax, -2.81, 10.0, 1e-3, decades=1.0, text=r"$x^{-2.81}$")
-    ax.set(xscale="log", yscale="log", xlabel=r"$\tau / \langle\tau\rangle$",
-           ylabel=r"$\langle\tau\rangle N(\tau)$", ylim=(1e-9, None))
+    ax.set(
+        xscale="log",
+        yscale="log",
+        xlabel=r"$\tau / \langle\tau\rangle$",
+        ylabel=r"$\langle\tau\rangle N(\tau)$",
+        ylim=(1e-9, None),
+    )
     ax.legend(loc="lower left")
 
 
@@ -140,8 +168,9 @@ def main():
     a = ap.parse_args()
     fig = style.figure("full", 4.6)
     axes = fig.subplots(2, 2).ravel()
-    for ax, fn, letter in zip(axes, (restitution_panel, spread_panel, order_panel,
-                                     collapse_panel), "abcd"):
+    for ax, fn, letter in zip(
+        axes, (restitution_panel, spread_panel, order_panel, collapse_panel), "abcd"
+    ):
         fn(ax, a.data)
         style.label(ax, letter)
     fig.tight_layout()

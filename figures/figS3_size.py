@@ -14,11 +14,15 @@ from figures import style
 from figures.published import CHECKS
 
 
-NAMES = dict(freefall_accel="free-fall acceleration (g)", wall_weight="wall share, face momenta",
-             wall_weight_local="wall share, local", phi_glass_poly15=r"$\phi$ in the glass",
-             alpha_window_spheres3d=r"$\alpha$, $\tau\in[0.01,0.1]$",
-             alpha_glass_spheres3d=r"$\alpha$, KS-chosen tail",
-             fluid_layer="fluid layer (a)")
+NAMES = dict(
+    freefall_accel="free-fall acceleration (g)",
+    wall_weight="wall share, face momenta",
+    wall_weight_local="wall share, local",
+    phi_glass_poly15=r"$\phi$ in the glass",
+    alpha_window_spheres3d=r"$\alpha$, $\tau\in[0.01,0.1]$",
+    alpha_glass_spheres3d=r"$\alpha$, KS-chosen tail",
+    fluid_layer="fluid layer (a)",
+)
 
 
 def panel(ax, key, v):
@@ -27,8 +31,15 @@ def panel(ax, key, v):
         ax.errorbar(pts[:, 0], pts[:, 1], pts[:, 2], ls="none", **style.series(0))
     apart = np.array(v.get("no_column", []), float)
     if len(apart):
-        ax.plot(apart[:, 0], apart[:, 1], ls="none", marker="o", mfc="none",
-                mec=style.COLOURS[2], label="no column")
+        ax.plot(
+            apart[:, 0],
+            apart[:, 1],
+            ls="none",
+            marker="o",
+            mfc="none",
+            mec=style.COLOURS[2],
+            label="no column",
+        )
     f = v["fit"]
     if f:
         w = np.linspace(7.0, 34.0, 60)
@@ -53,10 +64,12 @@ def tex_table(study):
         f = v["fit"]
         fit = f"{f['at32']:.3g} $\\pm$ {f['at32_err']:.2g}" if f else "---"
         pub = CHECKS[k]["published"].replace("+-", "$\\pm$").replace("~", "$\\sim$")
-        rows.append(f"{NAMES[k]} & {pub} & {cells} & {fit} & "
-                    f"{v['verdict']} \\\\")
-    lengths = ", ".join(f"${float(w):g}a$: {study['widths'][w]['duration']:g} "
-                        f"($\\times${study['widths'][w]['seeds']})" for w in widths)
+        rows.append(f"{NAMES[k]} & {pub} & {cells} & {fit} & " f"{v['verdict']} \\\\")
+    lengths = ", ".join(
+        f"${float(w):g}a$: {study['widths'][w]['duration']:g} "
+        f"($\\times${study['widths'][w]['seeds']})"
+        for w in widths
+    )
     return (
         "\\begin{table*}\n\\caption{The size study: the 3D chute's numbers against its width "
         "(measured time per run in $\\sqrt{a/g}$ and seeds: " + lengths + "). Fit: $q_\\infty "
@@ -67,7 +80,9 @@ def tex_table(study):
         "($|c| \\le 2\\sigma_c$) toward the letter's size.}\n"
         "\\label{tab:size}\n\\small\n\\begin{tabular}{ll" + "r" * len(widths) + "ll}\n\\toprule\n"
         f"number & letter & {head} & fit at $32a$ & verdict \\\\\n\\midrule\n"
-        + "\n".join(rows).replace("%", "\\%") + "\n\\bottomrule\n\\end{tabular}\n\\end{table*}\n")
+        + "\n".join(rows).replace("%", "\\%")
+        + "\n\\bottomrule\n\\end{tabular}\n\\end{table*}\n"
+    )
 
 
 def main():
@@ -83,9 +98,14 @@ def main():
     for ax, (k, v) in zip(axes, study["numbers"].items()):
         panel(ax, k, v)
     axes[-1].axis("off")
-    axes[-1].text(0.0, 0.5, "points: runs (seed errors)\nopen: no column formed\n"
-                  "(left out of the fit)\nline: $q_\\infty + c/W$\ngrey: the letter's tolerance",
-                  fontsize=style.SMALL, va="center")
+    axes[-1].text(
+        0.0,
+        0.5,
+        "points: runs (seed errors)\nopen: no column formed\n"
+        "(left out of the fit)\nline: $q_\\infty + c/W$\ngrey: the letter's tolerance",
+        fontsize=style.SMALL,
+        va="center",
+    )
     fig.tight_layout()
     style.save(fig, a.out, "3D chute, committed 16a runs and claim experiments (paper/data)")
     os.makedirs(os.path.dirname(os.path.abspath(a.table)), exist_ok=True)

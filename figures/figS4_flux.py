@@ -50,17 +50,33 @@ def draw(ax, rows, key, filled):
     """One rule's points of one reading; the 8a sweep joined in order of |v_y|."""
     for g, c in COLOUR.items():
         mine = [r for r in rows if r["geometry"] == g]
-        sweep = sorted((r for r in mine if r["run"].startswith("sweep")),
-                       key=lambda r: abs(r["plug_vy"]))
+        sweep = sorted(
+            (r for r in mine if r["run"].startswith("sweep")), key=lambda r: abs(r["plug_vy"])
+        )
         alone = [r for r in mine if not r["run"].startswith("sweep")]
         face = c if filled else "white"
         if sweep:
-            ax.plot([abs(r["plug_vy"]) for r in sweep], [value(r, key) for r in sweep], "-o",
-                    color=c, mfc=face, ms=3, lw=0.6)
+            ax.plot(
+                [abs(r["plug_vy"]) for r in sweep],
+                [value(r, key) for r in sweep],
+                "-o",
+                color=c,
+                mfc=face,
+                ms=3,
+                lw=0.6,
+            )
         if alone:  # the 2D chutes along the flux joined by a dashed line
             alone.sort(key=lambda r: abs(r["plug_vy"]))
-            ax.plot([abs(r["plug_vy"]) for r in alone], [value(r, key) for r in alone], "s",
-                    color=c, mfc=face, ms=4, lw=0.6, ls="--" if g != "spheres3d" else "none")
+            ax.plot(
+                [abs(r["plug_vy"]) for r in alone],
+                [value(r, key) for r in alone],
+                "s",
+                color=c,
+                mfc=face,
+                ms=4,
+                lw=0.6,
+                ls="--" if g != "spheres3d" else "none",
+            )
 
 
 def span_text(spans):
@@ -69,8 +85,15 @@ def span_text(spans):
         return "none"
     parts = []
     for a, b in spans:
-        parts.append("all" if a is None and b is None else f"below {b:.2g}" if a is None
-                     else f"above {a:.2g}" if b is None else f"{a:.2g}--{b:.2g}")
+        parts.append(
+            "all"
+            if a is None and b is None
+            else f"below {b:.2g}"
+            if a is None
+            else f"above {a:.2g}"
+            if b is None
+            else f"{a:.2g}--{b:.2g}"
+        )
     return ", ".join(parts)
 
 
@@ -94,28 +117,40 @@ def tex(rules):
         for key, _, _ in PANELS:  # the reading's range over the sweep
             vals = [value(r, key) for r in sweep if math.isfinite(value(r, key))]
             text = f"{min(vals):.3g} to {max(vals):.3g}" if vals else "--"
-            out.append(f"\\expandafter\\def\\csname info@flux_{rule}_{key}_range\\endcsname"
-                       f"{{{text}}}\n")
+            out.append(
+                f"\\expandafter\\def\\csname info@flux_{rule}_{key}_range\\endcsname"
+                f"{{{text}}}\n"
+            )
         for key, _, check in PANELS:
             if check and CHECKS[check]["tolerance"]:
                 spans[key] = flux.inside(sweep, key, *CHECKS[check]["tolerance"])
-                out.append(f"\\expandafter\\def\\csname info@flux_{rule}_{key}\\endcsname"
-                           f"{{{span_text(spans[key])}}}\n")
-        out.append(f"\\expandafter\\def\\csname info@flux_{rule}_all\\endcsname"
-                   f"{{{span_text(intersect(spans.values()))}}}\n")
+                out.append(
+                    f"\\expandafter\\def\\csname info@flux_{rule}_{key}\\endcsname"
+                    f"{{{span_text(spans[key])}}}\n"
+                )
+        out.append(
+            f"\\expandafter\\def\\csname info@flux_{rule}_all\\endcsname"
+            f"{{{span_text(intersect(spans.values()))}}}\n"
+        )
         for g in ("disks", "spheres2d"):  # the 2D chutes along p: \info@flux_<rule>_<g>_<key>
             mine = [r for r in rows if r["geometry"] == g]
-            for key, check in (("alpha_window", "alpha_window_" + g),
-                               ("freefall", "freefall_accel")):
+            for key, check in (
+                ("alpha_window", "alpha_window_" + g),
+                ("freefall", "freefall_accel"),
+            ):
                 spans = flux.inside(mine, key, *CHECKS[check]["tolerance"])
                 series = len({r["p"] for r in mine}) >= 2  # one p is no series
                 text = span_text(spans) if series else "--"
-                out.append(f"\\expandafter\\def\\csname info@flux_{rule}_{g}_{key}\\endcsname"
-                           f"{{{text}}}\n")
+                out.append(
+                    f"\\expandafter\\def\\csname info@flux_{rule}_{g}_{key}\\endcsname"
+                    f"{{{text}}}\n"
+                )
         above = flux.inside(sweep, "alpha_window", 2.81, math.inf)
         v281 = above[0][1] if len(above) == 1 and above[0][1] is not None else None
-        out.append(f"\\expandafter\\def\\csname info@flux_{rule}_alpha281\\endcsname"
-                   f"{{{'--' if v281 is None else f'{v281:.2g}'}}}\n")
+        out.append(
+            f"\\expandafter\\def\\csname info@flux_{rule}_alpha281\\endcsname"
+            f"{{{'--' if v281 is None else f'{v281:.2g}'}}}\n"
+        )
     return "".join(out)
 
 
@@ -139,11 +174,14 @@ def main():
         ax.set_ylabel(lab)
     for ax in axes[3:]:
         ax.set_xlabel(r"plug $|v_y|$ ($\sqrt{ga}$)")
-    handles = [axes[0].plot([], [], "o", color=c, ms=4, label=style.GEOMETRY[g])[0]
-               for g, c in COLOUR.items()]
-    handles += [axes[0].plot([], [], "o", color="0.3", ms=4, label="waiting line")[0],
-                axes[0].plot([], [], "o", color="0.3", mfc="white", ms=4,
-                             label="capped re-entry")[0]]
+    handles = [
+        axes[0].plot([], [], "o", color=c, ms=4, label=style.GEOMETRY[g])[0]
+        for g, c in COLOUR.items()
+    ]
+    handles += [
+        axes[0].plot([], [], "o", color="0.3", ms=4, label="waiting line")[0],
+        axes[0].plot([], [], "o", color="0.3", mfc="white", ms=4, label="capped re-entry")[0],
+    ]
     fig.legend(handles=handles, loc="upper center", ncol=5, frameon=False)
     fig.subplots_adjust(left=0.08, right=0.99, bottom=0.1, top=0.91, wspace=0.32, hspace=0.12)
     style.save(fig, a.out, "committed long runs; grey: the published tolerance")

@@ -40,8 +40,15 @@ def one(path):
     run = NAME.match(os.path.basename(path)).group("run")
     scene, has_ct = runs.scene(path), runs.has(path, cc.CT)
     size = scene.box
-    out = dict(file=os.path.basename(path), run=run, p=scene.p, reentry=scene.reentry,
-               geometry=geometry(size), width=size[0], **rules_summary.one(path))
+    out = dict(
+        file=os.path.basename(path),
+        run=run,
+        p=scene.p,
+        reentry=scene.reentry,
+        geometry=geometry(size),
+        width=size[0],
+        **rules_summary.one(path)
+    )
     out["flux_density"] = out["flux"] / (size[0] * (size[2] if len(size) == 3 else 1.0))
     with tempfile.TemporaryDirectory() as d:
         os.symlink(os.path.abspath(path), os.path.join(d, os.path.basename(path)))
@@ -50,10 +57,14 @@ def one(path):
         glass = math.isfinite(y[0])
         region = cc.glass_region(d, run, prof)[1] if has_ct else None
         gv = cp.glass_velocities(d, run) if glass else None
-        out.update(glass_y=y, phi_glass=cp.phi_glass(prof)[0] if glass else math.nan,
-                   freefall=cp.free_fall(prof)[0],
-                   fluid_layer=cp.fluid_layer(prof)[0] if glass else math.nan,
-                   dv=gv[1] if gv else math.nan, region=region)
+        out.update(
+            glass_y=y,
+            phi_glass=cp.phi_glass(prof)[0] if glass else math.nan,
+            freefall=cp.free_fall(prof)[0],
+            fluid_layer=cp.fluid_layer(prof)[0] if glass else math.nan,
+            dv=gv[1] if gv else math.nan,
+            region=region,
+        )
         if out["geometry"] == "spheres3d":
             out["wall_weight"] = cp.wall_weight(d, run).value
             out["wall_weight_local"] = cp.wall_weight_local(d, run)[0]
@@ -65,18 +76,21 @@ def one(path):
 
 def runs_of(folder):
     """The run files of a folder that the figure reads, sorted."""
-    return sorted(os.path.join(folder, f) for f in os.listdir(folder)
-                  if NAME.match(f) and f.startswith(READ))
+    return sorted(
+        os.path.join(folder, f) for f in os.listdir(folder) if NAME.match(f) and f.startswith(READ)
+    )
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runs", required=True, nargs="+",
-                    help="directories of reduced <run>_s<seed>.h5 files")
+    ap.add_argument(
+        "--runs", required=True, nargs="+", help="directories of reduced <run>_s<seed>.h5 files"
+    )
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
-    out = dict(runs_dir=a.runs, window=list(TAU_WINDOW),
-               runs=[one(p) for d in a.runs for p in runs_of(d)])
+    out = dict(
+        runs_dir=a.runs, window=list(TAU_WINDOW), runs=[one(p) for d in a.runs for p in runs_of(d)]
+    )
     measure.write_json(a.out, out)
 
 
@@ -88,8 +102,11 @@ def inside(rows, key, lo, hi):
     """The plug speeds |v_y| over which a reading lies in [lo, hi] along one series of runs
     (sorted by |v_y|; linear in log |v_y| between neighbours): [(v_from, v_to)], an end None
     where the series ends inside."""
-    pts = sorted((math.log(abs(r["plug_vy"])), r[key]) for r in rows
-                 if isinstance(r.get(key), (int, float)) and math.isfinite(r[key]))
+    pts = sorted(
+        (math.log(abs(r["plug_vy"])), r[key])
+        for r in rows
+        if isinstance(r.get(key), (int, float)) and math.isfinite(r[key])
+    )
     if len(pts) == 1:
         return [(None, None)] if lo <= pts[0][1] <= hi else []
     pieces = []  # the part of each segment inside the band, in log |v_y|
@@ -109,5 +126,10 @@ def inside(rows, key, lo, hi):
         else:
             spans.append((a, b))
     first, last = pts[0][0], pts[-1][0]
-    return [(None if abs(a - first) < 1e-12 else math.exp(a),
-             None if abs(b - last) < 1e-12 else math.exp(b)) for a, b in spans]
+    return [
+        (
+            None if abs(a - first) < 1e-12 else math.exp(a),
+            None if abs(b - last) < 1e-12 else math.exp(b),
+        )
+        for a, b in spans
+    ]

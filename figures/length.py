@@ -22,11 +22,13 @@ ROOT = os.path.dirname(HERE)
 
 
 LENGTH = os.path.join(ROOT, "paper", "data", "length")
-READINGS = (("alpha_window", r"$\alpha$, $\tau\in[0.01,0.1]$"),
-            ("alpha_glass", r"$\alpha$, KS tail"),
-            ("power_law_decade", r"slope change, best decade"),
-            ("phi_glass", r"$\phi$ of the glass"),
-            ("wall_weight", "wall share"))
+READINGS = (
+    ("alpha_window", r"$\alpha$, $\tau\in[0.01,0.1]$"),
+    ("alpha_glass", r"$\alpha$, KS tail"),
+    ("power_law_decade", r"slope change, best decade"),
+    ("phi_glass", r"$\phi$ of the glass"),
+    ("wall_weight", "wall share"),
+)
 
 
 def readings(path, run):
@@ -38,8 +40,10 @@ def readings(path, run):
         measure.glass_fit(d, n, run, f"alpha_glass_{g}")
         measure.window_fit(d, n, run, f"alpha_window_{g}")
         measure.decade_fit(d, n, run, f"power_law_decade_{g}")
-        out = {k: (n.out["checks"][f"{k}_{g}"]["value"], n.out["checks"][f"{k}_{g}"]["err"])
-               for k in ("alpha_window", "alpha_glass", "power_law_decade")}
+        out = {
+            k: (n.out["checks"][f"{k}_{g}"]["value"], n.out["checks"][f"{k}_{g}"]["err"])
+            for k in ("alpha_window", "alpha_glass", "power_law_decade")
+        }
         prof = cp.profile(d, run)
         phi, phi_err, _ = cp.phi_glass(prof)
         out["phi_glass"] = (phi, phi_err)
@@ -71,12 +75,18 @@ def text(v):
 
 
 def table(rows):
-    lines = [r"\begin{tabular}{llccc}", r"\hline",
-             r"rule & reading & run & 1{,}500 & 10{,}000 \\", r"\hline"]
+    lines = [
+        r"\begin{tabular}{llccc}",
+        r"\hline",
+        r"rule & reading & run & 1{,}500 & 10{,}000 \\",
+        r"\hline",
+    ]
     for rule, run, short, long in rows:
         for key, label in READINGS:
-            lines.append(f"{rule} & {label} & {run.replace('_', '-')} & "
-                         f"${text(short[key])}$ & ${text(long[key])}$ \\\\")
+            lines.append(
+                f"{rule} & {label} & {run.replace('_', '-')} & "
+                f"${text(short[key])}$ & ${text(long[key])}$ \\\\"
+            )
     lines += [r"\hline", r"\end{tabular}", ""]
     return "\n".join(lines)
 

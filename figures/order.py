@@ -108,13 +108,14 @@ def region_centres(path):
 def fraction_near(r, mask, centre, half):
     """Ordered fraction of the grains whose centre lies within `half` of `centre` along each
     axis of `centre` (x, y; and z in a 3D chute: the cube about it), with their number."""
-    sel = np.all(np.abs(r[:, :len(centre)] - centre) <= half, axis=1)
+    sel = np.all(np.abs(r[:, : len(centre)] - centre) <= half, axis=1)
     n = int(sel.sum())
     return (float(mask[sel].mean()) if n else math.nan), n
 
 
 def main(paths):
     from figures.claims_rules import ORDER, ORDER_HALF
+
     for p in paths:
         got = ordered(p, ORDER)
         if got is None:

@@ -128,8 +128,11 @@ PDFINFO_TEX = r"""%% Written by figures/provenance.py when the article is built 
 
 def figures_tex(directory, label):
     label = tex_escape(label)
-    return FIGURES_TEX % {"dir": directory.rstrip("/"), "label": label,
-                          "Label": label[:1].upper() + label[1:]}
+    return FIGURES_TEX % {
+        "dir": directory.rstrip("/"),
+        "label": label,
+        "Label": label[:1].upper() + label[1:],
+    }
 
 
 def pdfinfo_tex():

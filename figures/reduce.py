@@ -99,8 +99,11 @@ def reduce(src_path, out_path):
             if name in obs:
                 copy_group(obs[name], out.create_group(f"observers/{name}"))
         if "collision_times" in obs:
-            copy_group(obs["collision_times"], out.create_group("observers/collision_times"),
-                       sum_tau_impulse)
+            copy_group(
+                obs["collision_times"],
+                out.create_group("observers/collision_times"),
+                sum_tau_impulse,
+            )
         if "snapshots" in obs and len(obs["snapshots"]):
             last = max((k for k in obs["snapshots"] if k.isdigit()), key=int)
             copy_group(obs["snapshots"][last], out.create_group("snapshot"), skip={"velocity_xyz"})

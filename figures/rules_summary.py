@@ -39,8 +39,13 @@ def one(path):
     glass = (y >= GLASS[0] * scale) & (y <= GLASS[1] * scale)
     stream = (y >= STREAM[0] * scale) & (y <= STREAM[1] * scale)
     n = hits + through
-    return dict(reflected=hits / n, blocked=blocked / n, flux=through / duration,
-                plug_vy=float(np.mean(vy[glass])), stream_phi=float(np.mean(phi[stream])))
+    return dict(
+        reflected=hits / n,
+        blocked=blocked / n,
+        flux=through / duration,
+        plug_vy=float(np.mean(vy[glass])),
+        stream_phi=float(np.mean(phi[stream])),
+    )
 
 
 def summary():
@@ -52,8 +57,9 @@ def summary():
             files = seed_files(folder, run)
             if files:
                 rs = [one(p) for p in files]
-                out.setdefault(rule, {})[run] = {k: float(np.mean([r[k] for r in rs]))
-                                                 for k in READINGS}
+                out.setdefault(rule, {})[run] = {
+                    k: float(np.mean([r[k] for r in rs])) for k in READINGS
+                }
     return out
 
 
@@ -74,8 +80,10 @@ def main():
                 for k in READINGS:
                     digits = 2 if k in ("reflected", "blocked", "stream_phi") else 1
                     v = f"{r[k]:.{digits}f}" if k != "flux" else f"{r[k]:.0f}"
-                    lines.append(f"\\expandafter\\def\\csname info@rule_{rule}_{tag}_{k}"
-                                 f"\\endcsname{{{v}}}\n")
+                    lines.append(
+                        f"\\expandafter\\def\\csname info@rule_{rule}_{tag}_{k}"
+                        f"\\endcsname{{{v}}}\n"
+                    )
         tmp = a.tex + ".tmp"
         with open(tmp, "w") as f:
             f.write("".join(lines))

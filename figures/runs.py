@@ -54,16 +54,22 @@ def finite(v):
 def seed_files(runs_dir, run):
     """The files of `run`, sorted by seed."""
     pat = re.compile(re.escape(run) + r"_s(\d+)\.h5$")
-    found = [(int(m.group(1)), p) for p in glob.glob(os.path.join(runs_dir, f"{run}_s*.h5"))
-             if (m := pat.search(os.path.basename(p)))]
+    found = [
+        (int(m.group(1)), p)
+        for p in glob.glob(os.path.join(runs_dir, f"{run}_s*.h5"))
+        if (m := pat.search(os.path.basename(p)))
+    ]
     return [p for _, p in sorted(found)]
 
 
 def sweep(runs_dir):
     """[(p, run)] of the Fig. 3 sweep present in runs_dir (the runs named sweep<W>_p<p>), sorted
     by p, the sieve's p of each run's stored scene."""
-    names = {m.group(1) for p in glob.glob(os.path.join(runs_dir, "sweep*_p*_s*.h5"))
-             if (m := re.match(r"(sweep\d+_p[0-9.e-]+)_s\d+\.h5$", os.path.basename(p)))}
+    names = {
+        m.group(1)
+        for p in glob.glob(os.path.join(runs_dir, "sweep*_p*_s*.h5"))
+        if (m := re.match(r"(sweep\d+_p[0-9.e-]+)_s\d+\.h5$", os.path.basename(p)))
+    }
     return sorted((scene(seed_files(runs_dir, n)[0]).p, n) for n in names)
 
 
@@ -117,8 +123,11 @@ def datasets(path, group, names=None):
         g = f.get(group)
         if g is None:
             return None
-        return {k: v[()] for k, v in g.items() if isinstance(v, h5py.Dataset)
-                and (names is None or k in names)}
+        return {
+            k: v[()]
+            for k, v in g.items()
+            if isinstance(v, h5py.Dataset) and (names is None or k in names)
+        }
 
 
 def has(path, name):
@@ -139,8 +148,11 @@ def subgroups(path, group):
     x, y); {} when absent."""
     with h5py.File(path, "r") as f:
         g = f.get(group)
-        return {} if g is None else {k: dict(v.attrs) for k, v in g.items()
-                                     if isinstance(v, h5py.Group)}
+        return (
+            {}
+            if g is None
+            else {k: dict(v.attrs) for k, v in g.items() if isinstance(v, h5py.Group)}
+        )
 
 
 def mean_err(stack):
@@ -161,8 +173,13 @@ def observer(runs_dir, run, name):
     for p in seed_files(runs_dir, run):
         with h5py.File(p, "r") as f:
             if f"observers/{name}" in f:
-                per.append({k: v[()] for k, v in f[f"observers/{name}"].items()
-                            if isinstance(v, h5py.Dataset)})
+                per.append(
+                    {
+                        k: v[()]
+                        for k, v in f[f"observers/{name}"].items()
+                        if isinstance(v, h5py.Dataset)
+                    }
+                )
     return {k: mean_err([d[k] for d in per]) for k in per[0]} if per else None
 
 
@@ -230,7 +247,7 @@ def weight_on_walls(runs_dir, run, seed=None):
     the faces took, summed over seeds (or of the seed-th file only); NaN when no face took any."""
     files = seed_files(runs_dir, run)
     side = bottom = 0.0
-    for p in files if seed is None else files[seed:seed + 1]:
+    for p in files if seed is None else files[seed : seed + 1]:
         with h5py.File(p, "r") as f:
             for k in f.get("faces", {}):
                 fy = f[f"faces/{k}/momentum"][1]

@@ -61,8 +61,9 @@ def seed_numbers(files):
             fl = n.out["checks"].get("fluid_layer")
             if fl and fl["value"] is not None:
                 fl["err"] = prof["dy"] / math.sqrt(12.0)
-            n.out["pressure_shifted"] = [cp.pressure_jamming(prof, cp.PHI_C + s)[0]
-                                         for s in (-PHI_C_SHIFT, PHI_C_SHIFT)]
+            n.out["pressure_shifted"] = [
+                cp.pressure_jamming(prof, cp.PHI_C + s)[0] for s in (-PHI_C_SHIFT, PHI_C_SHIFT)
+            ]
         if any(r.startswith(SWEEP + "_p") for r in files):
             measure.fig3(d, n)
         for g in measure.GEOMETRIES:
@@ -74,21 +75,31 @@ def seed_numbers(files):
 def interval(values, errs):
     """The t-interval of module doc over finite values; errs may hold None or NaN."""
     v = np.array([x for x in values if x is not None and math.isfinite(x)])
-    e = np.array([x for x, y in zip(errs, values) if y is not None and math.isfinite(y)],
-                 dtype=float)
+    e = np.array(
+        [x for x, y in zip(errs, values) if y is not None and math.isfinite(y)], dtype=float
+    )
     n = v.size
     out = dict(n=int(n), values=v.tolist())
     if n < 2:
         return out
     se_seeds = float(np.std(v, ddof=1) / math.sqrt(n))
     e = e[np.isfinite(e)]
-    se_within = float(math.sqrt(np.mean(e ** 2) / n)) if e.size == n else math.nan
+    se_within = float(math.sqrt(np.mean(e**2) / n)) if e.size == n else math.nan
     se = max(se_seeds, se_within) if math.isfinite(se_within) else se_seeds
     t = float(stats.t.ppf(0.5 + LEVEL / 2, n - 1))
     mean = float(v.mean())
-    out.update(mean=mean, sd=float(np.std(v, ddof=1)), se_seeds=se_seeds, se_within=se_within,
-               se=se, se_from="seeds" if se == se_seeds else "within", t=t, level=LEVEL,
-               lo=mean - t * se, hi=mean + t * se)
+    out.update(
+        mean=mean,
+        sd=float(np.std(v, ddof=1)),
+        se_seeds=se_seeds,
+        se_within=se_within,
+        se=se,
+        se_from="seeds" if se == se_seeds else "within",
+        t=t,
+        level=LEVEL,
+        lo=mean - t * se,
+        hi=mean + t * se,
+    )
     return out
 
 
@@ -108,8 +119,9 @@ def verdict(key, iv):
 def measure_seeds(runs_dir):
     """{check: interval and verdict} over the seeds present for each headline run."""
     names = [r for r in set(HEADLINE.values()) if r != SWEEP] + [r for _, r in runs.sweep(runs_dir)]
-    seeds = sorted({int(p.rsplit("_s", 1)[1][:-3]) for r in names
-                    for p in runs.seed_files(runs_dir, r)})
+    seeds = sorted(
+        {int(p.rsplit("_s", 1)[1][:-3]) for r in names for p in runs.seed_files(runs_dir, r)}
+    )
     per = {s: seed_numbers(seed_files(runs_dir, s)) for s in seeds}
     out = {}
     for key, run in HEADLINE.items():
@@ -123,8 +135,10 @@ def measure_seeds(runs_dir):
     if shifted:
         lo_c, hi_c = zip(*shifted)
         out["pressure_jamming"]["phi_c_shifted"] = [cp.PHI_C - PHI_C_SHIFT, cp.PHI_C + PHI_C_SHIFT]
-        out["pressure_jamming"]["ratio_shifted"] = [float(np.nanmean(lo_c)),
-                                                    float(np.nanmean(hi_c))]
+        out["pressure_jamming"]["ratio_shifted"] = [
+            float(np.nanmean(lo_c)),
+            float(np.nanmean(hi_c)),
+        ]
     return out
 
 

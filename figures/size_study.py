@@ -41,8 +41,7 @@ def measure_width(d):
     for k in SIZE_NUMBERS:
         c = n.out["checks"].get(k) or {}
         v, e = c.get("value"), c.get("err")
-        out[k] = (float(v) if v is not None else math.nan,
-                  float(e) if e is not None else math.nan)
+        out[k] = (float(v) if v is not None else math.nan, float(e) if e is not None else math.nan)
     return out
 
 
@@ -50,13 +49,17 @@ def column_state(d):
     """(has a column, glass phi, mean grains in the sieve's waiting line / N) of the 3D chute in
     folder d: a width whose glass phi is below COLUMN_PHI has no column (claims_rules.py)."""
     from figures import checks_profiles as cp
+
     prof = cp.profile(d, RUN)
     phi = cp.phi_glass(prof)[0] if prof is not None else math.nan
     line = []
     for path in runs.seed_files(d, RUN):
         snap = runs.datasets(path, "snapshot", ("radius",))
-        line.append(float(runs.attributes(path).get("sieve_waiting_mean", 0.0))
-                    / len(snap["radius"]) if snap is not None else math.nan)
+        line.append(
+            float(runs.attributes(path).get("sieve_waiting_mean", 0.0)) / len(snap["radius"])
+            if snap is not None
+            else math.nan
+        )
     return bool(phi >= COLUMN_PHI), float(phi), float(np.mean(line))
 
 
@@ -73,8 +76,14 @@ def fit(widths, values, errs):
     cov = np.linalg.inv(A.T @ A)
     p = cov @ A.T @ (q / e)
     at = np.array([1.0, 1.0 / 32.0])
-    return dict(q_inf=p[0], q_inf_err=math.sqrt(cov[0, 0]), c=p[1], c_err=math.sqrt(cov[1, 1]),
-                at32=float(at @ p), at32_err=float(math.sqrt(at @ cov @ at)))
+    return dict(
+        q_inf=p[0],
+        q_inf_err=math.sqrt(cov[0, 0]),
+        c=p[1],
+        c_err=math.sqrt(cov[1, 1]),
+        at32=float(at @ p),
+        at32_err=float(math.sqrt(at @ cov @ at)),
+    )
 
 
 def trend(key, q32, f, from_fit=False, values=()):
@@ -102,13 +111,23 @@ def study(data):
         d = folder(data, w)  # the folder is named by the width; the width is the scene's
         m = measure_width(d)
         if m:
-            per[runs.info(d, RUN)["box"][0]] = dict(numbers=m, length=length_of(d),
-                                                    column=column_state(d))
-    out = dict(widths={f"{w:g}": dict(numbers=v["numbers"], duration=v["length"][0],
-                                      seeds=v["length"][1], column=v["column"][0],
-                                      phi_glass=v["column"][1], waiting=v["column"][2])
-                       for w, v in per.items()},
-               numbers={})
+            per[runs.info(d, RUN)["box"][0]] = dict(
+                numbers=m, length=length_of(d), column=column_state(d)
+            )
+    out = dict(
+        widths={
+            f"{w:g}": dict(
+                numbers=v["numbers"],
+                duration=v["length"][0],
+                seeds=v["length"][1],
+                column=v["column"][0],
+                phi_glass=v["column"][1],
+                waiting=v["column"][2],
+            )
+            for w, v in per.items()
+        },
+        numbers={},
+    )
     fitted = [w for w in per if per[w]["column"][0]]  # widths without a column: not fitted
     for k in SIZE_NUMBERS:
         pts = [(w, *per[w]["numbers"][k]) for w in fitted if math.isfinite(per[w]["numbers"][k][0])]
@@ -121,11 +140,15 @@ def study(data):
         if from_fit:
             q32 = f["at32"]
         verdict = trend(k, q32, f, from_fit, [v for _, v, _ in pts])
-        out["numbers"][k] = dict(points=pts, fit=f, value_32=q32, verdict=verdict,
-                                 no_column=[(w, *per[w]["numbers"][k]) for w in per
-                                            if w not in fitted],
-                                 published=CHECKS[k]["published"],
-                                 tolerance=CHECKS[k]["tolerance"])
+        out["numbers"][k] = dict(
+            points=pts,
+            fit=f,
+            value_32=q32,
+            verdict=verdict,
+            no_column=[(w, *per[w]["numbers"][k]) for w in per if w not in fitted],
+            published=CHECKS[k]["published"],
+            tolerance=CHECKS[k]["tolerance"],
+        )
     return out
 
 
@@ -137,9 +160,17 @@ def main():
     s = study(a.data)
     for k, v in s["numbers"].items():
         f = v["fit"]
-        print(f"{k}: " + ", ".join(f"{w:g}a {q:.4g}+-{e:.2g}" for w, q, e in v["points"])
-              + (f"; fit at 32a {f['at32']:.4g}+-{f['at32_err']:.2g}, c {f['c']:.3g}+-"
-                 f"{f['c_err']:.2g}" if f else "") + f"; {v['verdict']}")
+        print(
+            f"{k}: "
+            + ", ".join(f"{w:g}a {q:.4g}+-{e:.2g}" for w, q, e in v["points"])
+            + (
+                f"; fit at 32a {f['at32']:.4g}+-{f['at32_err']:.2g}, c {f['c']:.3g}+-"
+                f"{f['c_err']:.2g}"
+                if f
+                else ""
+            )
+            + f"; {v['verdict']}"
+        )
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     tmp = a.out + ".tmp"
     with open(tmp, "w") as fh:

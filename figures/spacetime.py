@@ -25,11 +25,21 @@ def draw(blocks):
     vmax = np.nanmax(np.abs(blocks["vy"])) if np.isfinite(blocks["vy"]).any() else 1.0
     fig = style.figure("full", 2.6)
     axes = fig.subplots(1, 2)
-    panels = ((blocks["phi"], "viridis", 0.0, None, r"$\phi$"),
-              (blocks["vy"], "RdBu_r", -vmax, vmax, r"$v_y\ (\sqrt{ga})$"))
+    panels = (
+        (blocks["phi"], "viridis", 0.0, None, r"$\phi$"),
+        (blocks["vy"], "RdBu_r", -vmax, vmax, r"$v_y\ (\sqrt{ga})$"),
+    )
     for ax, letter, (data, cmap, lo, hi, name) in zip(axes, "ab", panels):
-        im = ax.imshow(data.T, origin="lower", aspect="auto", extent=extent, vmin=lo, vmax=hi,
-                       cmap=colormaps[cmap].with_extremes(bad="0.85"), interpolation="nearest")
+        im = ax.imshow(
+            data.T,
+            origin="lower",
+            aspect="auto",
+            extent=extent,
+            vmin=lo,
+            vmax=hi,
+            cmap=colormaps[cmap].with_extremes(bad="0.85"),
+            interpolation="nearest",
+        )
         fig.colorbar(im, ax=ax, label=name)
         ax.set_xlabel(r"$t\ (\sqrt{a/g})$")
         ax.set_ylabel(r"$y\ (a)$")

@@ -108,14 +108,22 @@ def read(path):
     y, phi, vy = pr["y"], pr["phi"], pr["velocity"][:, 1]
     dy = float(y[1] - y[0])
     height, rcp = sc.box[1], RCP[geometry(sc)]
-    out = dict(path=path, geometry=geometry(sc), width=sc.box[0], height=height,
-               **profile_state(y, phi, vy, height, dy, rcp))
+    out = dict(
+        path=path,
+        geometry=geometry(sc),
+        width=sc.box[0],
+        height=height,
+        **profile_state(y, phi, vy, height, dy, rcp),
+    )
     if sc.sieve:
         depth = float(sc.table["walls"]["bottom"].get("entry_depth", 0.0))
         band = y >= height - depth
-        out.update(p=sc.p, reentry=sc.reentry,
-                   entry_phi_max=float(np.nanmax(phi[band])) if band.any() else math.nan,
-                   entry_phi_mean=float(np.nanmean(phi[band])) if band.any() else math.nan)
+        out.update(
+            p=sc.p,
+            reentry=sc.reentry,
+            entry_phi_max=float(np.nanmax(phi[band])) if band.any() else math.nan,
+            entry_phi_mean=float(np.nanmean(phi[band])) if band.any() else math.nan,
+        )
         bottom, run = runs.attributes(path, "faces/bottom"), runs.attributes(path)
         hits, n = int(bottom["hits"]), int(bottom["hits"]) + int(bottom["sieve_transmitted"])
         out["reflected"] = hits / n if n else math.nan
@@ -134,9 +142,19 @@ def read(path):
 
 
 # The readings --tex writes, each with its format.
-TEX = {"state": "{}", "column_top": "{:.0f}", "plug_vy": "{:.2f}", "stream_phi": "{:.2f}",
-       "stream_vy": "{:.1f}", "entry_phi_max": "{:.2f}", "entry_phi_mean": "{:.2f}",
-       "reflected": "{:.2f}", "blocked": "{:.2f}", "line_mean": "{:,.0f}", "line_max": "{:,d}"}
+TEX = {
+    "state": "{}",
+    "column_top": "{:.0f}",
+    "plug_vy": "{:.2f}",
+    "stream_phi": "{:.2f}",
+    "stream_vy": "{:.1f}",
+    "entry_phi_max": "{:.2f}",
+    "entry_phi_mean": "{:.2f}",
+    "reflected": "{:.2f}",
+    "blocked": "{:.2f}",
+    "line_mean": "{:,.0f}",
+    "line_max": "{:,d}",
+}
 
 
 def tex(rows, names):
@@ -145,8 +163,11 @@ def tex(rows, names):
     for name, r in zip(names, rows):
         for key, fmt in TEX.items():
             v = r.get(key)
-            text = "--" if v is None or (isinstance(v, float) and not math.isfinite(v)) \
+            text = (
+                "--"
+                if v is None or (isinstance(v, float) and not math.isfinite(v))
                 else fmt.format(v).replace(",", "{,}")
+            )
             out.append(f"\\expandafter\\def\\csname info@state_{name}_{key}\\endcsname{{{text}}}\n")
     return "".join(out)
 
@@ -158,15 +179,30 @@ def main():
     ap.add_argument("--tex", help="write the article's macros here")
     ap.add_argument("--names", nargs="+", help="the runs' names in the macros (with --tex)")
     a = ap.parse_args()
-    if a.tex and (not a.names or len(a.names) != len(a.runs)
-                  or not all(n.isalpha() for n in a.names)):
+    if a.tex and (
+        not a.names or len(a.names) != len(a.runs) or not all(n.isalpha() for n in a.names)
+    ):
         ap.error("--tex needs --names: one name of letters only per run")
     rows = [read(p) for p in a.runs]
-    keys = ("state", "column_top", "plug_vy", "stream_phi", "reflected", "blocked", "line_mean",
-            "line_max", "steady")
+    keys = (
+        "state",
+        "column_top",
+        "plug_vy",
+        "stream_phi",
+        "reflected",
+        "blocked",
+        "line_mean",
+        "line_max",
+        "steady",
+    )
     for r in rows:
-        print(r["path"], " ".join(f"{k}={r.get(k)}" if not isinstance(r.get(k), float)
-                                  else f"{k}={r[k]:.3g}" for k in keys))
+        print(
+            r["path"],
+            " ".join(
+                f"{k}={r.get(k)}" if not isinstance(r.get(k), float) else f"{k}={r[k]:.3g}"
+                for k in keys
+            ),
+        )
     if a.out:
         with open(a.out, "w") as f:
             json.dump(rows, f, indent=1)

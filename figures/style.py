@@ -30,8 +30,7 @@ GUIDE = dict(color="0.6", lw=4, alpha=0.6, solid_capstyle="round", zorder=0)
 # Okabe & Ito's colour-blind-safe palette (black, blue, vermillion, bluish green, orange, reddish
 # purple, sky blue, yellow), ordered so that neighbours differ in lightness as well as hue; series
 # k is drawn in COLOURS[k] with MARKERS[k], so print in grey still tells them apart.
-COLOURS = ("#000000", "#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7", "#56B4E9",
-           "#F0E442")
+COLOURS = ("#000000", "#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7", "#56B4E9", "#F0E442")
 MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 FIT = dict(color=COLOURS[2], lw=0.8)  # fitted curves: vermillion
 
@@ -65,8 +64,13 @@ plt.rcParams.update(RC)
 
 # Names a reader sees (run and region names are those of rules/scales.py and rules/scenes.py,
 # shortcut names those of rules/accuracy.py).
-GEOMETRY = {"disks": "disks", "spheres2d": "spheres in 2D", "spheres3d": "3D spheres",
-            "sweep16": "3D sweep", "sweep8": "3D sweep"}
+GEOMETRY = {
+    "disks": "disks",
+    "spheres2d": "spheres in 2D",
+    "spheres3d": "3D spheres",
+    "sweep16": "3D sweep",
+    "sweep8": "3D sweep",
+}
 SHORTCUT = (  # name pattern -> label of its value
     (r"tc(.+)", lambda v: rf"TC, $t_c = {tex_number(v)}$"),
     (r"constant(.+)", lambda v: rf"constant $\mu = {v}$"),
@@ -129,8 +133,17 @@ def figure(width="column", height=2.6, **kw):
 
 def label(ax, letter, **kw):
     """Panel label "(a)" just outside the upper left corner of ax."""
-    ax.annotate(f"({letter})", xy=(0, 1), xycoords="axes fraction", xytext=(-3, 3),
-                textcoords="offset points", ha="right", va="bottom", fontsize=9, **kw)
+    ax.annotate(
+        f"({letter})",
+        xy=(0, 1),
+        xycoords="axes fraction",
+        xytext=(-3, 3),
+        textcoords="offset points",
+        ha="right",
+        va="bottom",
+        fontsize=9,
+        **kw,
+    )
 
 
 def inset(ax, bounds):
@@ -142,8 +155,17 @@ def inset(ax, bounds):
 
 def note(ax, text, x=0.97, y=0.04, ha="right", va="bottom", **kw):
     """A small text box in axes coordinates (e.g. "no fit at this scale")."""
-    ax.text(x, y, text, transform=ax.transAxes, ha=ha, va=va, fontsize=SMALL,
-            bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="0.7", lw=0.4), **kw)
+    ax.text(
+        x,
+        y,
+        text,
+        transform=ax.transAxes,
+        ha=ha,
+        va=va,
+        fontsize=SMALL,
+        bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="0.7", lw=0.4),
+        **kw,
+    )
 
 
 def guide(ax, slope, x0, y0, decades=None, text=None, label=None):
@@ -155,9 +177,16 @@ def guide(ax, slope, x0, y0, decades=None, text=None, label=None):
     if text:  # on the upper side: left of the midpoint (slope > 0), right of the upper end
         up = slope > 0
         xt = x0 if up else x[0]
-        ax.annotate(text, (xt, y0 * (xt / x0) ** slope), xytext=(-4 if up else 5, 3 if up else 0),
-                    textcoords="offset points", fontsize=SMALL, color="0.4",
-                    ha="right" if up else "left", va="bottom" if up else "center")
+        ax.annotate(
+            text,
+            (xt, y0 * (xt / x0) ** slope),
+            xytext=(-4 if up else 5, 3 if up else 0),
+            textcoords="offset points",
+            fontsize=SMALL,
+            color="0.4",
+            ha="right" if up else "left",
+            va="bottom" if up else "center",
+        )
 
 
 def plain_log_ticks(ax):
@@ -168,8 +197,11 @@ def plain_log_ticks(ax):
             continue
         short = np.log10(max(lim) / min(lim)) < 1.2
         axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
-        axis.set_minor_formatter(ticker.FuncFormatter(
-            lambda v, _: f"{v:g}" if short and _mantissa(v) in (2, 3, 5) else ""))
+        axis.set_minor_formatter(
+            ticker.FuncFormatter(
+                lambda v, _: f"{v:g}" if short and _mantissa(v) in (2, 3, 5) else ""
+            )
+        )
 
 
 def _mantissa(v):
@@ -206,8 +238,9 @@ def save(fig, prefix, source=None):
     bbox = None
     if source:
         w, h = fig.get_size_inches()
-        fig.text(0.995, -FOOTER / 2 / h, source, ha="right", va="center", fontsize=SMALL,
-                 color="0.45")
+        fig.text(
+            0.995, -FOOTER / 2 / h, source, ha="right", va="center", fontsize=SMALL, color="0.45"
+        )
         bbox = Bbox.from_bounds(0, -FOOTER, w, h + FOOTER)
     os.makedirs(os.path.dirname(os.path.abspath(prefix)), exist_ok=True)
     for ext in ("pdf", "png"):

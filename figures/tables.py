@@ -89,8 +89,10 @@ def seed_text(iv):
     """mean and its t-interval over the seeds, to the digits of the interval's half-width."""
     half = 0.5 * (iv["hi"] - iv["lo"])
     digits = max(0, 1 - int(math.floor(math.log10(half)))) if half > 0 else 3
-    return (f"${iv['mean']:.{digits}f}$ [{iv['lo']:.{digits}f}, {iv['hi']:.{digits}f}]"
-            f"$^{{{iv['n']}}}$")
+    return (
+        f"${iv['mean']:.{digits}f}$ [{iv['lo']:.{digits}f}, {iv['hi']:.{digits}f}]"
+        f"$^{{{iv['n']}}}$"
+    )
 
 
 def cell(c, iv, dof=None):
@@ -101,8 +103,11 @@ def cell(c, iv, dof=None):
 def run_files(numbers, key):
     """The numbers' run records of the files behind a check."""
     names = CHECKS[key]["run"].split()
-    return {k: r for k, r in numbers.get("runs", {}).items()
-            if any(k.startswith(n + "_") for n in names)}
+    return {
+        k: r
+        for k, r in numbers.get("runs", {}).items()
+        if any(k.startswith(n + "_") for n in names)
+    }
 
 
 def dof(numbers, key):
@@ -126,10 +131,20 @@ def tolerance(key):
 
 
 def tex_escape(s):
-    return (str(s).replace("\\", "\\textbackslash{}").replace("%", "\\%").replace("&", "\\&")
-            .replace("_", "\\_").replace("#", "\\#").replace("~", "$\\sim$")
-            .replace("+-", "$\\pm$").replace("^2", "$^2$").replace(">", "$>$")
-            .replace("<", "$<$").replace("|", "$|$"))
+    return (
+        str(s)
+        .replace("\\", "\\textbackslash{}")
+        .replace("%", "\\%")
+        .replace("&", "\\&")
+        .replace("_", "\\_")
+        .replace("#", "\\#")
+        .replace("~", "$\\sim$")
+        .replace("+-", "$\\pm$")
+        .replace("^2", "$^2$")
+        .replace(">", "$>$")
+        .replace("<", "$<$")
+        .replace("|", "$|$")
+    )
 
 
 def define(name, text):
@@ -201,8 +216,11 @@ def numbers_tex(fig, long, timings, capped, seeds):
     for tag, numbers in (("long", long), ("capped", capped), ("fig", fig)):
         for key, c in numbers["checks"].items():
             for k, v in c.items():
-                if k not in ("value", "err", "pass", "measured") and isinstance(v, (int, float)) \
-                        and not isinstance(v, bool):
+                if (
+                    k not in ("value", "err", "pass", "measured")
+                    and isinstance(v, (int, float))
+                    and not isinstance(v, bool)
+                ):
                     out.append(define(f"info@{tag}_{key}_{k}", f"{v:.3g}"))
     for scale, t in timings.items():
         out.append(define(f"info@{scale}_wall_minutes", f"{t['wall_minutes']:.2g}"))
@@ -216,12 +234,21 @@ def table_tex(scale, fig, long, capped, seeds):
         cl, cf, cc = long["checks"].get(key), fig["checks"].get(key), capped["checks"].get(key)
         il, ic = seeds["line"].get(key), seeds["capped"].get(key)
         rows[c["figure"] == "fig4"].append(
-            " & ".join([tex_escape(c["what"]) + f" [{tex_escape(c['unit'])}]",
-                        c["figure"].replace("fig", ""),
-                        tex_escape(c["published"]), tex_escape(tolerance(key)),
-                        cell(cl, il, dof(long, key)), verdict_cell(key, cl, "line", il),
-                        cell(cc, ic, dof(capped, key)), verdict_cell(key, cc, "capped", ic),
-                        value_text(cf, dof(fig, key))]) + r" \\")
+            " & ".join(
+                [
+                    tex_escape(c["what"]) + f" [{tex_escape(c['unit'])}]",
+                    c["figure"].replace("fig", ""),
+                    tex_escape(c["published"]),
+                    tex_escape(tolerance(key)),
+                    cell(cl, il, dof(long, key)),
+                    verdict_cell(key, cl, "line", il),
+                    cell(cc, ic, dof(capped, key)),
+                    verdict_cell(key, cc, "capped", ic),
+                    value_text(cf, dof(fig, key)),
+                ]
+            )
+            + r" \\"
+        )
     caption = (
         r"Published numbers against the reproduced ones, under each re-entry rule of the"
         r" sieve. \emph{Line}: the committed runs of \texttt{paper/data/}, where a blocked grain"
@@ -236,21 +263,38 @@ def table_tex(scale, fig, long, capped, seeds):
         r" verdict is read on the interval and is ``not settled'' where a bound of the tolerance"
         r" lies inside it. Verdict: reproduced, not reproduced (reported in"
         r" Sec.~\ref{sec:deviations}, with the state of its cause: shown by an experiment,"
-        r" suspected, unknown), not settled, or not measured. Runs: Sec.~\ref{sec:scales}.")
-    head = [r"\scriptsize", r"\setlength{\tabcolsep}{3pt}",
-            r"\begin{tabular}{p{0.21\textwidth}cp{0.07\textwidth}p{0.13\textwidth}"
-            r"p{0.08\textwidth}p{0.1\textwidth}p{0.08\textwidth}p{0.1\textwidth}"
-            r"p{0.07\textwidth}}",
-            r"\hline",
-            rf"observable [unit] & Fig. & published & tolerance & line & verdict & capped & verdict"
-            rf" & {scale} \\",
-            r"\hline"]
+        r" suspected, unknown), not settled, or not measured. Runs: Sec.~\ref{sec:scales}."
+    )
+    head = [
+        r"\scriptsize",
+        r"\setlength{\tabcolsep}{3pt}",
+        r"\begin{tabular}{p{0.21\textwidth}cp{0.07\textwidth}p{0.13\textwidth}"
+        r"p{0.08\textwidth}p{0.1\textwidth}p{0.08\textwidth}p{0.1\textwidth}"
+        r"p{0.07\textwidth}}",
+        r"\hline",
+        rf"observable [unit] & Fig. & published & tolerance & line & verdict & capped & verdict"
+        rf" & {scale} \\",
+        r"\hline",
+    ]
     tail = [r"\hline", r"\end{tabular}", r"\end{table*}"]
-    return "\n".join([
-        r"\begin{table*}", r"\caption{" + caption + " This part: the checks of Fig.~4.}",
-        r"\label{tab:checks}", *head, *rows[True], *tail, "",
-        r"\begin{table*}", r"\caption{Table~\ref{tab:checks}, continued: the checks of"
-        r" Figs.~1--3 and 5.}", r"\label{tab:checks-b}", *head, *rows[False], *tail, ""])
+    return "\n".join(
+        [
+            r"\begin{table*}",
+            r"\caption{" + caption + " This part: the checks of Fig.~4.}",
+            r"\label{tab:checks}",
+            *head,
+            *rows[True],
+            *tail,
+            "",
+            r"\begin{table*}",
+            r"\caption{Table~\ref{tab:checks}, continued: the checks of" r" Figs.~1--3 and 5.}",
+            r"\label{tab:checks-b}",
+            *head,
+            *rows[False],
+            *tail,
+            "",
+        ]
+    )
 
 
 def write(path, text):
@@ -265,8 +309,11 @@ def main():
     ap.add_argument("--scale", required=True)
     ap.add_argument("--figure-numbers", required=True)
     ap.add_argument("--committed", required=True, help="numbers of paper/data/ (the line)")
-    ap.add_argument("--committed-capped", required=True,
-                    help="numbers of paper/data/capped/ (the capped re-entry)")
+    ap.add_argument(
+        "--committed-capped",
+        required=True,
+        help="numbers of paper/data/capped/ (the capped re-entry)",
+    )
     ap.add_argument("--figures", required=True, help="figures' directory, relative to paper/")
     ap.add_argument("--timings", required=True, help="measured workflow wall-clock per scale")
     ap.add_argument("--out", required=True)
@@ -278,8 +325,10 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     write(os.path.join(a.out, "numbers.tex"), numbers_tex(fig, long, timings, capped, seeds))
     write(os.path.join(a.out, "table.tex"), table_tex(a.scale, fig, long, capped, seeds))
-    write(os.path.join(a.out, "setup.tex"),
-          f"\\newcommand{{\\scalename}}{{{a.scale}}}\n\\graphicspath{{{{{a.figures}}}}}\n")
+    write(
+        os.path.join(a.out, "setup.tex"),
+        f"\\newcommand{{\\scalename}}{{{a.scale}}}\n\\graphicspath{{{{{a.figures}}}}}\n",
+    )
 
 
 if __name__ == "__main__":

@@ -21,37 +21,51 @@ import sys
 from rules import scenes
 
 SEEDS = [1, 2, 3, 4]
-GRID_SEED = 1000          # grid runs draw from seed GRID_SEED + s, not the warm-up's stream again
+GRID_SEED = 1000  # grid runs draw from seed GRID_SEED + s, not the warm-up's stream again
 SWEEP_P = [0.1, 0.8, 0.995]
 
 # Warm states: base run, box (width, height), warm-up time (the references' own warm-up).
-WARM = {"disks32x400": dict(run="disks_poly15", width=32.0, height=400.0, warmup=500.0),
-        "disks16x400": dict(run="disks_poly15", width=16.0, height=400.0, warmup=500.0),
-        "disks16x200": dict(run="disks_poly15", width=16.0, height=200.0, warmup=500.0),
-        "disks64x400": dict(run="disks_poly15", width=64.0, height=400.0, warmup=500.0)}
-WARM.update({f"sweep8_p{p:g}": dict(run=f"sweep16_p{p:g}", width=8.0, height=400.0, warmup=100.0)
-             for p in SWEEP_P})
+WARM = {
+    "disks32x400": dict(run="disks_poly15", width=32.0, height=400.0, warmup=500.0),
+    "disks16x400": dict(run="disks_poly15", width=16.0, height=400.0, warmup=500.0),
+    "disks16x200": dict(run="disks_poly15", width=16.0, height=200.0, warmup=500.0),
+    "disks64x400": dict(run="disks_poly15", width=64.0, height=400.0, warmup=500.0),
+}
+WARM.update(
+    {
+        f"sweep8_p{p:g}": dict(run=f"sweep16_p{p:g}", width=8.0, height=400.0, warmup=100.0)
+        for p in SWEEP_P
+    }
+)
 # Two sizes inside the measured ones, run after the cost model was fixed, to check it (held out of
 # every fit: figures/analysis/cost.py HELD_OUT); two seeds each.
 CHECK_SIZES = {"disks48x400": (48.0, 400.0), "disks24x300": (24.0, 300.0)}
 CHECK_SEEDS = [1, 2]
-WARM.update({n: dict(run="disks_poly15", width=w, height=h, warmup=500.0)
-             for n, (w, h) in CHECK_SIZES.items()})
+WARM.update(
+    {
+        n: dict(run="disks_poly15", width=w, height=h, warmup=500.0)
+        for n, (w, h) in CHECK_SIZES.items()
+    }
+)
 
 LENGTHS_DISKS = [1.5, 5.0, 15.0, 50.0, 150.0]
 LENGTHS_SWEEP = [0.15, 1.5, 15.0]
 SHORTCUT_T = 50.0
-SHORTCUT_WARMUP = 20.0    # shortcut runs settle into their own steady state before measuring
-SAMPLING = 0.5            # the workflow's sampling interval of profiles and width
-SWEEP_SAMPLING = 0.05     # the sweep's, so the shortest run has three samples
+SHORTCUT_WARMUP = 20.0  # shortcut runs settle into their own steady state before measuring
+SAMPLING = 0.5  # the workflow's sampling interval of profiles and width
+SWEEP_SAMPLING = 0.05  # the sweep's, so the shortest run has three samples
 
 # Shortcuts: name -> (changes to [restitution], sampling interval).
-SHORTCUTS = {"tc1e-4": ({"tc": 1e-4}, SAMPLING), "tc1e-3": ({"tc": 1e-3}, SAMPLING),
-             "tc1e-2": ({"tc": 1e-2}, SAMPLING),
-             "elastic0.01": ({"elastic_below": 0.01}, SAMPLING),
-             "elastic0.1": ({"elastic_below": 0.1}, SAMPLING),
-             "every2": ({}, 2.0), "every10": ({}, 10.0),
-             "constant0.9": ({"law": "constant", "mu": 0.9}, SAMPLING)}
+SHORTCUTS = {
+    "tc1e-4": ({"tc": 1e-4}, SAMPLING),
+    "tc1e-3": ({"tc": 1e-3}, SAMPLING),
+    "tc1e-2": ({"tc": 1e-2}, SAMPLING),
+    "elastic0.01": ({"elastic_below": 0.01}, SAMPLING),
+    "elastic0.1": ({"elastic_below": 0.1}, SAMPLING),
+    "every2": ({}, 2.0),
+    "every10": ({}, 10.0),
+    "constant0.9": ({"law": "constant", "mu": 0.9}, SAMPLING),
+}
 
 
 def point(warm, T, shortcut=None, warmup=0.0):
@@ -61,14 +75,24 @@ def point(warm, T, shortcut=None, warmup=0.0):
 # The grid: name -> point. "disks32x400_T50_paired" is the exact run the shortcuts are set
 # against: the same seed, warm-up and window in time as each shortcut run.
 POINTS = {f"disks32x400_T{T:g}": point("disks32x400", T) for T in LENGTHS_DISKS}
-POINTS.update({f"{w}_T{SHORTCUT_T:g}": point(w, SHORTCUT_T)
-               for w in ("disks16x400", "disks16x200", "disks64x400")})
-POINTS.update({f"disks32x400_T{SHORTCUT_T:g}_{c}":
-               point("disks32x400", SHORTCUT_T, c, SHORTCUT_WARMUP) for c in SHORTCUTS})
-POINTS[f"disks32x400_T{SHORTCUT_T:g}_paired"] = point("disks32x400", SHORTCUT_T,
-                                                      warmup=SHORTCUT_WARMUP)
-POINTS.update({f"sweep8_p{p:g}_T{T:g}": point(f"sweep8_p{p:g}", T)
-               for p in SWEEP_P for T in LENGTHS_SWEEP})
+POINTS.update(
+    {
+        f"{w}_T{SHORTCUT_T:g}": point(w, SHORTCUT_T)
+        for w in ("disks16x400", "disks16x200", "disks64x400")
+    }
+)
+POINTS.update(
+    {
+        f"disks32x400_T{SHORTCUT_T:g}_{c}": point("disks32x400", SHORTCUT_T, c, SHORTCUT_WARMUP)
+        for c in SHORTCUTS
+    }
+)
+POINTS[f"disks32x400_T{SHORTCUT_T:g}_paired"] = point(
+    "disks32x400", SHORTCUT_T, warmup=SHORTCUT_WARMUP
+)
+POINTS.update(
+    {f"sweep8_p{p:g}_T{T:g}": point(f"sweep8_p{p:g}", T) for p in SWEEP_P for T in LENGTHS_SWEEP}
+)
 POINTS.update({f"{n}_T{SHORTCUT_T:g}": point(n, SHORTCUT_T) for n in CHECK_SIZES})
 
 
@@ -77,8 +101,10 @@ def seeds_of(warm):
     return CHECK_SEEDS if warm in CHECK_SIZES else SEEDS
 
 
-REFERENCES = {"disks": [f"paper/data/disks_poly15_s{s}.h5" for s in (1, 2)],
-              "sweep": [f"paper/data/sweep16_p{p:g}_s1.h5" for p in SWEEP_P]}
+REFERENCES = {
+    "disks": [f"paper/data/disks_poly15_s{s}.h5" for s in (1, 2)],
+    "sweep": [f"paper/data/sweep16_p{p:g}_s1.h5" for p in SWEEP_P],
+}
 
 
 def warm_file(name, seed):
@@ -87,8 +113,11 @@ def warm_file(name, seed):
 
 def run_files(where="runs"):
     """The grid's run files (`where` = "reduced": their reduced files)."""
-    return [f"results/accuracy/{where}/{name}_s{s}.h5" for name, p in POINTS.items()
-            for s in seeds_of(p["warm"])]
+    return [
+        f"results/accuracy/{where}/{name}_s{s}.h5"
+        for name, p in POINTS.items()
+        for s in seeds_of(p["warm"])
+    ]
 
 
 def warm_files():
@@ -120,8 +149,7 @@ def point_scene(name, seed):
         if obs in scene["observe"]:
             scene["observe"][obs]["every"] = every
     scene["observe"].pop("snapshots", None)
-    scene["run"].update(warmup=p["warmup"], duration=p["T"],
-                        seed=GRID_SEED + seed)
+    scene["run"].update(warmup=p["warmup"], duration=p["T"], seed=GRID_SEED + seed)
     scene.pop("checkpoint", None)
     return scene
 
@@ -131,8 +159,9 @@ def main(argv):
         sys.exit("usage: accuracy.py warm|point NAME SEED OUT.toml")
     kind, name, seed, out = argv[1], argv[2], int(argv[3]), pathlib.Path(argv[4])
     scene = (warm_scene if kind == "warm" else point_scene)(name, seed)
-    scenes.write(out, f"# accuracy study, {kind} {name}, seed {seed}: written by rules/accuracy.py",
-                 scene)
+    scenes.write(
+        out, f"# accuracy study, {kind} {name}, seed {seed}: written by rules/accuracy.py", scene
+    )
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ def _model():
     """(study, cost model), or None when either cannot be had."""
     try:
         from figures.analysis import cost
+
         with open(STUDY) as f:
             study = json.load(f)
         return study, cost.CostModel(study, study["runs"])
@@ -41,6 +42,7 @@ def predicted_seconds(run, scale, seed):
     study, cm = m
     try:
         from figures.analysis.scene import summary  # the planner's (figures/plan.py)
+
         sc = summary(scenes.build(run, scale, seed))
         nu, _ = cm.nu_scene(study, sc)
         return cm.wall_nu(sc["D"], sc["grains"], sc["warmup"] + sc["duration"], nu)
@@ -66,5 +68,7 @@ if __name__ == "__main__":  # a table of the runtimes of a scale: cluster.py SCA
     cfg = scales.load()
     for r, s in scales.all_runs(sys.argv[1]):
         p = predicted_seconds(r, sys.argv[1], s)
-        print(f"{r}_s{s}: predicted {'-' if p is None else f'{p / 3600:.2f} h'}, "
-              f"asks {runtime(cfg, r, sys.argv[1], s)} min")
+        print(
+            f"{r}_s{s}: predicted {'-' if p is None else f'{p / 3600:.2f} h'}, "
+            f"asks {runtime(cfg, r, sys.argv[1], s)} min"
+        )

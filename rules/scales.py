@@ -55,8 +55,15 @@ def use(config):
 
 # Runs other than the sweep, by the figures that read them. A run named here is a scene of
 # sim/scenes/paper/ with the same name.
-RUNS = ["spheres3d_poly15", "spheres3d_poly01", "spheres3d_mono", "disks_poly15", "disks_mono",
-        "spheres2d_poly15", "spheres2d_mono"]
+RUNS = [
+    "spheres3d_poly15",
+    "spheres3d_poly01",
+    "spheres3d_mono",
+    "disks_poly15",
+    "disks_mono",
+    "spheres2d_poly15",
+    "spheres2d_mono",
+]
 
 
 def is_3d_chute(run):
@@ -89,7 +96,7 @@ def scene_source(run):
     """The scene file of sim/scenes/paper/ a run is made from, and the sieve's p it sets (None:
     the file's own). The Fig. 3 sweep is one scene, sweep16.toml, run as sweep16_p<p>."""
     if run.startswith("sweep16_p"):
-        return "sim/scenes/paper/sweep16.toml", float(run[len("sweep16_p"):])
+        return "sim/scenes/paper/sweep16.toml", float(run[len("sweep16_p") :])
     return f"sim/scenes/paper/{run}.toml", None
 
 
@@ -114,8 +121,14 @@ FIGURE_RUNS = {
     "fig1": lambda scale: ["spheres3d_poly15", "spheres3d_poly01"],
     "fig2": lambda scale: ["spheres3d_poly15"],
     "fig3": sweep_runs,
-    "fig4": lambda scale: ["spheres3d_poly15", "disks_poly15", "spheres2d_poly15",
-                           "spheres3d_mono", "disks_mono", "spheres2d_mono"],
+    "fig4": lambda scale: [
+        "spheres3d_poly15",
+        "disks_poly15",
+        "spheres2d_poly15",
+        "spheres3d_mono",
+        "disks_mono",
+        "spheres2d_mono",
+    ],
     "fig5": lambda scale: ["spheres2d_poly15"],
 }
 
@@ -127,18 +140,28 @@ def settings(run, scale, seed, variant=None):
     kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "2d")
     suffix = "_sweep" if kind == "sweep" else kind
     if variant and run not in variant_runs(variant, scale):
-        raise ValueError(f"variant {variant} has no run {run} (its runs: "
-                         f"{', '.join(variant_runs(variant, scale))})")
+        raise ValueError(
+            f"variant {variant} has no run {run} (its runs: "
+            f"{', '.join(variant_runs(variant, scale))})"
+        )
 
     def get(key):
         return param(run, scale, key, variant)
+
     has_checkpoint = "checkpoint" in SCALES[scale] or "checkpoint" in (
-        VARIANTS[variant].get("settings", {}) if variant else {})
-    return dict(kind=kind, width=get("width" + suffix), height=get("height"),
-                warmup=get("warmup" + suffix), duration=get("duration" + suffix), seed=int(seed),
-                checkpoint=get("checkpoint") if has_checkpoint else None,
-                set=list(REENTRY_RULES[get("reentry")])
-                + (list(VARIANTS[variant].get("set", [])) if variant else []))
+        VARIANTS[variant].get("settings", {}) if variant else {}
+    )
+    return dict(
+        kind=kind,
+        width=get("width" + suffix),
+        height=get("height"),
+        warmup=get("warmup" + suffix),
+        duration=get("duration" + suffix),
+        seed=int(seed),
+        checkpoint=get("checkpoint") if has_checkpoint else None,
+        set=list(REENTRY_RULES[get("reentry")])
+        + (list(VARIANTS[variant].get("set", [])) if variant else []),
+    )
 
 
 def tree_parts(tree):
@@ -157,10 +180,15 @@ def settings_json(tree, run, seed):
 def variant_files(scale, variant):
     """The reduced files of a variant's runs at a scale."""
     if not variant:
-        raise ValueError("target variant: give --config variant=NAME, one of "
-                         f"{', '.join(VARIANTS) or '(none)'} (config/config.yaml: variants)")
-    return [f"results/{scale}/{variant}/reduced/{r}_s{s}.h5"
-            for r in variant_runs(variant, scale) for s in seeds(r, scale, variant)]
+        raise ValueError(
+            "target variant: give --config variant=NAME, one of "
+            f"{', '.join(VARIANTS) or '(none)'} (config/config.yaml: variants)"
+        )
+    return [
+        f"results/{scale}/{variant}/reduced/{r}_s{s}.h5"
+        for r in variant_runs(variant, scale)
+        for s in seeds(r, scale, variant)
+    ]
 
 
 def claim_runs(scale):
@@ -170,5 +198,8 @@ def claim_runs(scale):
 
 def run_files(scale, fig, where="reduced"):
     """The (reduced) files of the runs a figure shows, every seed."""
-    return [f"results/{scale}/{where}/{r}_s{s}.h5"
-            for r in present(scale, FIGURE_RUNS[fig](scale)) for s in seeds(r, scale)]
+    return [
+        f"results/{scale}/{where}/{r}_s{s}.h5"
+        for r in present(scale, FIGURE_RUNS[fig](scale))
+        for s in seeds(r, scale)
+    ]

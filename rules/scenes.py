@@ -33,8 +33,26 @@ from rules import scales
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PAPER_HEIGHT = 400.0
 WIDTH_HEIGHTS = [50.0, 100.0, 150.0, 200.0, 240.0, 260.0, 280.0, 300.0, 320.0]
-REGION_HEIGHTS = [25.0, 50.0, 100.0, 150.0, 200.0, 250.0, 260.0, 265.0, 270.0, 275.0, 280.0,
-                  290.0, 300.0, 310.0, 320.0, 330.0, 340.0, 360.0]
+REGION_HEIGHTS = [
+    25.0,
+    50.0,
+    100.0,
+    150.0,
+    200.0,
+    250.0,
+    260.0,
+    265.0,
+    270.0,
+    275.0,
+    280.0,
+    290.0,
+    300.0,
+    310.0,
+    320.0,
+    330.0,
+    340.0,
+    360.0,
+]
 CUTOFFS = [0.03, 0.1, 0.3, 0.4, 0.5, 0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 3.0]
 
 
@@ -72,12 +90,24 @@ def build_from(run, settings):
     if "entry_depth" in bottom:  # the sieve's re-entry band scales with the chute
         bottom["entry_depth"] = bottom["entry_depth"] * f
     observe = {"profiles": {"dy": 2.0, "every": 0.5}}
-    observe["width"] = {"heights": [h * f for h in WIDTH_HEIGHTS], "half_height": 2.0,
-                        "dx": width / 32, "every": 0.5}
+    observe["width"] = {
+        "heights": [h * f for h in WIDTH_HEIGHTS],
+        "half_height": 2.0,
+        "dx": width / 32,
+        "every": 0.5,
+    }
     observe["collision_times"] = {
-        "blocks": 10, "cutoffs": CUTOFFS,
-        "region": [{"name": region_name(h), "x": [width / 2 - 1.25, width / 2 + 1.25],
-                    "y": [h * f - 1.25, h * f + 1.25]} for h in REGION_HEIGHTS]}
+        "blocks": 10,
+        "cutoffs": CUTOFFS,
+        "region": [
+            {
+                "name": region_name(h),
+                "x": [width / 2 - 1.25, width / 2 + 1.25],
+                "y": [h * f - 1.25, h * f + 1.25],
+            }
+            for h in REGION_HEIGHTS
+        ],
+    }
     if run in ("spheres3d_poly15", "spheres3d_poly01"):
         observe["snapshots"] = {"times": [warmup + duration]}
     scene["observe"] = observe
@@ -111,8 +141,12 @@ def main(argv):
     run, scale, seed, out = argv[1], argv[2], int(argv[3]), pathlib.Path(argv[4])
     settings = json.loads(argv[5]) if len(argv) == 6 else scales.settings(run, scale, seed)
     extra = "".join(f"\n# --set {o}" for o in settings.get("set", []))
-    write(out, f"# {run} at the {scale} scale, seed {settings['seed']}: written by rules/scenes.py "
-               f"from {scales.scene_source(run)[0]}" + extra, build_from(run, settings))
+    write(
+        out,
+        f"# {run} at the {scale} scale, seed {settings['seed']}: written by rules/scenes.py "
+        f"from {scales.scene_source(run)[0]}" + extra,
+        build_from(run, settings),
+    )
 
 
 def write(out, header, scene):

@@ -30,9 +30,22 @@ def stand_ins(tmp_path_factory):
         scene = d / f"{name}.toml"
         scenes.write(scene, "# stand-in", design.warm_scene(name, 1))
         h5 = d / f"{name}.h5"
-        done = subprocess.run([CHUTE, "run", str(scene), "-o", str(h5), "--quiet", "--set",
-                               "run.warmup=0", "--set", "run.duration=0.01"],
-                              capture_output=True, text=True)
+        done = subprocess.run(
+            [
+                CHUTE,
+                "run",
+                str(scene),
+                "-o",
+                str(h5),
+                "--quiet",
+                "--set",
+                "run.warmup=0",
+                "--set",
+                "run.duration=0.01",
+            ],
+            capture_output=True,
+            text=True,
+        )
         assert done.returncode == 0, done.stderr
         out[name] = str(h5)
     return out
@@ -53,7 +66,7 @@ def test_point_scene_is_valid_and_changes_only_its_point(tmp_path, stand_ins, na
     assert scene["run"]["duration"] == pt["T"] and scene["run"]["seed"] == design.GRID_SEED + 2
     law = scene["restitution"]
     if pt["shortcut"] is None or not design.SHORTCUTS[pt["shortcut"]][0]:
-        assert law == {"law": "velocity-dependent", "mu0": 0.9, "v0": pytest.approx(2 ** 0.5)}
+        assert law == {"law": "velocity-dependent", "mu0": 0.9, "v0": pytest.approx(2**0.5)}
     else:
         assert all(law[k] == v for k, v in design.SHORTCUTS[pt["shortcut"]][0].items())
     scene["state"]["file"] = stand_ins[pt["warm"]]
@@ -69,8 +82,12 @@ def test_accuracy_target_plans_the_whole_grid(tmp_path):
     plans every grid run, its warm state and the collection."""
     for name in ("Snakefile", "CMakeLists.txt", "rules", "figures", "sim", "paper"):
         (tmp_path / name).symlink_to(os.path.join(ROOT, name))
-    done = subprocess.run(["/usr/bin/snakemake", "-n", "--cores", "1", "accuracy"],
-                          cwd=tmp_path, capture_output=True, text=True)
+    done = subprocess.run(
+        ["/usr/bin/snakemake", "-n", "--cores", "1", "accuracy"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
     assert done.returncode == 0, done.stderr + done.stdout
     counts = {}
     for line in done.stdout.splitlines():

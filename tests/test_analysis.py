@@ -9,11 +9,23 @@ import numpy as np
 import pytest
 
 
-from figures.analysis import (block_bootstrap, centres, combine,
-                              compare_exponential_power_law, density, fit_exponential_binned,
-                              fit_power_law_binned, fit_power_law_cutoff_binned,
-                              fit_power_law_samples, local_slope, log_density, plateau, rebin,
-                              seed_spread, total)
+from figures.analysis import (
+    block_bootstrap,
+    centres,
+    combine,
+    compare_exponential_power_law,
+    density,
+    fit_exponential_binned,
+    fit_power_law_binned,
+    fit_power_law_cutoff_binned,
+    fit_power_law_samples,
+    local_slope,
+    log_density,
+    plateau,
+    rebin,
+    seed_spread,
+    total,
+)
 
 EDGES = 1e-8 * 10 ** (np.arange(241) / 20)
 XMIN = 1e-3
@@ -51,7 +63,7 @@ def lognormal_body_power_tail(rng, alpha, x0, n):
     while body.size < n - n_tail:
         b = x0 * np.exp(rng.standard_normal(n))
         body = np.concatenate([body, b[b < x0]])
-    return np.concatenate([body[:n - n_tail], pareto(rng, alpha, x0, n_tail)])
+    return np.concatenate([body[: n - n_tail], pareto(rng, alpha, x0, n_tail)])
 
 
 def hist(x, edges=EDGES):
@@ -67,6 +79,7 @@ def expected_power_law_counts(alpha, xmin, n, edges=EDGES):
 
 
 # Binning.
+
 
 def test_centres_are_geometric():
     expected = 1e-8 * 10 ** ((np.arange(240) + 0.5) / 20)
@@ -95,6 +108,7 @@ def test_rebin_preserves_totals():
 
 
 # Power law from raw samples.
+
 
 @pytest.mark.parametrize("alpha", [1.5, 2.85, 4.0])
 def test_samples_recover_alpha(alpha):
@@ -133,7 +147,7 @@ def test_binned_recovers_alpha(alpha):
     assert abs(f.alpha - alpha) < 3 * f.alpha_err
     assert abs(f.alpha - alpha) < 0.03
     assert abs(f.alpha_err / raw.alpha_err - 1) < 0.05
-    assert abs(f.alpha - raw.alpha) < 3 * np.sqrt(f.alpha_err ** 2 - raw.alpha_err ** 2)
+    assert abs(f.alpha - raw.alpha) < 3 * np.sqrt(f.alpha_err**2 - raw.alpha_err**2)
     assert f.xmin == pytest.approx(XMIN, rel=1e-9)
 
 
@@ -180,11 +194,12 @@ def test_cutoff_fit_on_pure_power_law():
     x = pareto(np.random.default_rng(70), 2.85, XMIN, N)
     f = fit_power_law_cutoff_binned(EDGES, hist(x), XMIN)
     pure = fit_power_law_binned(EDGES, hist(x), xmin=XMIN)
-    assert abs(1 / f.xc) < 3 * f.xc_err / f.xc ** 2
-    assert abs(f.alpha - pure.alpha) < 3 * np.sqrt(f.alpha_err ** 2 - pure.alpha_err ** 2)
+    assert abs(1 / f.xc) < 3 * f.xc_err / f.xc**2
+    assert abs(f.alpha - pure.alpha) < 3 * np.sqrt(f.alpha_err**2 - pure.alpha_err**2)
 
 
 # Exponentials and the likelihood-ratio test.
+
 
 @pytest.mark.parametrize("edges", [EDGES, np.linspace(0, 40, 401)], ids=["log", "linear"])
 def test_exponential_recovers_scale(edges):
@@ -211,6 +226,7 @@ def test_comparison_prefers_power_law_for_power_law_data():
 
 # Plateau and running exponent.
 
+
 def test_plateau_flat_only_with_true_exponent():
     """x^-2.85 compensated over [1e-3, 1e-1]: flat with 2.85; with 2.85 -+ 0.3 not flat, the
     slope within 3 standard errors of -+0.3."""
@@ -234,6 +250,7 @@ def test_local_slope_of_exact_power_law():
 
 
 # Error bars.
+
 
 def block_counts(seed, alpha=2.85, blocks=10, per_block=10_000):
     """Independent Poisson counts per block around the expected counts of x^-alpha."""
@@ -277,7 +294,7 @@ def test_block_bootstrap_counts_failed_replicas():
     r = block_bootstrap(b, first_bin, n_boot=400, seed=0)
     assert r.value == 1
     assert 0 < r.n_finite < 400
-    assert abs(r.n_finite / 400 - (1 - 0.75 ** 4)) < 0.1
+    assert abs(r.n_finite / 400 - (1 - 0.75**4)) < 0.1
 
 
 def test_seed_spread():
@@ -295,20 +312,27 @@ def test_combine():
 
 # Invalid input.
 
+
 def fits_on(edges, counts):
-    return [lambda: fit_power_law_binned(edges, counts, xmin=XMIN),
-            lambda: fit_power_law_cutoff_binned(edges, counts, XMIN),
-            lambda: fit_exponential_binned(edges, counts, xmin=XMIN),
-            lambda: compare_exponential_power_law(edges, counts, XMIN),
-            lambda: plateau(edges, counts, 2.0, XMIN, 1e-1),
-            lambda: density(edges, counts)]
+    return [
+        lambda: fit_power_law_binned(edges, counts, xmin=XMIN),
+        lambda: fit_power_law_cutoff_binned(edges, counts, XMIN),
+        lambda: fit_exponential_binned(edges, counts, xmin=XMIN),
+        lambda: compare_exponential_power_law(edges, counts, XMIN),
+        lambda: plateau(edges, counts, 2.0, XMIN, 1e-1),
+        lambda: density(edges, counts),
+    ]
 
 
-@pytest.mark.parametrize("counts, message", [
-    (np.zeros(EDGES.size - 1), "all zero"),
-    (np.array([]), "empty"),
-    (-np.ones(EDGES.size - 1), "non-negative"),
-], ids=["zero", "empty", "negative"])
+@pytest.mark.parametrize(
+    "counts, message",
+    [
+        (np.zeros(EDGES.size - 1), "all zero"),
+        (np.array([]), "empty"),
+        (-np.ones(EDGES.size - 1), "non-negative"),
+    ],
+    ids=["zero", "empty", "negative"],
+)
 def test_bad_counts_raise(counts, message):
     for call in fits_on(EDGES, counts):
         with pytest.raises(ValueError, match=message):
@@ -326,10 +350,12 @@ def test_edges_not_increasing_raise():
 def test_xmin_above_data_raises():
     c = hist(pareto(np.random.default_rng(120), 2.85, XMIN, 1000))
     c[EDGES[1:] > 1] = 0
-    for call in (lambda: fit_power_law_binned(EDGES, c, xmin=10.0),
-                 lambda: fit_power_law_cutoff_binned(EDGES, c, 10.0),
-                 lambda: fit_exponential_binned(EDGES, c, xmin=10.0),
-                 lambda: compare_exponential_power_law(EDGES, c, 10.0)):
+    for call in (
+        lambda: fit_power_law_binned(EDGES, c, xmin=10.0),
+        lambda: fit_power_law_cutoff_binned(EDGES, c, 10.0),
+        lambda: fit_exponential_binned(EDGES, c, xmin=10.0),
+        lambda: compare_exponential_power_law(EDGES, c, 10.0),
+    ):
         with pytest.raises(ValueError, match="above every non-empty bin"):
             call()
 
@@ -353,13 +379,15 @@ IMPULSE_EDGES = 1e-8 * 10 ** (np.arange(201) / 20)
 def body_then_exponential(rng, j0, scale, n):
     """Density ∝ J^2 on [0, j0) joined continuously to ∝ exp(-(J - j0)/scale) above j0."""
     n_body = rng.binomial(n, j0 / 3 / (j0 / 3 + scale))
-    return np.concatenate([j0 * rng.random(n_body) ** (1 / 3),
-                           j0 + rng.exponential(scale, n - n_body)])
+    return np.concatenate(
+        [j0 * rng.random(n_body) ** (1 / 3), j0 + rng.exponential(scale, n - n_body)]
+    )
 
 
 @pytest.mark.parametrize("j0", [0.3, 0.5, 1.0])
 def test_tail_start_finds_the_start_of_the_exponential(j0):
     from figures import checks_collisions as cc
+
     c = hist(body_then_exponential(np.random.default_rng(3), j0, 0.2, 200_000), IMPULSE_EDGES)
     (k, ex, _), _, how = cc.tail_start(IMPULSE_EDGES, c)
     # the first edge at or above j0 (20 per decade), and the tail's scale within 3 errors
@@ -370,6 +398,7 @@ def test_tail_start_finds_the_start_of_the_exponential(j0):
 
 def test_tail_start_of_a_pure_exponential_is_its_lowest_edge():
     from figures import checks_collisions as cc
+
     c = hist(np.random.default_rng(4).exponential(0.2, 100_000), IMPULSE_EDGES)
     (k, ex, _), mode, how = cc.tail_start(IMPULSE_EDGES, c)
     assert how == "ks_test" and c[k:].sum() / c.sum() > 0.999
@@ -378,6 +407,7 @@ def test_tail_start_of_a_pure_exponential_is_its_lowest_edge():
 
 def test_window_fit_without_blocks_gives_the_asymptotic_error():
     from figures import checks_collisions as cc
+
     rng = np.random.default_rng(5)
     x = pareto(rng, 2.5, 1e-3, 200_000)
     w1 = cc.window_or_fit(EDGES, hist(x), (1e-2, 1e-1))
@@ -391,6 +421,7 @@ def test_whole_distribution_judgement():
     """checks_collisions.judge_whole: an exponential sample is judged exponential with its
     scale; a power law of exponent 2.5 above 1e-3 is judged a power law with alpha = 2.5."""
     from figures import checks_collisions as cc
+
     rng = np.random.default_rng(6)
     ex = cc.judge_whole(EDGES, hist(rng.exponential(0.04, 100_000)))
     assert ex["preferred"] == "exponential" and abs(ex["scale"] - 0.04) < 3 * ex["scale_err"]
@@ -404,6 +435,7 @@ def test_sweep_slopes_of_a_two_thirds_law():
     errors: the all-points slope is 2/3 within its error, each neighbour slope within 3 of its
     errors, and the range spanned is that of the points."""
     from figures import checks_profiles as cp
+
     rng = np.random.default_rng(8)
     vy = np.array([0.26, 0.5, 0.9, 1.3, 1.7, 2.1])
     err = 0.01 * 0.3 * vy ** (2 / 3)
@@ -421,6 +453,7 @@ def test_sweep_slopes_of_a_two_thirds_law():
 def test_measured_is_read_by_name_and_written_as_a_pair():
     from figures.analysis import Measured
     from figures.measure import clean
+
     m = Measured(2.81, 0.06)
     value, err = m
     assert (m.value, m.err) == (value, err) == (2.81, 0.06) and m.measured

@@ -9,14 +9,21 @@ import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOURCE = re.compile(r"\.(py|hpp|cpp|smk|sh)$")
-DOCS = {"architecture": os.path.join(ROOT, "docs", "architecture.md"),
-        "testing": os.path.join(ROOT, "docs", "testing.md")}
+DOCS = {
+    "architecture": os.path.join(ROOT, "docs", "architecture.md"),
+    "testing": os.path.join(ROOT, "docs", "testing.md"),
+}
 
 
 def tracked():
     try:
-        out = subprocess.run(["git", "ls-files", "sim", "figures", "rules", "tests"], cwd=ROOT,
-                             capture_output=True, text=True, check=True).stdout
+        out = subprocess.run(
+            ["git", "ls-files", "sim", "figures", "rules", "tests"],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
     except (OSError, subprocess.CalledProcessError):
         pytest.skip("not a git checkout")
     return [f for f in out.split() if SOURCE.search(f) and os.path.exists(os.path.join(ROOT, f))]
@@ -55,8 +62,12 @@ def test_every_named_file_exists():
 # path of the tests.
 PATH_EDIT = re.compile(r"\bsys\.path\s*(\.\s*(insert|append|extend)\s*\(|\+=|\[)")
 # The layer that reads and measures run files: it imports nothing from the workflow (rules/).
-MEASURING = ("figures.runs", "figures.checks_profiles", "figures.checks_collisions",
-             "figures.reduce")
+MEASURING = (
+    "figures.runs",
+    "figures.checks_profiles",
+    "figures.checks_collisions",
+    "figures.reduce",
+)
 
 
 def python_files(*folders, ext=(".py",)):
@@ -70,7 +81,8 @@ def python_files(*folders, ext=(".py",)):
 def test_nothing_edits_the_import_path():
     found = []
     for path in python_files("figures", "rules", "tests", ext=(".py", ".smk")) + [
-            os.path.join(ROOT, "Snakefile")]:
+        os.path.join(ROOT, "Snakefile")
+    ]:
         with open(path) as f:
             for k, line in enumerate(f, 1):
                 if PATH_EDIT.search(line):
@@ -87,6 +99,7 @@ def project_imports():
     """{module: the modules of figures and rules it imports}, read from the source (ast): a
     `from P import x` counts as P.x when P/x.py exists, else as P."""
     import ast
+
     files = {module_name(p): p for p in python_files("figures", "rules")}
     graph = {}
     for mod, path in files.items():
@@ -100,10 +113,11 @@ def project_imports():
             elif isinstance(node, ast.ImportFrom):
                 base = node.module or ""
                 if node.level:
-                    parts = package.split(".")[:len(package.split(".")) - node.level + 1]
+                    parts = package.split(".")[: len(package.split(".")) - node.level + 1]
                     base = ".".join(parts + ([base] if base else []))
-                names = [f"{base}.{a.name}" if f"{base}.{a.name}" in files else base
-                         for a in node.names]
+                names = [
+                    f"{base}.{a.name}" if f"{base}.{a.name}" in files else base for a in node.names
+                ]
             else:
                 continue
             found |= {n for n in names if n.split(".")[0] in ("figures", "rules")}
@@ -136,8 +150,13 @@ def test_the_analysis_package_imports_nothing_of_the_workflow_or_the_figures():
 def test_no_import_cycle_between_rules_and_figures():
     """What rules/ imports of figures/ (the cost model, the scene) imports nothing of rules/."""
     graph = project_imports()
-    used = {d for m, deps in graph.items() if m.startswith("rules") for d in deps
-            if d.startswith("figures")}
+    used = {
+        d
+        for m, deps in graph.items()
+        if m.startswith("rules")
+        for d in deps
+        if d.startswith("figures")
+    }
     assert used, "rules/ is expected to use the analysis package (rules/cluster.py)"
     back = sorted(m for m in reached(graph, used) if m.startswith("rules"))
     assert not back, f"figures modules used by rules/ import {back}"

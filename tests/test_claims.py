@@ -53,9 +53,9 @@ def test_every_claim_has_a_rule_and_an_experiment():
 
 def test_shared_rule():
     """equal: |a - b| <= max(3 sigma, 0.12); the verdict of several parts."""
-    assert claims.equal(2.0, 0.01, 2.1, 0.01)          # inside the resolution
-    assert not claims.equal(2.0, 0.01, 2.2, 0.01)      # beyond it and beyond 3 sigma
-    assert claims.equal(2.0, 0.1, 2.4, 0.1)            # within 3 sqrt(2) 0.1 = 0.42
+    assert claims.equal(2.0, 0.01, 2.1, 0.01)  # inside the resolution
+    assert not claims.equal(2.0, 0.01, 2.2, 0.01)  # beyond it and beyond 3 sigma
+    assert claims.equal(2.0, 0.1, 2.4, 0.1)  # within 3 sqrt(2) 0.1 = 0.42
     assert claims.combine([claims.SUPPORTED, claims.CONTRADICTED]) == claims.CONTRADICTED
     assert claims.combine([claims.SUPPORTED, claims.NOT_RUN]) == claims.SUPPORTED
     assert claims.combine([claims.UNRESOLVED, claims.SUPPORTED]) == claims.UNRESOLVED
@@ -66,6 +66,7 @@ def test_order_command_line_reports_every_region(capsys):
     """figures/order.py's command line: the ordered fraction of the monodisperse 3D column and of
     each of its regions, one line each, fractions in [0, 1]."""
     from figures import order
+
     path = os.path.join(DATA, "spheres3d_mono_s1.h5")
     order.main([path])
     lines = capsys.readouterr().out.splitlines()
@@ -79,11 +80,12 @@ def test_tail_rules():
     else not resolved; seeds_to_decide: the seeds that shrink the error below the distance / 3;
     narrow_3d: 8a 3D chutes only (spheres in 2D are thin in z but not 3D chutes)."""
     from figures.claims_rules import narrow_3d, seeds_to_decide, tail_verdict
+
     assert tail_verdict(4.0, 0.5) == claims.SUPPORTED
     assert tail_verdict(3.0, 0.1) == claims.CONTRADICTED
     assert tail_verdict(3.7, 0.1) == claims.UNRESOLVED
     assert tail_verdict(1.0, 0.1, (1.4, 1.6)) == claims.CONTRADICTED
-    assert seeds_to_decide(3.6, 0.1) == 3                   # (3 * 0.1 / 0.2)^2 = 2.25
+    assert seeds_to_decide(3.6, 0.1) == 3  # (3 * 0.1 / 0.2)^2 = 2.25
     box = lambda x, z: dict(D=3, box=[x, 400.0, z])  # noqa: E731
     assert narrow_3d("spheres3d_mono", box(8.0, 8.0))
     assert not narrow_3d("spheres3d_poly15", box(16.0, 16.0))
@@ -94,6 +96,7 @@ def test_restitution_reads_seed_1_of_the_like_for_like_baseline():
     """The constant-mu runs are set against seed 1 of claim_eq2tc (Eq. 2, TC, 750 time units),
     not against the committed runs, which stay beside."""
     from figures import claims_experiments as ce
+
     run = "spheres2d_poly15"
     r = ce.restitution(DATA, None)
     with ce.one_seed(ce.variant_dir(DATA, ce.BASELINE), run) as d:
@@ -107,6 +110,7 @@ def test_kurtosis_profile_share_is_a_fraction_of_the_variance():
     """The share of the glass's v_y variance carried by the x-profile of the mean v_y: in (0, 1)."""
     from figures import claims_committed as cc_
     from figures import checks_profiles as cp
+
     run = "spheres3d_poly15"
     share = cc_.profile_share(DATA, run, cp.glass_y(cp.profile(DATA, run)))
     assert 0.0 < share < 1.0
@@ -117,6 +121,7 @@ def test_profile_share_of_a_known_profile(tmp_path):
     mean carries none; heights outside the zone are left out."""
     import h5py
     from figures import claims_committed as cc_
+
     with h5py.File(tmp_path / "r_s1.h5", "w") as f:
         g = f.create_group("observers/width")
         g["heights"] = [10.0, 50.0]

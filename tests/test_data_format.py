@@ -69,13 +69,19 @@ times = [15.0, 20.0]
 def run(tmp_path_factory):
     """Path of the run's HDF5 file (its sidecar beside it)."""
     if not CHUTE.is_file():
-        pytest.skip(f"{CHUTE} is missing: build it with "
-                    "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2`")
+        pytest.skip(
+            f"{CHUTE} is missing: build it with "
+            "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2`"
+        )
     d = tmp_path_factory.mktemp("format")
     (d / "scene.toml").write_text(SCENE)
     out = d / "run.h5"
-    proc = subprocess.run([str(CHUTE), "run", str(d / "scene.toml"), "-o", str(out), "--quiet"],
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [str(CHUTE), "run", str(d / "scene.toml"), "-o", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 0, f"chute run failed ({proc.returncode}): {proc.stderr}"
     return out
 
@@ -99,8 +105,11 @@ def test_format_is_the_layout_version(h5):
 
 
 def test_files_without_format_tell_their_version_by_content(tmp_path):
-    cases = {1: {}, 2: {"overlapping_collisions": 0}, 3: {"overlapping_collisions": 0,
-                                                          "sieve_waiting_max": 0}}
+    cases = {
+        1: {},
+        2: {"overlapping_collisions": 0},
+        3: {"overlapping_collisions": 0, "sieve_waiting_max": 0},
+    }
     for version, attrs in cases.items():
         with h5py.File(tmp_path / f"v{version}.h5", "w") as f:
             f.create_group("run").attrs.update(attrs)
@@ -109,19 +118,32 @@ def test_files_without_format_tell_their_version_by_content(tmp_path):
 
 def test_histogram_axes_point_to_their_scales(h5):
     g = f"/{CT}"
-    assert scale_names(h5[f"{CT}/low/tau_log_counts"]) == [[f"{g}/block_centres"],
-                                                           [f"{g}/tau_log_centres"]]
+    assert scale_names(h5[f"{CT}/low/tau_log_counts"]) == [
+        [f"{g}/block_centres"],
+        [f"{g}/tau_log_centres"],
+    ]
     assert scale_names(h5[f"{CT}/low/tau_impulse_counts"]) == [
-        [f"{g}/block_centres"], [f"{g}/tau_log_centres"], [f"{g}/impulse_centres"]]
+        [f"{g}/block_centres"],
+        [f"{g}/tau_log_centres"],
+        [f"{g}/impulse_centres"],
+    ]
     assert scale_names(h5[f"{CT}/low/cutoff_tau_counts"]) == [
-        [f"{g}/cutoffs"], [f"{g}/block_centres"], [f"{g}/tau_log_centres"]]
+        [f"{g}/cutoffs"],
+        [f"{g}/block_centres"],
+        [f"{g}/tau_log_centres"],
+    ]
     assert scale_names(h5[f"{CT}/low/tau_lin_overflow"]) == [[f"{g}/block_centres"]]
     p = "/observers/profiles"
     assert scale_names(h5[f"{p}/velocity"]) == [[f"{p}/y"], [f"{p}/component_a"]]
-    assert scale_names(h5[f"{p}/pressure"]) == [[f"{p}/y"], [f"{p}/component_a"],
-                                                [f"{p}/component_b"]]
-    assert scale_names(h5["observers/width/pxy"]) == [["/observers/width/heights"],
-                                                      ["/observers/width/x"]]
+    assert scale_names(h5[f"{p}/pressure"]) == [
+        [f"{p}/y"],
+        [f"{p}/component_a"],
+        [f"{p}/component_b"],
+    ]
+    assert scale_names(h5["observers/width/pxy"]) == [
+        ["/observers/width/heights"],
+        ["/observers/width/x"],
+    ]
     for name in ("tau_log_centres", "block_centres", "cutoffs", "tau_log_edges"):
         assert h5py.h5ds.is_scale(h5[f"{CT}/{name}"].id), name
         assert h5[f"{CT}/{name}"].attrs["NAME"].decode() == name
@@ -139,8 +161,9 @@ def test_collision_time_datasets_carry_meaning(h5):
     region = h5[f"{CT}/low"]
     missing = [k for k in region if not region[k].attrs.get("meaning")]
     assert not missing, f"no meaning on {missing}"
-    shared = [k for k, v in h5[CT].items()
-              if isinstance(v, h5py.Dataset) and not v.attrs.get("meaning")]
+    shared = [
+        k for k, v in h5[CT].items() if isinstance(v, h5py.Dataset) and not v.attrs.get("meaning")
+    ]
     assert not shared, f"no meaning on {shared}"
 
 
@@ -150,25 +173,30 @@ def test_reduce_keeps_format_and_scales(run, tmp_path):
     with h5py.File(out, "r") as f:
         assert f.attrs["format"] == FORMAT
         g = f"/{CT}"
-        assert scale_names(f[f"{CT}/low/tau_log_counts"]) == [[f"{g}/block_centres"],
-                                                              [f"{g}/tau_log_centres"]]
+        assert scale_names(f[f"{CT}/low/tau_log_counts"]) == [
+            [f"{g}/block_centres"],
+            [f"{g}/tau_log_centres"],
+        ]
         # summed over the blocks: the block axis is gone
-        assert scale_names(f[f"{CT}/low/tau_impulse_counts"]) == [[f"{g}/tau_log_centres"],
-                                                                  [f"{g}/impulse_centres"]]
+        assert scale_names(f[f"{CT}/low/tau_impulse_counts"]) == [
+            [f"{g}/tau_log_centres"],
+            [f"{g}/impulse_centres"],
+        ]
         assert scale_names(f["observers/width/vy"])[0] == ["/observers/width/heights"]
         assert "velocity_xyz" not in f["snapshot"]
     assert runs.info(str(tmp_path), "reduced")["format"] == FORMAT
 
 
-@pytest.mark.skipif(importlib.util.find_spec("h5netcdf") is None,
-                    reason="h5netcdf is not installed (Debian: python3-h5netcdf)")
+@pytest.mark.skipif(
+    importlib.util.find_spec("h5netcdf") is None,
+    reason="h5netcdf is not installed (Debian: python3-h5netcdf)",
+)
 def test_netcdf_reader_sees_labelled_axes(run):
     import h5netcdf
 
     with h5netcdf.File(run, "r", phony_dims="sort") as f:
         region = f.groups["observers"].groups["collision_times"].groups["low"]
-        assert region.variables["tau_log_counts"].dimensions == ("block_centres",
-                                                                 "tau_log_centres")
+        assert region.variables["tau_log_counts"].dimensions == ("block_centres", "tau_log_centres")
         width = f.groups["observers"].groups["width"]
         assert width.variables["vy"].dimensions == ("heights", "x")
         profiles = f.groups["observers"].groups["profiles"]
@@ -179,20 +207,22 @@ def test_netcdf_reader_sees_labelled_axes(run):
 def test_xarray_opens_labelled_axes(run):
     import xarray as xr
 
-    with xr.open_dataset(run, engine="h5netcdf", group="observers/width",
-                         phony_dims="sort") as ds:
+    with xr.open_dataset(run, engine="h5netcdf", group="observers/width", phony_dims="sort") as ds:
         assert ds["vy"].dims == ("heights", "x")
         np.testing.assert_array_equal(ds["heights"].values, ds["vy"]["heights"].values)
-    with xr.open_dataset(run, engine="h5netcdf", group="observers/collision_times/low",
-                         phony_dims="sort") as ds:
+    with xr.open_dataset(
+        run, engine="h5netcdf", group="observers/collision_times/low", phony_dims="sort"
+    ) as ds:
         assert ds["tau_log_counts"].dims == ("block_centres", "tau_log_centres")
         centres = ds["tau_log_counts"]["tau_log_centres"].values  # the axis, through the counts
         assert len(centres) == ds["tau_log_counts"].shape[1] and np.all(np.diff(centres) > 0)
 
 
-@pytest.mark.skipif(importlib.util.find_spec("meshio") is None,
-                    reason="meshio is not installed: the XDMF sidecar test needs python3-meshio "
-                           "(envs/debian-packages.txt)")
+@pytest.mark.skipif(
+    importlib.util.find_spec("meshio") is None,
+    reason="meshio is not installed: the XDMF sidecar test needs python3-meshio "
+    "(envs/debian-packages.txt)",
+)
 def test_meshio_reads_the_sidecar(run, h5):
     import meshio
 

@@ -62,4 +62,4 @@ def test_inside_finds_a_band_crossed_between_two_points():
     # [2.75, 2.87] is crossed inside the one segment, at 10^0.375 and 10^0.675
     spans = flux.inside(series([(1, 2.6), (10, 3.0)]), "x", 2.75, 2.87)
     assert len(spans) == 1
-    assert spans[0][0] == pytest.approx(10 ** 0.375) and spans[0][1] == pytest.approx(10 ** 0.675)
+    assert spans[0][0] == pytest.approx(10**0.375) and spans[0][1] == pytest.approx(10**0.675)

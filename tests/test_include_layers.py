@@ -50,7 +50,7 @@ def file_cycle(graph):
             if g not in graph:
                 continue
             if state.get(g) == 1:
-                return stack[stack.index(g):] + [g]
+                return stack[stack.index(g) :] + [g]
             if g not in state:
                 found = visit(g)
                 if found:
@@ -79,8 +79,9 @@ def test_no_file_includes_itself():
 
 def test_the_check_sees_a_cycle():
     graph = {"core/a.hpp": ["effects/b.hpp"], "effects/b.hpp": ["core/a.hpp"]}
-    assert layer_violations(graph) == ["core/a.hpp -> effects/b.hpp (core/ may not include "
-                                       "effects/)"]
+    assert layer_violations(graph) == [
+        "core/a.hpp -> effects/b.hpp (core/ may not include " "effects/)"
+    ]
     assert file_cycle(graph) == ["core/a.hpp", "effects/b.hpp", "core/a.hpp"]
 
 

@@ -23,11 +23,17 @@ SCENE = ROOT / "sim" / "scenes" / "tests" / "chute_observed_3d.toml"
 def run(tmp_path_factory):
     """Path of the HDF5 file of one run of the scene."""
     if not CHUTE.is_file():
-        pytest.skip(f"{CHUTE} is missing: build it with "
-                    "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2`")
+        pytest.skip(
+            f"{CHUTE} is missing: build it with "
+            "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2`"
+        )
     out = tmp_path_factory.mktemp("observed") / "chute_observed.h5"
-    proc = subprocess.run([str(CHUTE), "run", str(SCENE), "-o", str(out), "--quiet"],
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [str(CHUTE), "run", str(SCENE), "-o", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 0, f"chute run failed ({proc.returncode}): {proc.stderr}"
     return out
 
@@ -62,11 +68,16 @@ def free_fall_slabs(h5):
     return sel, y_fast, y_reentry
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "physics of the scene, not free fall: the lossy side walls (loss = 0.1 of v_y per hit) brake "
-    "the falling grains. Measured (sieve p = 0.7) mean acceleration_y = -0.863 g (fit of u_y^2/2: "
-    "-0.873 g) over y = 45..105 a (31 slabs, phi 0.10..0.20); the same run with reflecting side "
-    "walls gives -1.038 g"))
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "physics of the scene, not free fall: the lossy side walls (loss = 0.1 of v_y per hit) "
+        "brake the falling grains. Measured (sieve p = 0.7) mean acceleration_y = -0.863 g (fit "
+        "of u_y^2/2: -0.873 g) over y = 45..105 a (31 slabs, phi 0.10..0.20); the same run with "
+        "reflecting side "
+        "walls gives -1.038 g"
+    ),
+)
 def test_free_fall_acceleration_near_minus_g(h5, scene):
     p = h5["/observers/profiles"]
     y, acc, vy = p["y"][:], p["acceleration_y"][:], p["velocity"][:, 1]
@@ -79,7 +90,8 @@ def test_free_fall_acceleration_near_minus_g(h5, scene):
     assert abs(a_mean / g + 1.0) <= 0.05, (
         f"free-fall acceleration {a_mean:.4f} g (fit of u^2/2: {a_fit:.4f} g) over "
         f"y = {y[sel].min():.0f}..{y[sel].max():.0f} a ({sel.sum()} slabs, phi "
-        f"{p['phi'][:][sel].min():.3f}..{p['phi'][:][sel].max():.3f}), expected -1 +- 0.05")
+        f"{p['phi'][:][sel].min():.3f}..{p['phi'][:][sel].max():.3f}), expected -1 +- 0.05"
+    )
 
 
 def face_momenta_y(h5):
@@ -95,8 +107,9 @@ def test_faces_carry_the_weight(h5, scene):
     in_box = float(h5["/state/mass"][:].sum()) * T - float(run["sieve_waiting_mass_time"])
     load = g * in_box - float(run["sieve_feed_momentum"])
     ratio = sum(face_momenta_y(h5).values()) / load
-    assert abs(ratio + 1.0) <= 0.03, (
-        f"faces took {ratio:.4f} of the weight in the box plus the feed (expected -1 within 3%)")
+    assert (
+        abs(ratio + 1.0) <= 0.03
+    ), f"faces took {ratio:.4f} of the weight in the box plus the feed (expected -1 within 3%)"
 
 
 def test_side_walls_carry_most_of_the_weight(h5):
@@ -117,7 +130,8 @@ def test_dense_column_packing_fraction(h5):
     phi_core = float(phi[core].mean())
     assert 0.5 <= phi_core <= 0.7, (
         f"phi in the column core (y = {y[core].min():.0f}..{y[core].max():.0f} a) "
-        f"= {phi_core:.4f}, expected in [0.5, 0.7]")
+        f"= {phi_core:.4f}, expected in [0.5, 0.7]"
+    )
 
 
 def test_every_observer_dataset_has_units(h5):
@@ -139,8 +153,9 @@ def test_every_observer_dataset_has_units(h5):
 def test_collision_time_regions(h5):
     ct = h5["/observers/collision_times"]
     col = ct["column"]
-    total = sum(int(col[k][:].sum()) for k in ("tau_log_counts", "tau_log_underflow",
-                                               "tau_log_overflow"))
+    total = sum(
+        int(col[k][:].sum()) for k in ("tau_log_counts", "tau_log_underflow", "tau_log_overflow")
+    )
     assert total > 0, "no collision intervals counted in the column region"
     # the logarithmic and the linear tau histograms count the same intervals
     lin = int(col["tau_lin_counts"][:].sum()) + int(col["tau_lin_overflow"][:].sum())

@@ -16,8 +16,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SMOKE = os.path.join(ROOT, "results", "smoke")
 FIGS = ["fig1", "fig2", "fig3", "fig4", "fig5"]
 
-pytestmark = pytest.mark.skipif(not os.path.isdir(os.path.join(SMOKE, "numbers")),
-                                reason="results/smoke/ not made: run the smoke workflow first")
+pytestmark = pytest.mark.skipif(
+    not os.path.isdir(os.path.join(SMOKE, "numbers")),
+    reason="results/smoke/ not made: run the smoke workflow first",
+)
 
 
 def reduced():

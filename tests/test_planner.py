@@ -44,7 +44,7 @@ def test_error_fit_recovers_synthetic_coefficients():
     rng = np.random.default_rng(3)
     A, B = 0.4, 0.01
     T = np.array([1.5, 5, 15, 50, 150])
-    rms = np.sqrt(A / T + B ** 2) * np.exp(rng.normal(0, 0.05, len(T)))
+    rms = np.sqrt(A / T + B**2) * np.exp(rng.normal(0, 0.05, len(T)))
     errs = {t: (r, 0.0, 0.0, 4) for t, r in zip(T, rms)}
     a, b = cost.fit_error(errs)
     assert a == pytest.approx(A, rel=0.15)
@@ -78,17 +78,23 @@ def test_held_out_wall_time_is_predicted(study, point):
 # 2026-12-17, the sieve's waiting line; the earlier record missed alpha and the wall share).
 ERROR_MISSES = {
     "alpha": "predicted rms 0.56 against 0.20 measured (factor 2.8): the floor B = 0.53 comes from "
-             "T = 15 and 50 having alike rms errors (0.76, 0.67), while at T = 150 the four seeds "
-             "lie close to the reference",
+    "T = 15 and 50 having alike rms errors (0.76, 0.67), while at T = 150 the four seeds "
+    "lie close to the reference",
     "phi": "predicted rms 3.2e-4 against 9.9e-4 measured (factor 0.32): the glass is still ageing; "
-           "the rms error falls from 3.5e-3 at T = 15 to 4.7e-4 at T = 50 and rises again to "
-           "9.9e-4 at T = 150, so it does not follow A/T + B^2 at these lengths",
+    "the rms error falls from 3.5e-3 at T = 15 to 4.7e-4 at T = 50 and rises again to "
+    "9.9e-4 at T = 150, so it does not follow A/T + B^2 at these lengths",
 }
 
 
-@pytest.mark.parametrize("key", [
-    pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=ERROR_MISSES[k]))
-    if k in ERROR_MISSES else k for k in ("alpha", "phi", "wall")])
+@pytest.mark.parametrize(
+    "key",
+    [
+        pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=ERROR_MISSES[k]))
+        if k in ERROR_MISSES
+        else k
+        for k in ("alpha", "phi", "wall")
+    ],
+)
 def test_held_out_length_error_is_predicted(study, key):
     em = cost.ErrorModel(study, cost.fitted_runs(study))
     T = max(design.LENGTHS_DISKS)
@@ -98,8 +104,9 @@ def test_held_out_length_error_is_predicted(study, key):
 
 
 def plan(*args):
-    return subprocess.run([sys.executable, "-m", "figures.plan", *args], cwd=ROOT,
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "figures.plan", *args], cwd=ROOT, capture_output=True, text=True
+    )
 
 
 def test_planner_plans_the_paper_scene():
@@ -121,12 +128,15 @@ def test_planner_plans_the_paper_scene():
     assert text.returncode == 0 and "needs T =" in text.stdout and "floor" in text.stdout
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--target", "alpha"], "give RESULT=ERROR"),
-    (["--target", "beta=0.1"], "give RESULT=ERROR"),
-    (["--target", "alpha=-1"], "must be > 0"),
-    (["--target", "alpha=x"], "is not a number"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--target", "alpha"], "give RESULT=ERROR"),
+        (["--target", "beta=0.1"], "give RESULT=ERROR"),
+        (["--target", "alpha=-1"], "must be > 0"),
+        (["--target", "alpha=x"], "is not a number"),
+    ],
+)
 def test_planner_refuses_bad_targets(args, message):
     r = plan(SCENE, *args)
     assert r.returncode == 2 and message in r.stderr
@@ -139,8 +149,17 @@ def test_planner_refuses_a_missing_scene(tmp_path):
 
 def test_events_per_grain_of_other_chutes_come_from_the_committed_runs(study):
     cm = cost.CostModel(study, study["runs"])
-    sc = dict(D=3, grains=10800, width=16.0, height=400.0, depth=16.0, p=0.1,
-              polydispersity=0.15, duration=0.0, warmup=0.0)
+    sc = dict(
+        D=3,
+        grains=10800,
+        width=16.0,
+        height=400.0,
+        depth=16.0,
+        p=0.1,
+        polydispersity=0.15,
+        duration=0.0,
+        warmup=0.0,
+    )
     long = [r["nu"] for r in study["long_nu"] if r["name"].startswith("spheres3d_poly15")]
     nu, notes = cm.nu_scene(study, sc)
     assert nu == pytest.approx(np.mean(long)) and not notes
@@ -168,6 +187,7 @@ def test_planner_gives_no_length_where_the_error_model_fails(study):
 def test_planner_reads_the_resolved_scene(tmp_path):
     # the simulator's defaults (chute check), not the planner's: no polydispersity key is 0
     from figures import plan as planner
+
     if not os.path.exists(planner.CHUTE):
         pytest.skip("build/bin/chute not built")
     assert planner.scene_summary(SCENE)["polydispersity"] == 0.15

@@ -16,8 +16,9 @@ SHAPE = 1.0 - 0.2 * ((X - 8.0) / 8.0) ** 2
 def test_plug_levels_fixed_by_the_flux_are_not_a_shape_difference(monkeypatch):
     # the same shape at four heights, levels 5.5 ... 5.8 (as phi v_y = const makes them)
     levels = {50.0: -5.5, 100.0: -5.6, 150.0: -5.7, 200.0: -5.8}
-    monkeypatch.setattr(cp, "width_profile",
-                        lambda d, run, h: (X, levels[h] * SHAPE, np.full(X.shape, 0.01)))
+    monkeypatch.setattr(
+        cp, "width_profile", lambda d, run, h: (X, levels[h] * SHAPE, np.full(X.shape, 0.01))
+    )
     assert cp.plug_chi2("d", "run") == pytest.approx(0.0, abs=1e-20)
     assert cp.plug_chi2("d", "run", normalised=False) > 100
 
@@ -26,6 +27,7 @@ def test_plug_shapes_that_differ_fail(monkeypatch):
     def profile(d, run, h):
         bend = 0.2 if h < 120 else 0.4  # two shapes
         return X, -5.0 * (1.0 - bend * ((X - 8.0) / 8.0) ** 2), np.full(X.shape, 0.01)
+
     monkeypatch.setattr(cp, "width_profile", profile)
     assert cp.plug_chi2("d", "run") > 3
 
@@ -42,10 +44,22 @@ def synthetic_column():
     vel[:, 1] = vy
     pres = np.zeros((y.size, 3, 3))
     pres[:, 1, 1] = pyy
-    return dict(y=(y, nan), phi=(phi, nan), velocity=(vel, nan), pressure=(pres, nan), D=3,
-                box=[16.0, 400.0, 16.0], info=dict(scene=Scene.from_table(dict(
+    return dict(
+        y=(y, nan),
+        phi=(phi, nan),
+        velocity=(vel, nan),
+        pressure=(pres, nan),
+        D=3,
+        box=[16.0, 400.0, 16.0],
+        info=dict(
+            scene=Scene.from_table(
+                dict(
                     box=dict(size=[16.0, 400.0, 16.0]),
-                    grains=dict(count=10000, polydispersity=0.15)))))
+                    grains=dict(count=10000, polydispersity=0.15),
+                )
+            )
+        ),
+    )
 
 
 def test_top_load_is_the_momentum_flux_given_up_at_the_column():

@@ -14,8 +14,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def git(*args):
-    return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True,
-                          check=True).stdout.strip()
+    return subprocess.run(
+        ["git", *args], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout.strip()
 
 
 def provenance(*args):
@@ -37,8 +38,22 @@ def test_record_names_the_code_and_every_run_read(tmp_path):
     b = tiny_run(tmp_path / "disks_poly15_s2.h5", b"0123456789ab")
     c = tiny_run(tmp_path / "disks_mono_s1.h5")
     out = tmp_path / "numbers" / "provenance_fig4.json"
-    provenance("record", "--figure", "fig4", "--scale", "smoke", "--variant", "mu09",
-               "--label", "scale: smoke", "--out", str(out), a, b, c)
+    provenance(
+        "record",
+        "--figure",
+        "fig4",
+        "--scale",
+        "smoke",
+        "--variant",
+        "mu09",
+        "--label",
+        "scale: smoke",
+        "--out",
+        str(out),
+        a,
+        b,
+        c,
+    )
     rec = json.loads(out.read_text())
     assert rec["figure"] == "fig4" and rec["scale"] == "smoke" and rec["variant"] == "mu09"
     assert rec["label"] == "scale: smoke"
@@ -56,11 +71,22 @@ def test_record_without_variant_and_the_figure_footer(tmp_path):
     numbers = tmp_path / "fig2.json"
     numbers.write_text("{}")
     run = tiny_run(tmp_path / "spheres3d_poly15_s1.h5", "feed")
-    provenance("record", "--figure", "fig2", "--scale", "long", "--label", "committed long runs",
-               "--out", str(tmp_path / "provenance_fig2.json"), run)
+    provenance(
+        "record",
+        "--figure",
+        "fig2",
+        "--scale",
+        "long",
+        "--label",
+        "committed long runs",
+        "--out",
+        str(tmp_path / "provenance_fig2.json"),
+        run,
+    )
     rec = json.loads((tmp_path / "provenance_fig2.json").read_text())
     assert rec["variant"] == ""
     from figures import style
+
     label = style.source(str(numbers))
     assert label.startswith("committed long runs (") and rec["describe"] in label
     assert style.source(str(tmp_path / "fig9.json")) is None
@@ -71,8 +97,17 @@ def test_figure_macros_and_setup_input(tmp_path):
     setup.write_text("\\newcommand{\\scalename}{smoke}")
     out = tmp_path / "figures.tex"
     for _ in range(2):  # a second call leaves setup.tex as it is
-        provenance("tex", "--figures", "../results/committed/figures/", "--label",
-                   "committed long runs", "--setup", str(setup), "--out", str(out))
+        provenance(
+            "tex",
+            "--figures",
+            "../results/committed/figures/",
+            "--label",
+            "committed long runs",
+            "--setup",
+            str(setup),
+            "--out",
+            str(out),
+        )
     text = out.read_text()
     assert "\\newcommand{\\figfile}[1]{../results/committed/figures/#1}" in text
     assert "\\newcommand{\\figlabel}{committed long runs}" in text
@@ -100,7 +135,7 @@ def pdf_string(raw):
                 out.append(int(m.group(1), 8) & 0xFF)
                 i += len(m.group(0))
                 continue
-            nxt = raw[i + 1:i + 2]
+            nxt = raw[i + 1 : i + 2]
             out += {b"n": b"\n", b"r": b"\r", b"t": b"\t"}.get(nxt, nxt)
             i += 2
             continue
@@ -119,9 +154,13 @@ def info(pdf, key):
 PDF = os.path.join(ROOT, "paper", "main.pdf")
 
 
-@pytest.mark.skipif(not (os.path.isfile(PDF) and os.path.isfile(
-    os.path.join(ROOT, "paper", "generated", "pdfinfo.tex"))),
-    reason="paper/main.pdf not built by the workflow: run the smoke workflow first")
+@pytest.mark.skipif(
+    not (
+        os.path.isfile(PDF)
+        and os.path.isfile(os.path.join(ROOT, "paper", "generated", "pdfinfo.tex"))
+    ),
+    reason="paper/main.pdf not built by the workflow: run the smoke workflow first",
+)
 def test_article_pdf_metadata():
     with open(PDF, "rb") as f:
         pdf = f.read()
@@ -130,5 +169,5 @@ def test_article_pdf_metadata():
     assert info(pdf, "ChuteDescribe")
     # the Info dictionary itself (the one with ChuteCommit) has no date: the PDF is reproducible
     start = pdf.index(b"/ChuteCommit")
-    body = pdf[pdf.rindex(b"<<", 0, start):pdf.index(b">>", start)]
+    body = pdf[pdf.rindex(b"<<", 0, start) : pdf.index(b">>", start)]
     assert b"/CreationDate" not in body and b"/ModDate" not in body

@@ -26,20 +26,24 @@ MIN_SEEDS = 5
 @pytest.fixture(scope="module")
 def measured():
     """Every figure's numbers on each rule's committed runs, measured once per rule."""
+
     def get(rule):
         if rule not in _MEASURED:
             _MEASURED[rule] = readings(os.path.join(ROOT, DATA[rule]))
         return _MEASURED[rule]
+
     return get
 
 
 @pytest.fixture(scope="module")
 def intervals():
     """The headline readings' seed intervals on each rule's committed runs, once per rule."""
+
     def get(rule):
         if rule not in _SEEDS:
             _SEEDS[rule] = seeds.measure_seeds(os.path.join(ROOT, DATA[rule]))
         return _SEEDS[rule]
+
     return get
 
 
@@ -59,15 +63,18 @@ def test_published_number_reproduces(measured, intervals, rule, key):
         assert iv["verdict"] == "reproduced", (
             f"{key}: mean {iv.get('mean')} with the 95% t-interval [{iv.get('lo')}, "
             f"{iv.get('hi')}] over seeds {iv['seeds']} against the tolerance [{lo}, {hi}]: "
-            f"{iv['verdict']}")
+            f"{iv['verdict']}"
+        )
         return
     c = measured(rule).get(key)
     assert c is not None and c["measured"], f"{key}: not measured on {DATA[rule]}/"
     lo_hi = CHECKS[key]["tolerance"]
     detail = {k: v for k, v in c.items() if k not in ("published", "tolerance", "pass")}
-    assert c["pass"], (f"{key}: measured {c['value']} +- {c['err']} against the published "
-                       f"{CHECKS[key]['published']} (tolerance {lo_hi} "
-                       f"{CHECKS[key].get('rule', '')}); {detail}")
+    assert c["pass"], (
+        f"{key}: measured {c['value']} +- {c['err']} against the published "
+        f"{CHECKS[key]['published']} (tolerance {lo_hi} "
+        f"{CHECKS[key].get('rule', '')}); {detail}"
+    )
 
 
 @pytest.mark.parametrize("rule", RULES)
@@ -83,11 +90,13 @@ def test_every_row_is_described():
     for key, c in CHECKS.items():
         assert c["unit"] and c["run"] and c["err_from"] in ("seeds", "blocks", "fit"), key
         if "deviation" in c:
-            assert c["cause"] in states or (c["cause"] is None
-                                            and c["deviation"].startswith("not measured")), key
+            assert c["cause"] in states or (
+                c["cause"] is None and c["deviation"].startswith("not measured")
+            ), key
             assert any(ch.isdigit() for ch in c["deviation"]), key
     assert set(DEVIATIONS_CAPPED) == set(CAUSE_CAPPED) <= set(CHECKS)
     for key, why in DEVIATIONS_CAPPED.items():
-        assert CAUSE_CAPPED[key] in states or (CAUSE_CAPPED[key] is None
-                                               and why.startswith("not measured")), key
+        assert CAUSE_CAPPED[key] in states or (
+            CAUSE_CAPPED[key] is None and why.startswith("not measured")
+        ), key
         assert any(ch.isdigit() for ch in why), key

@@ -14,8 +14,10 @@ CHUTE = pathlib.Path(os.environ.get("CHUTE", ROOT / "build/bin/chute"))
 
 
 def test_verdicts():
-    collapse = ("chute: broken invariant: simulated time is not advancing at t = 0.000000 (more "
-                "than 1e7 events per grain per time unit: inelastic collapse)")
+    collapse = (
+        "chute: broken invariant: simulated time is not advancing at t = 0.000000 (more "
+        "than 1e7 events per grain per time unit: inelastic collapse)"
+    )
     assert run_fuzz.finding(None, "", 10).startswith("hang")
     assert run_fuzz.finding(-11, "", 10) == "crash (signal 11)"
     assert run_fuzz.finding(1, "chute: neighbour list", 10) == "status 1"

@@ -3,8 +3,7 @@ curved distribution (lognormal: the local exponent ln(x / x0) / sigma^2 + 1 rise
 
 import numpy as np
 
-from figures.analysis.running import (best_decade, decade_test, running_alpha,
-                                      window_alpha)
+from figures.analysis.running import best_decade, decade_test, running_alpha, window_alpha
 
 EDGES = 1e-8 * 10 ** (np.arange(241) / 20)
 
@@ -45,16 +44,20 @@ def test_ks_tail_bootstrap_reselects_the_cut_off():
     from figures.analysis.errors import block_bootstrap
     from figures.analysis.fits import fit_power_law_binned
     from figures.analysis.running import ks_tail_alpha
+
     rng = np.random.default_rng(7)
     g = 2 / np.sqrt(2 * np.pi)
     n, x0 = 200_000, 1e-3
     n_tail = int(round(n * g / (g + 1.5)))
     body = x0 * np.exp(rng.standard_normal(4 * n))
-    body = body[body < x0][:n - n_tail]
+    body = body[body < x0][: n - n_tail]
     b = blocks(np.concatenate([body, x0 * rng.random(n_tail) ** (-1 / 1.5)])[rng.permutation(n)])
     r = ks_tail_alpha(EDGES, b, n_boot=30)
     assert abs(r.fit.alpha - 2.5) < 3 * max(r.err, r.fit.alpha_err)
     assert r.n_finite == 30 and r.xmin_lo <= r.fit.xmin <= r.xmin_hi * (1 + 1e-9)
-    fixed = block_bootstrap(b, lambda c: fit_power_law_binned(EDGES, c, xmin=r.fit.xmin,
-                                                              xmax=r.fit.xmax).alpha, n_boot=30)
+    fixed = block_bootstrap(
+        b,
+        lambda c: fit_power_law_binned(EDGES, c, xmin=r.fit.xmin, xmax=r.fit.xmax).alpha,
+        n_boot=30,
+    )
     assert r.err >= 0.8 * fixed.err

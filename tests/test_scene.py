@@ -32,8 +32,7 @@ duration = 40.0
 """
 
 
-@pytest.mark.parametrize("form,r_max", [("uniform", 0.55), ("one-sided", 0.5),
-                                        ("gaussian", 0.65)])
+@pytest.mark.parametrize("form,r_max", [("uniform", 0.55), ("one-sided", 0.5), ("gaussian", 0.65)])
 def test_largest_radius_follows_the_form(form, r_max):
     assert largest_radius(dict(radius=0.5, polydispersity=0.1, form=form)) == pytest.approx(r_max)
     assert Scene.from_toml(SCENE.format(form=form)).r_max == pytest.approx(r_max)
@@ -49,13 +48,23 @@ def test_parameters_of_a_scene():
     assert (s.D, s.box, s.grains, s.radius, s.polydispersity) == (2, (16.0, 200.0), 500, 0.5, 0.1)
     assert (s.p, s.reentry, s.sieve, s.restitution, s.mu) == (0.25, "capped", True, "constant", 0.7)
     assert (s.g, s.warmup, s.duration) == (1.0, 10.0, 40.0)
-    assert summary(s.table) == dict(D=2, grains=500, width=16.0, height=200.0, depth=0.0, p=0.25,
-                                    polydispersity=0.1, duration=40.0, warmup=10.0)
+    assert summary(s.table) == dict(
+        D=2,
+        grains=500,
+        width=16.0,
+        height=200.0,
+        depth=0.0,
+        p=0.25,
+        polydispersity=0.1,
+        duration=40.0,
+        warmup=10.0,
+    )
 
 
 def test_grains_given_one_by_one():
     text = SCENE.split("[grains]")[0] + "".join(
-        f"[[grain]]\nposition = [{x}.0, 5.0]\nradius = {r}\n" for x, r in ((2, 0.9), (5, 1.1)))
+        f"[[grain]]\nposition = [{x}.0, 5.0]\nradius = {r}\n" for x, r in ((2, 0.9), (5, 1.1))
+    )
     s = Scene.from_toml(text)
     assert (s.form, s.grains, s.r_max, s.polydispersity) == ("given", 2, 1.1, 0.1)
     assert math.isnan(s.p) and not s.sieve  # no [walls.bottom] left: no sieve

@@ -32,8 +32,9 @@ def test_scene_is_valid_and_scaled(tmp_path, scale, run, seed):
     size, size0 = scene["box"]["size"], paper["box"]["size"]
     volume = size[0] * size[1] * (size[2] if run.startswith(("spheres3d", "sweep")) else 1)
     volume0 = size0[0] * size0[1] * (size0[2] if run.startswith(("spheres3d", "sweep")) else 1)
-    assert scene["grains"]["count"] == pytest.approx(paper["grains"]["count"] * volume / volume0,
-                                                     abs=1)
+    assert scene["grains"]["count"] == pytest.approx(
+        paper["grains"]["count"] * volume / volume0, abs=1
+    )
     assert scene["run"]["seed"] == seed
     for r in scene["observe"].get("collision_times", {}).get("region", []):
         assert 0 <= r["x"][0] < size[0] / 2 < r["x"][1] <= size[0]
@@ -58,10 +59,12 @@ def test_written_scene_reads_back_as_built(tmp_path, scale, run, seed):
 CLAIM_CASES = [("long", v, run, seed) for v, run, seed in scales.claim_runs("long")]
 
 
-@pytest.mark.parametrize("scale,variant,run,seed", CLAIM_CASES,
-                         ids=[f"{v}-{r}-s{s}" for _, v, r, s in CLAIM_CASES])
-def test_claim_variant_scene_applies_its_settings_and_overrides(tmp_path, scale, variant, run,
-                                                                seed):
+@pytest.mark.parametrize(
+    "scale,variant,run,seed", CLAIM_CASES, ids=[f"{v}-{r}-s{s}" for _, v, r, s in CLAIM_CASES]
+)
+def test_claim_variant_scene_applies_its_settings_and_overrides(
+    tmp_path, scale, variant, run, seed
+):
     # a variant's `settings` replace the scale's (size study: width, length, seeds), its `set`
     # lines land in the scene, and the result is a valid scene whose count follows the volume
     v = scales.VARIANTS[variant]
@@ -107,12 +110,20 @@ def test_reentry_rule_reaches_every_run_of_the_capped_variant(tmp_path, scale):
     assert "walls.bottom.reentry=capped" in rule
     for run in runs:
         s = scales.settings(run, scale, 1, "capped")
-        assert s["set"][:len(rule)] == rule
+        assert s["set"][: len(rule)] == rule
         assert scales.settings(run, scale, 1)["set"] == scales.REENTRY_RULES[scales.REENTRY["main"]]
     run = runs[0]
     path = tmp_path / "scene.toml"
-    scenes.main(["scenes.py", run, scale, "1", str(path),
-                 json.dumps(scales.settings(run, scale, 1, "capped"))])
+    scenes.main(
+        [
+            "scenes.py",
+            run,
+            scale,
+            "1",
+            str(path),
+            json.dumps(scales.settings(run, scale, 1, "capped")),
+        ]
+    )
     bottom = tomllib.loads(path.read_text())["walls"]["bottom"]
     assert bottom["reentry"] == "capped" and bottom["entry_depth"] == 7.0
     if not os.path.exists(CHUTE):

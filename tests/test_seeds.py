@@ -36,10 +36,17 @@ def test_unmeasured_seeds_are_left_out_and_one_seed_gives_no_interval():
     assert "lo" not in one and seeds.verdict("phi_glass_poly15", one) == "not measured"
 
 
-@pytest.mark.parametrize("lo,hi,expected", [
-    ("in", "in", "reproduced"), ("below", "below", "not reproduced"),
-    ("above", "above", "not reproduced"), ("below", "in", "not settled"),
-    ("in", "above", "not settled"), ("below", "above", "not settled")])
+@pytest.mark.parametrize(
+    "lo,hi,expected",
+    [
+        ("in", "in", "reproduced"),
+        ("below", "below", "not reproduced"),
+        ("above", "above", "not reproduced"),
+        ("below", "in", "not settled"),
+        ("in", "above", "not settled"),
+        ("below", "above", "not settled"),
+    ],
+)
 def test_verdict_reads_the_interval_against_the_bounds(lo, hi, expected):
     a, b = CHECKS["phi_glass_poly15"]["tolerance"]
     at = dict(below=a - 0.01, above=b + 0.01, **{"in": 0.5 * (a + b)})

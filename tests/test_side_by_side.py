@@ -16,7 +16,8 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # sim/bench/side_by_side.py is a script of the benchmark, not a package: loaded from its path.
 _spec = importlib.util.spec_from_file_location(
-    "side_by_side", os.path.join(ROOT, "sim", "bench", "side_by_side.py"))
+    "side_by_side", os.path.join(ROOT, "sim", "bench", "side_by_side.py")
+)
 sbs = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(sbs)
 
@@ -58,13 +59,23 @@ def test_table_pairs_runs_and_takes_medians(tmp_path):
     for k in ours:
         (tmp_path / f"ours_0.5_{k}.txt").write_text(OURS.replace("4.688e+05", f"{ours[k]:.4g}"))
         (tmp_path / f"peer_0.5_{k}.txt").write_text(
-            PEER.replace("collisions 889750", f"collisions {int(peer[k])}")
-            .replace("wall 1.001784", "wall 1.0"))
+            PEER.replace("collisions 889750", f"collisions {int(peer[k])}").replace(
+                "wall 1.001784", "wall 1.0"
+            )
+        )
     (tmp_path / "ours_0.3_1.txt").write_text(OURS)  # no peer run: no row
     rows = sbs.table(str(tmp_path)).splitlines()
     assert len(rows) == 2
-    assert rows[1].split() == ["0.50", "2.5e+05", "[2e+05-3e+05]", "5e+05", "[4e+05-6e+05]",
-                               "0.5", "[0.417-0.6]", "3"]
+    assert rows[1].split() == [
+        "0.50",
+        "2.5e+05",
+        "[2e+05-3e+05]",
+        "5e+05",
+        "[4e+05-6e+05]",
+        "0.5",
+        "[0.417-0.6]",
+        "3",
+    ]
 
 
 def test_scene_has_the_packing_fraction_and_the_benchmark_growth():
@@ -72,8 +83,7 @@ def test_scene_has_the_packing_fraction_and_the_benchmark_growth():
     L = s["box"]["size"]
     assert L[0] == L[1] == L[2]
     assert 32000 * 4 / 3 * math.pi / L[0] ** 3 == pytest.approx(0.58, rel=1e-14)
-    assert s["grains"] == {"count": 32000, "radius": 1.0, "placement": "grow",
-                           "growth_rate": 0.02}
+    assert s["grains"] == {"count": 32000, "radius": 1.0, "placement": "grow", "growth_rate": 0.02}
     assert all(s["walls"][a]["type"] == "periodic" for a in "xyz")
     assert s["run"]["warmup"] == s["run"]["duration"] == 0.0
 

@@ -22,8 +22,10 @@ import pytest
 from scipy.stats import norm
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FILES = sorted(glob.glob(os.path.join(ROOT, "paper", "data", "*.h5"))
-               + glob.glob(os.path.join(ROOT, "paper", "data", "capped", "*.h5")))
+FILES = sorted(
+    glob.glob(os.path.join(ROOT, "paper", "data", "*.h5"))
+    + glob.glob(os.path.join(ROOT, "paper", "data", "capped", "*.h5"))
+)
 LEVEL = 0.01
 
 
@@ -45,8 +47,11 @@ def test_there_are_committed_sieve_runs():
     assert any("capped" in f for f in FILES)
 
 
-@pytest.mark.parametrize("path", [f for f in FILES if "capped" in f],
-                         ids=[os.path.basename(f) for f in FILES if "capped" in f])
+@pytest.mark.parametrize(
+    "path",
+    [f for f in FILES if "capped" in f],
+    ids=[os.path.basename(f) for f in FILES if "capped" in f],
+)
 def test_capped_runs_record_their_rule_and_block_entries(path):
     with h5py.File(path, "r") as f:
         b = f["faces/bottom"].attrs

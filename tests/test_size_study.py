@@ -35,10 +35,13 @@ def test_verdicts():
     assert size_study.trend("phi_glass_poly15", 0.58, dict(tight, c=0.015)) == "flat"
     assert size_study.trend("phi_glass_poly15", 0.62, dict(tight, c=0.5)) == "shrinks"
     assert size_study.trend("phi_glass_poly15", math.nan, None) == "not measured"
-    assert size_study.trend("phi_glass_poly15", 0.600, dict(tight, c=0.5), True) == \
-        "fit inside at 32a"
-    assert size_study.trend("fluid_layer", math.nan, None, values=[20.0, 25.0]) == \
-        "reproduced at every width"
+    assert (
+        size_study.trend("phi_glass_poly15", 0.600, dict(tight, c=0.5), True) == "fit inside at 32a"
+    )
+    assert (
+        size_study.trend("fluid_layer", math.nan, None, values=[20.0, 25.0])
+        == "reproduced at every width"
+    )
 
 
 @pytest.fixture(scope="module")
@@ -54,6 +57,7 @@ def test_committed_widths_are_measured(study):
         pts = study["numbers"][k]["points"]
         # every width with a column is fitted, the others are shown apart
         assert {f"{w:g}" for w, _, _ in pts} == with_column, k
-        assert {f"{w:g}" for w, *_ in study["numbers"][k]["no_column"]} == \
-            set(study["widths"]) - with_column, k
+        assert {f"{w:g}" for w, *_ in study["numbers"][k]["no_column"]} == set(
+            study["widths"]
+        ) - with_column, k
         assert all(math.isfinite(v) for _, v, _ in pts), k

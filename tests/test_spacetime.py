@@ -26,8 +26,10 @@ BLOCK = "observe.profiles.block=1.5"
 
 def chute(tmp_path, sets, name):
     if not CHUTE.is_file():
-        pytest.skip(f"{CHUTE} is missing: build it with "
-                    "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2`")
+        pytest.skip(
+            f"{CHUTE} is missing: build it with "
+            "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2`"
+        )
     out = tmp_path / name
     args = [str(CHUTE), "run", str(SCENE), "-o", str(out), "--quiet"]
     for s in sets:
@@ -65,7 +67,9 @@ def test_reduce_keeps_the_blocks_and_their_scales(run, tmp_path):
             np.testing.assert_array_equal(a[d][()], b[d][()])
         phi = b["observers/profiles/blocks/phi"]
         assert [[s.name for s in dim.values()] for dim in phi.dims] == [
-            ["/observers/profiles/blocks/t"], ["/observers/profiles/y"]]
+            ["/observers/profiles/blocks/t"],
+            ["/observers/profiles/y"],
+        ]
         assert b["observers/profiles"].attrs["block"] == 1.5
     assert runs.profile_blocks(out)["phi"].shape == runs.profile_blocks(run)["phi"].shape
 

@@ -70,10 +70,12 @@ def test_steadiness_rule():
 
 def test_halves_weigh_blocks():
     """phi weighted by samples, v_y by mass: known means of a two-by-two and a one-block half."""
-    blocks = dict(phi=np.array([[0.2, 0.4], [0.6, 0.0], [0.3, 0.3]]),
-                  vy=np.array([[-1.0, -2.0], [-3.0, np.nan], [-1.0, -1.0]]),
-                  mass=np.array([[1.0, 1.0], [3.0, 0.0], [2.0, 2.0]]),
-                  n_samples=np.array([1, 3, 2]))
+    blocks = dict(
+        phi=np.array([[0.2, 0.4], [0.6, 0.0], [0.3, 0.3]]),
+        vy=np.array([[-1.0, -2.0], [-3.0, np.nan], [-1.0, -1.0]]),
+        mass=np.array([[1.0, 1.0], [3.0, 0.0], [2.0, 2.0]]),
+        n_samples=np.array([1, 3, 2]),
+    )
     (p1, v1), (p2, v2) = states.halves(blocks)  # blocks [0] and [1, 2]
     np.testing.assert_allclose(p1, [0.2, 0.4])
     np.testing.assert_allclose(v1, [-1.0, -2.0])
@@ -83,8 +85,10 @@ def test_halves_weigh_blocks():
 
 def test_geometry_from_the_scene():
     def scene(D, box):
-        return Scene.from_table({"dimension": D, "box": {"size": box},
-                                 "grains": {"count": 10, "radius": 1.0}})
+        return Scene.from_table(
+            {"dimension": D, "box": {"size": box}, "grains": {"count": 10, "radius": 1.0}}
+        )
+
     assert states.geometry(scene(2, [32, 400])) == "disks"
     assert states.geometry(scene(3, [32, 400, 2.002])) == "spheres2d"
     assert states.geometry(scene(3, [16, 400, 16])) == "spheres3d"
@@ -95,10 +99,20 @@ def test_a_small_chute_with_blocks(tmp_path):
     if not CHUTE.is_file():
         pytest.skip(f"no binary at {CHUTE}")
     out = tmp_path / "run.h5"
-    sets = ["run.warmup=2", "run.duration=8", "observe.profiles.every=0.25",
-            "observe.profiles.block=2"]
-    cmd = [str(CHUTE), "run", str(ROOT / "sim" / "scenes" / "tests" / "chute_small_2d.toml"),
-           "-o", str(out), "--quiet"] + [a for s in sets for a in ("--set", s)]
+    sets = [
+        "run.warmup=2",
+        "run.duration=8",
+        "observe.profiles.every=0.25",
+        "observe.profiles.block=2",
+    ]
+    cmd = [
+        str(CHUTE),
+        "run",
+        str(ROOT / "sim" / "scenes" / "tests" / "chute_small_2d.toml"),
+        "-o",
+        str(out),
+        "--quiet",
+    ] + [a for s in sets for a in ("--set", s)]
     subprocess.run(cmd, check=True, capture_output=True)
     r = states.read(str(out))
     assert r["geometry"] == "disks" and r["state"] in ("column", "stream")

@@ -45,7 +45,13 @@ def local_balance(x, pxy, lx, y, pyy, rho_g, h, edge=2.0, half=10.0):
     gy, ey = gradient(y[sy], np.asarray(pyy)[sy])
     s = gx + gy
     # df/dgx = gy / s^2, df/dgy = -gx / s^2
-    f_err = np.hypot(gy * ex, gx * ey) / s ** 2
-    return dict(dpxy_dx=gx, dpxy_dx_err=ex, dpyy_dy=gy, dpyy_dy_err=ey,
-                f_wall=float(wall_share(gx, gy)), f_wall_err=float(f_err),
-                closure=float(s / -rho_g))
+    f_err = np.hypot(gy * ex, gx * ey) / s**2
+    return dict(
+        dpxy_dx=gx,
+        dpxy_dx_err=ex,
+        dpyy_dy=gy,
+        dpyy_dy_err=ey,
+        f_wall=float(wall_share(gx, gy)),
+        f_wall_err=float(f_err),
+        closure=float(s / -rho_g),
+    )

@@ -30,8 +30,10 @@ def as_counts(counts, n_bins):
     if c.size == 0:
         raise ValueError("counts are empty")
     if c.ndim == 0 or c.shape[-1] != n_bins:
-        raise ValueError(f"counts must have {n_bins} bins on the last axis (one per pair of "
-                         f"edges), got shape {c.shape}")
+        raise ValueError(
+            f"counts must have {n_bins} bins on the last axis (one per pair of "
+            f"edges), got shape {c.shape}"
+        )
     if not np.all(np.isfinite(c)):
         raise ValueError("counts must be finite")
     if np.any(c < 0):

@@ -21,8 +21,12 @@ import numpy as np
 from scipy import optimize
 
 RESULTS = ("alpha", "phi", "wall", "slope")
-LABEL = {"alpha": r"$\alpha$ in the glass", "phi": r"$\phi$ in the glass",
-         "wall": "wall share of the weight", "slope": r"slope $\delta v$ vs $v_y$"}
+LABEL = {
+    "alpha": r"$\alpha$ in the glass",
+    "phi": r"$\phi$ in the glass",
+    "wall": "wall share of the weight",
+    "slope": r"slope $\delta v$ vs $v_y$",
+}
 MAIN = "disks32x400"
 # Held out of every fit, to check the predictions: two sizes run after the cost model was fixed,
 # inside the measured widths and heights, and the longest run length.
@@ -59,8 +63,12 @@ def errors(study, key, records):
         x = x[np.isfinite(x)]
         if len(x) < 2:
             continue
-        out[T] = (float(np.sqrt(np.mean((x - ref) ** 2))), float(np.std(x, ddof=1)),
-                  float(np.mean([r["wall_seconds"] for r in rs])), len(x))
+        out[T] = (
+            float(np.sqrt(np.mean((x - ref) ** 2))),
+            float(np.std(x, ddof=1)),
+            float(np.mean([r["wall_seconds"] for r in rs])),
+            len(x),
+        )
     return out
 
 
@@ -72,8 +80,8 @@ def fit_error(errs, ref_err=0.0):
     y = np.array([errs[t][0] ** 2 for t in T])
     w = 1.0 / y
     X = np.vstack([1.0 / T, np.ones_like(T)]).T
-    (A, B2), _ = optimize.nnls(X * w[:, None], (y - ref_err ** 2) * w)
-    return float(A), math.sqrt(B2 + ref_err ** 2)
+    (A, B2), _ = optimize.nnls(X * w[:, None], (y - ref_err**2) * w)
+    return float(A), math.sqrt(B2 + ref_err**2)
 
 
 def size_offsets(study, records):
@@ -82,11 +90,20 @@ def size_offsets(study, records):
     ref, T = study["reference"], study["design"]["shortcut_T"]
     out = {}
     for name, rs in by_point(records).items():
-        if (rs[0]["shortcut"] is None and not rs[0].get("warmup") and rs[0]["T"] == T
-                and name.startswith("disks")):
-            out[name] = {k: (float(np.mean([r[k] for r in rs]) - ref[k]),
-                             float(np.std([r[k] for r in rs], ddof=1)), rs[0]["grains"])
-                         for k in ("alpha", "phi", "wall")}
+        if (
+            rs[0]["shortcut"] is None
+            and not rs[0].get("warmup")
+            and rs[0]["T"] == T
+            and name.startswith("disks")
+        ):
+            out[name] = {
+                k: (
+                    float(np.mean([r[k] for r in rs]) - ref[k]),
+                    float(np.std([r[k] for r in rs], ddof=1)),
+                    rs[0]["grains"],
+                )
+                for k in ("alpha", "phi", "wall")
+            }
     return out
 
 
@@ -103,21 +120,30 @@ class CostModel:
     def __init__(self, study, records):
         self.per_event = {}
         for D in (2, 3):
-            rs = [r for r in records if (r["name"].startswith("sweep")) == (D == 3)
-                  and r["shortcut"] is None]
+            rs = [
+                r
+                for r in records
+                if (r["name"].startswith("sweep")) == (D == 3) and r["shortcut"] is None
+            ]
             N = np.array([r["grains"] for r in rs], dtype=float)
             ev = np.array([r["events"] for r in rs], dtype=float)
             wall = np.array([r["wall_seconds"] for r in rs])
-            cols = ([np.ones_like(N), ev, ev * np.log(N)] if len(set(N)) > 1
-                    else [np.ones_like(N), ev])
-            coef, *_ = np.linalg.lstsq(np.vstack(cols).T / wall[:, None], np.ones_like(wall),
-                                       rcond=None)  # relative least squares
+            cols = (
+                [np.ones_like(N), ev, ev * np.log(N)] if len(set(N)) > 1 else [np.ones_like(N), ev]
+            )
+            coef, *_ = np.linalg.lstsq(
+                np.vstack(cols).T / wall[:, None], np.ones_like(wall), rcond=None
+            )  # relative least squares
             t0, w0, w1 = (*coef, 0.0) if len(coef) == 2 else coef
             pred = t0 + ev * (w0 + w1 * np.log(N))
-            self.per_event[D] = dict(t0=float(t0), w0=float(w0), w1=float(w1),
-                                     n_range=[float(N.min()), float(N.max())],
-                                     max_ratio=float(np.max(np.maximum(pred / wall, wall / pred))),
-                                     runs=len(rs))
+            self.per_event[D] = dict(
+                t0=float(t0),
+                w0=float(w0),
+                w1=float(w1),
+                n_range=[float(N.min()), float(N.max())],
+                max_ratio=float(np.max(np.maximum(pred / wall, wall / pred))),
+                runs=len(rs),
+            )
         # nu of the 2D chutes: measured nu(width) at height 400 (mean over seeds), interpolated
         # linearly in log-log; the height enters as (height/400)^b, b from the pair of widths
         # measured at both heights.
@@ -128,10 +154,20 @@ class CostModel:
         nu = {k: float(np.mean(v)) for k, v in nu.items()}
         widths = sorted(w for w, h in nu if h == 400.0)
         pairs = [w for w in widths if any(h != 400.0 and ww == w for ww, h in nu)]
-        b = np.mean([math.log(nu[(w, h)] / nu[(w, 400.0)]) / math.log(h / 400.0)
-                     for w in pairs for ww, h in nu if ww == w and h != 400.0])
-        self.nu2 = dict(widths=widths, nu=[nu[(w, 400.0)] for w in widths], b=float(b),
-                        heights=sorted({h for _, h in nu}))
+        b = np.mean(
+            [
+                math.log(nu[(w, h)] / nu[(w, 400.0)]) / math.log(h / 400.0)
+                for w in pairs
+                for ww, h in nu
+                if ww == w and h != 400.0
+            ]
+        )
+        self.nu2 = dict(
+            widths=widths,
+            nu=[nu[(w, 400.0)] for w in widths],
+            b=float(b),
+            heights=sorted({h for _, h in nu}),
+        )
 
     def nu(self, width, height):
         """Events per grain per time unit of the 2D disks chute: measured widths interpolated in
@@ -142,8 +178,10 @@ class CostModel:
     def extrapolated(self, width, height):
         """Whether a 2D chute lies outside the measured widths and heights."""
         m = self.nu2
-        return not (m["widths"][0] <= width <= m["widths"][-1]
-                    and m["heights"][0] <= height <= m["heights"][-1])
+        return not (
+            m["widths"][0] <= width <= m["widths"][-1]
+            and m["heights"][0] <= height <= m["heights"][-1]
+        )
 
     def wall(self, grains, sim_time, width, height):
         """Wall-clock seconds of a 2D disks chute."""
@@ -162,27 +200,38 @@ class CostModel:
         if sc["D"] == 2 and sc["polydispersity"] == 0.15 and sc["p"] == 0.1:
             notes = []
             if self.extrapolated(sc["width"], sc["height"]):
-                notes.append("the chute lies outside the measured widths and heights: events per "
-                             "grain are extrapolated (a power law in width fitted on 16a and 32a "
-                             "was off by a factor 0.74 at 64a)")
+                notes.append(
+                    "the chute lies outside the measured widths and heights: events per "
+                    "grain are extrapolated (a power law in width fitted on 16a and 32a "
+                    "was off by a factor 0.74 at 64a)"
+                )
             return self.nu(sc["width"], sc["height"]), notes
         thin = sc["D"] == 3 and sc["depth"] < 4.0  # spheres between close walls
-        geometry = [r for r in study["long_nu"] if r["D"] == sc["D"]
-                    and (r["D"] == 3 and r["box"][2] < 4.0) == thin]
+        geometry = [
+            r
+            for r in study["long_nu"]
+            if r["D"] == sc["D"] and (r["D"] == 3 and r["box"][2] < 4.0) == thin
+        ]
         if not geometry:
-            raise ValueError("no committed run of this geometry to take the events per grain "
-                             "from")
-        delta = min({r["polydispersity"] for r in geometry},
-                    key=lambda d: abs(d - sc["polydispersity"]))
+            raise ValueError(
+                "no committed run of this geometry to take the events per grain " "from"
+            )
+        delta = min(
+            {r["polydispersity"] for r in geometry}, key=lambda d: abs(d - sc["polydispersity"])
+        )
         same = [r for r in geometry if abs(r["polydispersity"] - delta) < 1e-9]
         notes = []
         if abs(delta - sc["polydispersity"]) > 1e-9:
-            notes.append(f"polydispersity {sc['polydispersity']:g} not measured for this "
-                         f"geometry: events per grain from the nearest, {delta:g}")
+            notes.append(
+                f"polydispersity {sc['polydispersity']:g} not measured for this "
+                f"geometry: events per grain from the nearest, {delta:g}"
+            )
         p = min({r["p"] for r in same}, key=lambda q: abs(q - sc["p"]))
         if abs(p - sc["p"]) > 1e-9:
-            notes.append(f"sieve p = {sc['p']:g} not measured for this geometry: events per grain "
-                         f"from p = {p:g}")
+            notes.append(
+                f"sieve p = {sc['p']:g} not measured for this geometry: events per grain "
+                f"from p = {p:g}"
+            )
         by_width = defaultdict(list)
         for r in same:
             if r["p"] == p:
@@ -191,16 +240,21 @@ class CostModel:
         nus = [float(np.mean(by_width[w])) for w in widths]
         if len(widths) == 1:
             if abs(widths[0] - sc["width"]) > 1e-9:
-                grow = ", ".join(f"{v:.0f} at {w:g}a"
-                                 for w, v in zip(self.nu2["widths"], self.nu2["nu"]))
-                notes.append(f"events per grain measured at width {widths[0]:g}a only; they grow "
-                             f"with the width (2D disks: {grow})")
+                grow = ", ".join(
+                    f"{v:.0f} at {w:g}a" for w, v in zip(self.nu2["widths"], self.nu2["nu"])
+                )
+                notes.append(
+                    f"events per grain measured at width {widths[0]:g}a only; they grow "
+                    f"with the width (2D disks: {grow})"
+                )
             nu = nus[0]
         else:
             nu = log_interp(widths, nus, sc["width"])
             if not widths[0] <= sc["width"] <= widths[-1]:
-                notes.append(f"width {sc['width']:g}a outside the measured {widths[0]:g}a-"
-                             f"{widths[-1]:g}a: events per grain extrapolated in log width")
+                notes.append(
+                    f"width {sc['width']:g}a outside the measured {widths[0]:g}a-"
+                    f"{widths[-1]:g}a: events per grain extrapolated in log width"
+                )
         if sc["height"] != 400.0:
             nu *= (sc["height"] / 400.0) ** self.nu2["b"]
             notes.append("the height enters as in the 2D disks chute, (height/400a)^b")
@@ -216,9 +270,14 @@ class ErrorModel:
             errs = errors(study, key, records)
             ref_err = study["reference"].get(f"{key}_err") or 0.0
             A, B = fit_error(errs, ref_err)
-            ratio = [math.sqrt(A / t + B ** 2) / errs[t][0] for t in sorted(errs)]
-            self.fits[key] = dict(A=A, B=B, T=sorted(errs), rms=[errs[t][0] for t in sorted(errs)],
-                                  worst=float(max(max(ratio), 1.0 / min(ratio))))
+            ratio = [math.sqrt(A / t + B**2) / errs[t][0] for t in sorted(errs)]
+            self.fits[key] = dict(
+                A=A,
+                B=B,
+                T=sorted(errs),
+                rms=[errs[t][0] for t in sorted(errs)],
+                worst=float(max(max(ratio), 1.0 / min(ratio))),
+            )
 
     def rms(self, key, T):
         f = self.fits[key]
@@ -227,7 +286,7 @@ class ErrorModel:
     def length_for(self, key, target):
         """Run length for an rms error `target`; inf when the floor B is not below it."""
         f = self.fits[key]
-        return f["A"] / (target ** 2 - f["B"] ** 2) if target > f["B"] else math.inf
+        return f["A"] / (target**2 - f["B"] ** 2) if target > f["B"] else math.inf
 
 
 def shortcuts(study, records):
@@ -242,8 +301,11 @@ def shortcuts(study, records):
         rs = pts.get(f"{MAIN}_T{T:g}_{c}")
         if not rs:
             continue
-        speed = [(exact[r["seed"]]["wall_seconds"] / exact[r["seed"]]["sim_time"]) /
-                 (r["wall_seconds"] / r["sim_time"]) for r in rs]
+        speed = [
+            (exact[r["seed"]]["wall_seconds"] / exact[r["seed"]]["sim_time"])
+            / (r["wall_seconds"] / r["sim_time"])
+            for r in rs
+        ]
         entry = dict(speedup=float(np.mean(speed)))
         for key in ("alpha", "phi", "wall"):
             d = np.array([r[key] - exact[r["seed"]][key] for r in rs], dtype=float)
@@ -254,7 +316,7 @@ def shortcuts(study, records):
 
 
 def verdict(entry, key, target):
-    """"safe" when the bias spends at most half the target even at two standard errors
+    """ "safe" when the bias spends at most half the target even at two standard errors
     (|bias| + 2 err <= target/2), "biased" when it spends more even at two standard errors
     (|bias| - 2 err > target/2), "not resolved" otherwise."""
     bias, err, _ = entry[key]

@@ -9,6 +9,7 @@ import numpy as np
 
 class Estimate(NamedTuple):
     """A value and its standard error."""
+
     value: float
     err: float
 
@@ -19,6 +20,7 @@ class Measured:
     nan where no error can be given (one seed). Read by name (m.value, m.err); it unpacks as
     (value, err) for the helpers that take both (pm(*m), equal(*a, *b)), and JSON writers
     (measure.clean) write it as [value, err], as the tuples it replaces."""
+
     value: float = math.nan
     err: float = math.nan
 
@@ -32,6 +34,7 @@ class Measured:
 
 class BootstrapEstimate(NamedTuple):
     """Statistic of the full sum, bootstrap standard deviation, replicas with a finite value."""
+
     value: float
     err: float
     n_finite: int
@@ -83,5 +86,5 @@ def combine(value_err_pairs):
     v, s = pairs[:, 0], pairs[:, 1]
     if not np.all(np.isfinite(pairs)) or np.any(s <= 0):
         raise ValueError("values must be finite and errors finite and positive")
-    w = 1 / s ** 2
+    w = 1 / s**2
     return Estimate(float(np.dot(w, v) / w.sum()), float(1 / np.sqrt(w.sum())))

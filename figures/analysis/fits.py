@@ -25,6 +25,7 @@ GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(4)
 class PowerLawFit:
     """alpha +- alpha_err on [xmin, xmax); ks: Kolmogorov-Smirnov distance of the fit there;
     n_tail: samples or counts in [xmin, xmax); n_total: all samples or counts passed."""
+
     alpha: float
     alpha_err: float
     xmin: float
@@ -38,6 +39,7 @@ class PowerLawFit:
 class CutoffPowerLawFit:
     """p(x) ∝ x^-alpha exp(-x / xc) on [xmin, xmax]; loglik = sum_k c_k ln P_k. xc < 0 is a
     rising exponential factor (no cut-off in range)."""
+
     alpha: float
     alpha_err: float
     xc: float
@@ -51,6 +53,7 @@ class CutoffPowerLawFit:
 @dataclass(frozen=True)
 class ExponentialFit:
     """p(x) ∝ exp(-x / scale) on [xmin, xmax]; loglik = sum_k c_k ln P_k; n counts in range."""
+
     scale: float
     scale_err: float
     loglik: float
@@ -63,6 +66,7 @@ class ExponentialFit:
 class Comparison:
     """Vuong test: R = sum of log-likelihood differences (exponential - power law), z its
     normalised form, p the two-sided p-value, preferred the model favoured at p < 0.1."""
+
     R: float
     z: float
     p: float
@@ -70,6 +74,7 @@ class Comparison:
 
 
 # Truncated exponential e^(-b v) on [0, d]: mass, mean, variance, stable for every real b.
+
 
 def _log_exprel(z):
     """ln((e^z - 1) / z), with value 0 at z = 0."""
@@ -94,7 +99,7 @@ def _mean(b, d):
     x = b * np.asarray(d, dtype=float)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         exact = 1.0 / b - d / np.expm1(x)
-    return np.where(np.abs(x) < 1e-2, d * (0.5 - x / 12 + x ** 3 / 720), exact)
+    return np.where(np.abs(x) < 1e-2, d * (0.5 - x / 12 + x**3 / 720), exact)
 
 
 def _var(b, d):
@@ -102,8 +107,8 @@ def _var(b, d):
     b = np.asarray(b, dtype=float)
     x = b * np.asarray(d, dtype=float)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
-        exact = 1.0 / b ** 2 - (d / (2 * np.sinh(x / 2))) ** 2
-    return np.where(np.abs(x) < 1e-2, d ** 2 * (1 / 12 - x ** 2 / 720 + x ** 4 / 30240), exact)
+        exact = 1.0 / b**2 - (d / (2 * np.sinh(x / 2))) ** 2
+    return np.where(np.abs(x) < 1e-2, d**2 * (1 / 12 - x**2 / 720 + x**4 / 30240), exact)
 
 
 def _rate_samples(v, r):
@@ -116,7 +121,7 @@ def _rate_samples(v, r):
         raise ValueError("all samples equal xmin: the exponent is not finite")
     if np.isinf(r):
         b = 1.0 / m
-        return b, n / b ** 2
+        return b, n / b**2
     b = optimize.brentq(lambda b: _mean(b, r) - m, -1.0 / (r - m), 1.0 / m, xtol=1e-13)
     return b, n * _var(b, r)
 
@@ -131,6 +136,7 @@ def _cdf(b, v, r):
 @dataclass(frozen=True)
 class _RateFit:
     """Rate b, observed Fisher information, ln P_k per bin, KS distance of the binned CDF."""
+
     b: float
     info: float
     logp: np.ndarray
@@ -166,11 +172,15 @@ def _bin_range(e, c, xmin, xmax):
     if nz.size == 0:
         raise ValueError("counts are all zero")
     i0 = nz[0] if xmin is None else np.searchsorted(e, xmin - EDGE_RTOL * abs(xmin), "left")
-    i1 = nz[-1] + 1 if xmax is None else np.searchsorted(e, xmax + EDGE_RTOL * abs(xmax),
-                                                         "right") - 1
+    i1 = (
+        nz[-1] + 1
+        if xmax is None
+        else np.searchsorted(e, xmax + EDGE_RTOL * abs(xmax), "right") - 1
+    )
     if i0 > nz[-1]:
-        raise ValueError(f"xmin = {xmin} is above every non-empty bin (the last one ends at "
-                         f"{e[nz[-1] + 1]})")
+        raise ValueError(
+            f"xmin = {xmin} is above every non-empty bin (the last one ends at " f"{e[nz[-1] + 1]})"
+        )
     if i1 <= i0:
         raise ValueError(f"no whole bin between xmin = {xmin} and xmax = {xmax}")
     if c[i0:i1].sum() == 0:
@@ -189,7 +199,7 @@ def _histogram(edges, counts, positive):
 
 def _power_law_bins(e, c, i0, i1):
     """Rate fit of the power law on bins i0 .. i1 - 1 (v = ln(x / e[i0]))."""
-    lv = np.log(e[i0:i1 + 1] / e[i0])
+    lv = np.log(e[i0 : i1 + 1] / e[i0])
     return _rate_binned(lv[:-1], np.diff(lv), c[i0:i1], lv[-1])
 
 
@@ -226,7 +236,7 @@ def fit_power_law_samples(x, xmin=None, xmax=None, min_tail=50):
         return fit_at(i)
     if j < min_tail:
         raise ValueError(f"{j} samples below xmax, fewer than min_tail = {min_tail}")
-    cand = np.unique(xs[:j - min_tail + 1])
+    cand = np.unique(xs[: j - min_tail + 1])
     if cand.size > N_CANDIDATES:
         grid = np.geomspace(cand[0], cand[-1], N_CANDIDATES)  # snapped to sample values
         cand = np.unique(xs[np.searchsorted(xs, grid * (1 - EDGE_RTOL), "left")])
@@ -251,19 +261,26 @@ def fit_power_law_binned(edges, counts, xmin=None, xmax=None, min_tail=50, min_d
         i0, i1 = _bin_range(e, c, None, xmax)
         tail = np.cumsum(c[i0:i1][::-1])[::-1]
         nonempty = np.cumsum((c[i0:i1] > 0)[::-1])[::-1]
-        cand = [i0 + k for k in range(i1 - i0)
-                if tail[k] >= min_tail and nonempty[k] >= 2
-                and np.log10(e[i1] / e[i0 + k]) >= min_decades]
+        cand = [
+            i0 + k
+            for k in range(i1 - i0)
+            if tail[k] >= min_tail
+            and nonempty[k] >= 2
+            and np.log10(e[i1] / e[i0 + k]) >= min_decades
+        ]
         if not cand:
-            raise ValueError(f"no xmin edge leaves >= {min_tail} counts in >= 2 bins and "
-                             f">= {min_decades} decades below xmax = {e[i1]}")
+            raise ValueError(
+                f"no xmin edge leaves >= {min_tail} counts in >= 2 bins and "
+                f">= {min_decades} decades below xmax = {e[i1]}"
+            )
     best, fit = None, None
     for i in cand:
         f = _power_law_bins(e, c, i, i1)
         if best is None or f.ks < fit.ks:
             best, fit = i, f
-    return PowerLawFit(1 + fit.b, 1 / np.sqrt(fit.info), e[best], e[i1], fit.ks,
-                       c[best:i1].sum(), c.sum())
+    return PowerLawFit(
+        1 + fit.b, 1 / np.sqrt(fit.info), e[best], e[i1], fit.ks, c[best:i1].sum(), c.sum()
+    )
 
 
 def _quadrature(lu):
@@ -293,8 +310,8 @@ def fit_power_law_cutoff_binned(edges, counts, xmin, xmax=None):
     i0, i1 = _bin_range(e, c, xmin, xmax)
     cb = c[i0:i1]
     n = cb.sum()
-    x_ref = np.dot(cb, centres(e[i0:i1 + 1])) / n
-    u, lw, starts = _quadrature(np.log(e[i0:i1 + 1] / e[i0]))
+    x_ref = np.dot(cb, centres(e[i0 : i1 + 1])) / n
+    u, lw, starts = _quadrature(np.log(e[i0 : i1 + 1] / e[i0]))
     t = np.exp(u) * (e[i0] / x_ref)
     stat = np.stack([u, t], axis=1)
     node_bin = np.repeat(np.arange(i1 - i0), np.diff(np.append(starts, u.size)))
@@ -330,9 +347,14 @@ def fit_power_law_cutoff_binned(edges, counts, xmin, xmax=None):
         return loglik, grad, info
 
     start = (1 + _power_law_bins(e, c, i0, i1).b, 0.0)
-    res = optimize.minimize(lambda th: tuple(-v / n for v in evaluate(th)[:2]), start, jac=True,
-                            hess=lambda th: evaluate(th)[2] / n, method="trust-exact",
-                            options={"gtol": 1e-12})
+    res = optimize.minimize(
+        lambda th: tuple(-v / n for v in evaluate(th)[:2]),
+        start,
+        jac=True,
+        hess=lambda th: evaluate(th)[2] / n,
+        method="trust-exact",
+        options={"gtol": 1e-12},
+    )
     loglik, grad, info = evaluate(res.x)
     cov = np.linalg.inv(info)
     if not np.all(np.linalg.eigvalsh(info) > 0) or grad @ cov @ grad > NEWTON_TOL:
@@ -340,13 +362,21 @@ def fit_power_law_cutoff_binned(edges, counts, xmin, xmax=None):
     alpha, s = res.x
     s_err = np.sqrt(cov[1, 1])
     xc = x_ref / s if s != 0 else np.inf
-    return CutoffPowerLawFit(float(alpha), float(np.sqrt(cov[0, 0])), float(xc),
-                             float(x_ref * s_err / s ** 2), float(loglik), e[i0], e[i1], n)
+    return CutoffPowerLawFit(
+        float(alpha),
+        float(np.sqrt(cov[0, 0])),
+        float(xc),
+        float(x_ref * s_err / s**2),
+        float(loglik),
+        e[i0],
+        e[i1],
+        n,
+    )
 
 
 def _exponential_bins(e, c, i0, i1):
     """Rate fit of the exponential on bins i0 .. i1 - 1 (v = x - e[i0])."""
-    v = e[i0:i1 + 1] - e[i0]
+    v = e[i0 : i1 + 1] - e[i0]
     return _rate_binned(v[:-1], np.diff(v), c[i0:i1], v[-1])
 
 
@@ -360,8 +390,14 @@ def fit_exponential_binned(edges, counts, xmin=None, xmax=None):
     i0, i1 = _bin_range(e, c, xmin, xmax)
     fit = _exponential_bins(e, c, i0, i1)
     scale = 1 / fit.b
-    return ExponentialFit(scale, scale ** 2 / np.sqrt(fit.info), float(np.dot(c[i0:i1], fit.logp)),
-                          c[i0:i1].sum(), e[i0], e[i1])
+    return ExponentialFit(
+        scale,
+        scale**2 / np.sqrt(fit.info),
+        float(np.dot(c[i0:i1], fit.logp)),
+        c[i0:i1].sum(),
+        e[i0],
+        e[i1],
+    )
 
 
 def compare_exponential_power_law(edges, counts, xmin, xmax=None):

@@ -18,6 +18,7 @@ from .slopes import local_slope
 
 class RunningAlpha(NamedTuple):
     """alpha(x) = -d ln N / d ln x at the window centres x, with its block-bootstrap error."""
+
     x: np.ndarray
     alpha: np.ndarray
     err: np.ndarray
@@ -25,6 +26,7 @@ class RunningAlpha(NamedTuple):
 
 class WindowAlpha(NamedTuple):
     """Binned MLE exponent on [lo, hi] (bin edges inside the asked window) and its error."""
+
     alpha: float
     err: float
     lo: float
@@ -36,6 +38,7 @@ class KSTailAlpha(NamedTuple):
     """KS-chosen power-law tail of the summed blocks (fit: fits.PowerLawFit) with the bootstrap
     error over blocks when each replicate chooses its own lower cut-off; xmin_lo, xmin_hi: the
     16th and 84th percentiles of the replicates' cut-offs, n_finite the replicates that fitted."""
+
     fit: object
     err: float
     xmin_lo: float
@@ -46,6 +49,7 @@ class KSTailAlpha(NamedTuple):
 class DecadeTest(NamedTuple):
     """One slope over [lo, 10 lo]? d = alpha(upper half decade) - alpha(lower half), its error;
     holds when |d| < 2 err."""
+
     lo: float
     alpha_lower: float
     alpha_upper: float
@@ -60,8 +64,14 @@ def running_alpha(edges, blocks, window=5, n_boot=100, seed=0):
     blocks = np.asarray(blocks, float)
     ls = local_slope(edges, blocks.sum(axis=0), window=window)
     rng = np.random.default_rng(seed)
-    reps = np.array([local_slope(edges, blocks[rng.integers(0, len(blocks), len(blocks))]
-                                 .sum(axis=0), window=window).slope for _ in range(n_boot)])
+    reps = np.array(
+        [
+            local_slope(
+                edges, blocks[rng.integers(0, len(blocks), len(blocks))].sum(axis=0), window=window
+            ).slope
+            for _ in range(n_boot)
+        ]
+    )
     with warnings.catch_warnings(), np.errstate(invalid="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)
         err = np.nanstd(reps, axis=0, ddof=1)
@@ -102,8 +112,14 @@ def decade_test(edges, blocks, lo, n_boot=100, seed=0):
     a_hi = fit_power_law_binned(edges, total, xmin=mid, xmax=hi).alpha
     boot = block_bootstrap(blocks, change, n_boot=n_boot, seed=seed)
     d = a_hi - a_lo
-    return DecadeTest(float(lo), float(a_lo), float(a_hi), float(d), float(boot.err),
-                      bool(np.isfinite(boot.err) and abs(d) < 2 * boot.err))
+    return DecadeTest(
+        float(lo),
+        float(a_lo),
+        float(a_hi),
+        float(d),
+        float(boot.err),
+        bool(np.isfinite(boot.err) and abs(d) < 2 * boot.err),
+    )
 
 
 def best_decade(edges, blocks, start, max_err=0.1, n_boot=50):
@@ -140,5 +156,10 @@ def ks_tail_alpha(edges, blocks, min_tail=200, n_boot=100, seed=0):
 
     boot = block_bootstrap(blocks, alpha, n_boot=n_boot, seed=seed)
     reps = np.array(xmins[1:]) if len(xmins) > 1 else np.array([fit.xmin])
-    return KSTailAlpha(fit, float(boot.err), float(np.percentile(reps, 16)),
-                       float(np.percentile(reps, 84)), int(boot.n_finite))
+    return KSTailAlpha(
+        fit,
+        float(boot.err),
+        float(np.percentile(reps, 16)),
+        float(np.percentile(reps, 84)),
+        int(boot.n_finite),
+    )

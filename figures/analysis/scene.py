@@ -39,17 +39,18 @@ def spread(radii):
 @dataclasses.dataclass(frozen=True)
 class Scene:
     """The parameters of one resolved scene; `table` is the whole scene as parsed."""
+
     D: int
     box: tuple
-    grains: int            # grain count (of [grains], or of the grains given one by one)
-    radius: float          # a of [grains]; nan when the grains are given one by one
+    grains: int  # grain count (of [grains], or of the grains given one by one)
+    radius: float  # a of [grains]; nan when the grains are given one by one
     polydispersity: float  # delta of [grains], or the spread of the given grains' radii
-    form: str              # the radius form of [grains]; "given" for grains given one by one
-    r_max: float           # the largest radius (by the form, or of the given grains)
-    p: float               # the sieve's reflection probability; nan without a sieve floor
-    reentry: str           # the sieve's re-entry rule ("line", "capped"); "" without a sieve
-    restitution: str       # the grain-grain law: "elastic", "constant", "velocity-dependent"
-    mu: float              # mu of the constant law, mu0 of Eq. 2 (velocity-dependent), 1 elastic
+    form: str  # the radius form of [grains]; "given" for grains given one by one
+    r_max: float  # the largest radius (by the form, or of the given grains)
+    p: float  # the sieve's reflection probability; nan without a sieve floor
+    reentry: str  # the sieve's re-entry rule ("line", "capped"); "" without a sieve
+    restitution: str  # the grain-grain law: "elastic", "constant", "velocity-dependent"
+    mu: float  # mu of the constant law, mu0 of Eq. 2 (velocity-dependent), 1 elastic
     g: float
     warmup: float
     duration: float
@@ -73,8 +74,11 @@ class Scene:
         if "grains" in sc:
             gr = sc["grains"]
             n, a = int(gr["count"]), float(gr.get("radius", 1.0))
-            delta, form, r_max = float(gr.get("polydispersity", 0.0)), gr.get("form", "uniform"), \
-                largest_radius(gr)
+            delta, form, r_max = (
+                float(gr.get("polydispersity", 0.0)),
+                gr.get("form", "uniform"),
+                largest_radius(gr),
+            )
         else:
             if radii is None and "grain" in sc:
                 radii = [g["radius"] for g in sc["grain"]]
@@ -87,13 +91,23 @@ class Scene:
         name = law.get("law", "elastic")
         mu = {"constant": law.get("mu", 1.0), "velocity-dependent": law.get("mu0", 0.9)}
         run = sc.get("run", {})
-        return cls(D=D, box=box, grains=n, radius=a, polydispersity=delta, form=form, r_max=r_max,
-                   p=float(bottom.get("p", 0.0)) if sieve else math.nan,
-                   reentry=bottom.get("reentry", "line") if sieve else "",
-                   restitution=name, mu=float(mu.get(name, 1.0)),
-                   g=float(sc.get("gravity", {}).get("g", 1.0)),
-                   warmup=float(run.get("warmup", math.nan)),
-                   duration=float(run.get("duration", math.nan)), table=sc)
+        return cls(
+            D=D,
+            box=box,
+            grains=n,
+            radius=a,
+            polydispersity=delta,
+            form=form,
+            r_max=r_max,
+            p=float(bottom.get("p", 0.0)) if sieve else math.nan,
+            reentry=bottom.get("reentry", "line") if sieve else "",
+            restitution=name,
+            mu=float(mu.get(name, 1.0)),
+            g=float(sc.get("gravity", {}).get("g", 1.0)),
+            warmup=float(run.get("warmup", math.nan)),
+            duration=float(run.get("duration", math.nan)),
+            table=sc,
+        )
 
 
 def summary(sc, radii=None):
@@ -103,6 +117,14 @@ def summary(sc, radii=None):
     s = Scene.from_table(sc, radii)
     if s.form == "given" and not s.grains:
         raise ValueError("grains given by a [state] file: pass their radii")
-    return dict(D=s.D, grains=s.grains, width=s.box[0], height=s.box[1],
-                depth=s.box[2] if s.D == 3 else 0.0, p=s.p if s.sieve else 0.0,
-                polydispersity=s.polydispersity, duration=s.duration, warmup=s.warmup)
+    return dict(
+        D=s.D,
+        grains=s.grains,
+        width=s.box[0],
+        height=s.box[1],
+        depth=s.box[2] if s.D == 3 else 0.0,
+        p=s.p if s.sieve else 0.0,
+        polydispersity=s.polydispersity,
+        duration=s.duration,
+        warmup=s.warmup,
+    )

@@ -11,6 +11,7 @@ from .fits import _bin_range, _histogram, _log_mass
 @dataclass(frozen=True)
 class Plateau:
     """Slope of ln(compensated density) against ln x, its standard error, and flatness."""
+
     slope: float
     slope_err: float
     flat: bool
@@ -20,6 +21,7 @@ class Plateau:
 @dataclass(frozen=True)
 class LocalSlope:
     """d ln density / d ln x at the centres x of sliding windows, with standard errors."""
+
     x: np.ndarray
     slope: np.ndarray
     slope_err: np.ndarray
@@ -44,7 +46,7 @@ def plateau(edges, counts, alpha, xmin, xmax):
     non-empty bins; flat = |slope| < 2 slope_err or |slope| < 0.05."""
     e, c = _histogram(edges, counts, positive=True)
     i0, i1 = _bin_range(e, c, xmin, xmax)
-    eb, cb = e[i0:i1 + 1], c[i0:i1]
+    eb, cb = e[i0 : i1 + 1], c[i0:i1]
     if np.count_nonzero(cb) < 3:
         raise ValueError("a plateau needs at least 3 non-empty bins in [xmin, xmax]")
     lu = np.diff(np.log(eb))
@@ -52,8 +54,9 @@ def plateau(edges, counts, alpha, xmin, xmax):
     with np.errstate(divide="ignore"):
         y = np.log(cb / np.diff(eb)) - ln_mean_power
     slope, err = _wls_slope(np.log(centres(eb)), y, cb)
-    return Plateau(float(slope), float(err), bool(abs(slope) < max(2 * err, 0.05)),
-                   int(np.count_nonzero(cb)))
+    return Plateau(
+        float(slope), float(err), bool(abs(slope) < max(2 * err, 0.05)), int(np.count_nonzero(cb))
+    )
 
 
 def local_slope(edges, counts, window=5):
@@ -75,4 +78,4 @@ def local_slope(edges, counts, window=5):
         slope, err = _wls_slope(view(np.log(x), window), view(y, window), w)
     few = np.count_nonzero(w, axis=-1) < 3
     h = window // 2
-    return LocalSlope(x[h:c.size - h], np.where(few, np.nan, slope), np.where(few, np.nan, err))
+    return LocalSlope(x[h : c.size - h], np.where(few, np.nan, slope), np.where(few, np.nan, err))

@@ -27,16 +27,19 @@ def scene(phi, n):
     """TOML text of the start state's scene; L as grown_cube computes it (same operations)."""
     L = math.cbrt(n * (4.0 / 3.0 * math.pi * 1.0 * 1.0 * 1.0) / phi)
     walls = "".join(f'[walls.{a}]\ntype = "periodic"\n\n' for a in "xyz")
-    return (f"# side_by_side.sh: start state of the cube at phi = {phi}, N = {n}\n"
-            f"dimension = 3\n\n[box]\nsize = [{L!r}, {L!r}, {L!r}]\n\n"
-            f'[grains]\ncount = {n}\nradius = 1.0\nplacement = "grow"\ngrowth_rate = 0.02\n\n'
-            f"{walls}[run]\nwarmup = 0.0\nduration = 0.0\nseed = 1\n")
+    return (
+        f"# side_by_side.sh: start state of the cube at phi = {phi}, N = {n}\n"
+        f"dimension = 3\n\n[box]\nsize = [{L!r}, {L!r}, {L!r}]\n\n"
+        f'[grains]\ncount = {n}\nradius = 1.0\nplacement = "grow"\ngrowth_rate = 0.02\n\n'
+        f"{walls}[run]\nwarmup = 0.0\nduration = 0.0\nseed = 1\n"
+    )
 
 
 def write_sph(h5_path, out_path):
     """The peer's snapshot format: N, then Lx Ly Lz, then 'a x y z radius' per grain."""
     import h5py
     import tomllib
+
     with h5py.File(h5_path, "r") as f:
         r = f["/state/position"][:]
         rad = f["/state/radius"][:]
@@ -83,8 +86,10 @@ def table(folder):
             text = f.read()
         rate = ours_rate(text) if who == "ours" else peer_rate(text)
         runs.setdefault(float(phi), {}).setdefault(int(k), {})[who] = rate
-    lines = [f"{'phi':>5}  {'ours (coll/s)':>24}  {'peer (coll/s)':>24}  "
-             f"{'ratio ours/peer':>20}  repeats"]
+    lines = [
+        f"{'phi':>5}  {'ours (coll/s)':>24}  {'peer (coll/s)':>24}  "
+        f"{'ratio ours/peer':>20}  repeats"
+    ]
     for phi in sorted(runs):
         pairs = [v for _, v in sorted(runs[phi].items()) if "ours" in v and "peer" in v]
         if not pairs:
@@ -92,8 +97,10 @@ def table(folder):
         ours = [v["ours"] for v in pairs]
         peer = [v["peer"] for v in pairs]
         ratio = [v["ours"] / v["peer"] for v in pairs]
-        lines.append(f"{phi:5.2f}  {spread(ours):>24}  {spread(peer):>24}  "
-                     f"{spread(ratio):>20}  {len(pairs)}")
+        lines.append(
+            f"{phi:5.2f}  {spread(ours):>24}  {spread(peer):>24}  "
+            f"{spread(ratio):>20}  {len(pairs)}"
+        )
     return "\n".join(lines)
 
 
