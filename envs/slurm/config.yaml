@@ -26,6 +26,11 @@
 # --configfile on the command line replaces this one; give both then.
 slurm: true
 jobs: 50
+# Without --cores, Snakemake 7.21 refuses the workflow outside a dry run ("Workflow requires a
+# total number of cores to be defined"): the local rule `binary` builds with threads:
+# workflow.cores. It sets only that (the build's -j where snakemake runs); with --slurm the
+# cluster jobs are limited by `jobs`, not by it.
+cores: all
 latency-wait: 60
 rerun-incomplete: true
 printshellcmds: true
