@@ -211,8 +211,10 @@ claims: [claim_eq2tc, claim_mu05, claim_mu07, claim_mu09, claim_poly075, claim_p
 
 # Cluster resources of the simulation runs (rule `run`). runtime (minutes, per attempt; a retry
 # asks for `attempt` times as much) = margin x the planner's prediction (figures/analysis/cost.py,
-# from the committed accuracy study) where it has one, at least `min_runtime`; otherwise the
-# scale's `default_runtime`.
+# from the committed accuracy study) for the run's own scene, a variant's included, where it has
+# one, at least `min_runtime`; otherwise the scale's `default_runtime`. `runtime` gives the
+# minutes of a tree's runs outright (keys: a scale, or scale/variant; the variant's entry first),
+# e.g. {long/letter32_capped: 600}; envs/slurm-local/timelimit.yaml sets one shorter than its run.
 cluster:
   margin: 2.0
   min_runtime: 10
@@ -221,6 +223,7 @@ cluster:
     quick: 120
     long: 1440
     paper: 4320
+  runtime: {}
   # the partition's time limit, if any (minutes): a run cut there resumes from its checkpoint
   max_runtime: null
   mem_mb: 4000

@@ -119,6 +119,13 @@ properties:
         type: object
         additionalProperties: {type: integer, minimum: 1}
         default: {}
+      # minutes per attempt for the runs of a tree of results/ (a scale, or scale/variant), in
+      # place of the planner's
+      runtime:
+        type: object
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*(/[a-z][a-z0-9_]*)?$"}
+        additionalProperties: {type: integer, minimum: 1}
+        default: {}
       max_runtime: {type: [integer, "null"], minimum: 1, default: null}
       mem_mb: {type: integer, minimum: 1, default: 4000}
       native: {type: boolean, default: true}

@@ -68,8 +68,10 @@ def param(run, scale, key, variant=None):
     value where the scale's `runs` gives one, else the scale's (for `reentry`: the main job's)."""
     s = SCALES[scale]
     own = VARIANTS[variant].get("settings", {}) if variant else {}
-    fallback = s.get(key, REENTRY["main"]) if key == "reentry" else s[key]
-    return own.get(key, s.get("runs", {}).get(run, {}).get(key, fallback))
+    for given in (own, s.get("runs", {}).get(run, {})):  # a key the scale lacks, too (checkpoint)
+        if key in given:
+            return given[key]
+    return s.get(key, REENTRY["main"]) if key == "reentry" else s[key]
 
 
 def variant_runs(variant, scale):

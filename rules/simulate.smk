@@ -73,8 +73,7 @@ for _name, _tree, _protect in [("run", f"(?!paper(/|$)){TREE}", False),
         benchmark:
             "results/{tree}/benchmarks/run_{run}_s{seed}.tsv"
         resources:
-            runtime=lambda w, attempt: cluster.runtime(config, w.run, tree_parts(w.tree)[0],
-                                                       w.seed, attempt),
+            runtime=lambda w, attempt: cluster.runtime(config, w.run, w.tree, w.seed, attempt),
             mem_mb=config["cluster"]["mem_mb"],
         conda:
             CONDA
