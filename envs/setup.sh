@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages of envs/debian-packages.txt that are missing.
+# Installs the Debian 12 packages of a list that are missing:
+#   bash envs/setup.sh                                 envs/debian-packages.txt (what tests need)
+#   bash envs/setup.sh envs/debian-packages-slurm.txt  an optional list (a one-node SLURM:
+#                                                      envs/slurm-local/start.sh asks for it)
 # Idempotent: when everything is installed it only asks dpkg and returns (well under a second).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-list="$here/debian-packages.txt"
+list="${1:-$here/debian-packages.txt}"
+if [[ ! -r $list ]]; then
+  echo "setup.sh: cannot read the package list $list" >&2
+  exit 1
+fi
+name="${1:-envs/debian-packages.txt}"
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "setup.sh: dpkg-query not found: this script is for Debian 12;" \
@@ -33,7 +41,7 @@ missing_list() {
 
 mapfile -t missing < <(missing_list)
 if ((${#missing[@]} == 0)); then
-  echo "setup.sh: all ${#wanted[@]} packages of envs/debian-packages.txt are installed; nothing to do"
+  echo "setup.sh: all ${#wanted[@]} packages of $name are installed; nothing to do"
   exit 0
 fi
 

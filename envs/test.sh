@@ -49,7 +49,7 @@ total0=$(now_ns)
 
 stage setup bash envs/setup.sh
 stage format bash -c 'clang-format --dry-run -Werror $(git ls-files "*.cpp" "*.hpp")'
-stage lint flake8 figures rules tests sim/bench
+stage lint flake8 figures rules tests sim/bench envs/slurm-local
 stage smk-lint /usr/bin/snakemake --lint --nolock
 stage configure cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 stage build cmake --build build -j2
