@@ -10,6 +10,15 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 
+# Each job's shell waits for its command when it gets SIGTERM, then exits with the command's
+# status (bash runs a trap only once the foreground command has ended). SLURM sends SIGTERM to
+# every process of a job step (the profile's --signal before a time limit, the limit itself,
+# scancel): a shell killed at once ends the job, the step ends, and SLURM kills what is left of
+# it, chute before it has written its checkpoint (seen on the one-node SLURM of
+# envs/slurm-local). Snakemake's own prefix is "set -euo pipefail; ".
+shell.prefix("set -euo pipefail; trap 'exit $?' TERM; ")
+
+
 # Next to the Snakefile itself (also when it is a link, as in a checkout of links to the workflow).
 CONFIG_DIR = Path(workflow.main_snakefile).resolve().parent / "config"
 
