@@ -16,7 +16,8 @@
 #   and both finished runs equal the uninterrupted run of the same scene bit for bit.
 # Prints the job history (jobcomp file, slurmctld.log, the SLURM and chute logs of each attempt)
 # and every comparison; exits 1 on any mismatch. Replaces results/smoke/; its own files go to
-# results/slurm-local/. Takes about 5-10 minutes on two shared cores (docs/workflow.md).
+# results/slurm-local/. Took 5.5 minutes on two cores shared with other simulations, 10 when it
+# also builds the binary (-DCHUTE_NATIVE=OFF) and draws the committed figures (docs/workflow.md).
 #
 # The runs of 2 and 3 are made about CHUTE_SLURM_CHECK_SECONDS (default 90) of wall clock long
 # from a short probe of the machine's speed: long enough that the first attempt cannot finish
