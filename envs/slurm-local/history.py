@@ -89,7 +89,7 @@ def jobcomp(state):
         for line in path.read_text().splitlines():
             kv = key_values(line)
             if "JobId" in kv:
-                recs[kv["JobId"]] = kv
+                recs[kv["JobId"]] = dict(kv, line=line.strip())
     return recs
 
 
@@ -97,7 +97,7 @@ def ctld_lines(state, jobid):
     """What slurmctld logged about a job (its warning signal, time limit, end)."""
     path = pathlib.Path(state) / "log" / "slurmctld.log"
     pat = re.compile(rf"JobId={jobid}(\D|$)")
-    keep = ("warning signal", "Time limit exhausted", "Allocate", "WEXITSTATUS")
+    keep = ("warning signal", "Time limit exhausted", "Allocate", "Started", "WEXITSTATUS")
     return [line for line in path.read_text().splitlines()
             if pat.search(line) and any(k in line for k in keep)]
 
@@ -141,7 +141,7 @@ def main(argv):
             jobs.append((w["tree"], w["run"], w["seed"], attempts[fields["jobid"]], rule, asked,
                          jobid, slurm_log))
 
-    print(f"{'job':>4}  {'rule':<4} {'run':<42} {'try':>3}  {'limit (asked, cost model)':<26} "
+    print(f"{'job':>4}  {'rule':<4} {'run':<46} {'try':>3}  {'limit (asked, cost model)':<26} "
           f"{'state':<10} {'start':<8} {'end':<8} {'took':>6}")
     by_run = collections.defaultdict(list)
     for tree, run, seed, attempt, rule, asked, jobid, slurm_log in jobs:
@@ -152,7 +152,7 @@ def main(argv):
             continue
         took = seconds(r["StartTime"], r["EndTime"])
         limit = int(r["TimeLimit"])
-        print(f"{jobid:>4}  {rule:<4} {tree + '/' + run + '_s' + seed:<42} {attempt:>3}  "
+        print(f"{jobid:>4}  {rule:<4} {tree + '/' + run + '_s' + seed:<46} {attempt:>3}  "
               f"{f'{limit} min ({asked}, {expected})':<26} {r['JobState']:<10} "
               f"{r['StartTime'][11:]:<8} {r['EndTime'][11:]:<8} {took:>4} s")
         if not limit == asked == expected:
@@ -174,6 +174,7 @@ def main(argv):
             print(f"  attempt {attempt}, job {jobid}: {r['JobState']}, time limit "
                   f"{r['TimeLimit']} min, {r['StartTime'][11:]} to {r['EndTime'][11:]}, "
                   f"ExitCode {r['ExitCode']}")
+            print(f"    jobcomp.txt {r['line']}")
             for line in ctld_lines(a.state, jobid):
                 print(f"    slurmctld.log {line}")
             log = ROOT / slurm_log
