@@ -139,7 +139,7 @@ wait $main_pid || rc_main=$?
 wait $nowarn_pid || rc_nowarn=$?
 echo "snakemake: exit status $rc_main ($work/slurm.log), $rc_nowarn ($work/slurm-nowarn.log), $(($(date +%s) - s0)) s"
 wait $ref_pid || fail "the uninterrupted run failed: $(tail -n 3 "$ref_log")"
-echo "uninterrupted run: $(tail -n1 "$ref_log") (finished $(($(date +%s) - ref_t0)) s after its start)"
+echo "uninterrupted run: $(tail -n1 "$ref_log") (done by $(($(date +%s) - ref_t0)) s after its start)"
 kill $watch_pid 2>/dev/null || true
 trap - EXIT
 
@@ -152,22 +152,30 @@ $PY envs/slurm-local/history.py --state "$SLURM_LOCAL_DIR" --configfile "${confi
   --log "$work/slurm.log" --log "$work/slurm-nowarn.log" --warned "$TL" --timed-out "$NOWARN" ||
   problems+=("the job history does not show what it should (above)")
 
-step "chute's log of each attempt of the time-limit runs"
+step "chute's log of each attempt of the time-limit runs, and the last attempt's wall clock"
 for v in slurm_timelimit slurm_timelimit_nowarn; do
-  n=0
+  n=0 t_stop=
   for f in "$work/attempts/$v".*.log; do
     [[ -e $f ]] || continue
     n=$((n + 1))
     echo "$v, stopped attempt $n: $(grep 'stopped by a signal' "$f")"
+    t_stop=$(sed -n 's/.*checkpoint at t = \([0-9.]*\).*/\1/p' "$f" | tail -n1)
   done
   ((n > 0)) || problems+=("$v: no attempt's log says it was stopped by a signal")
   f=results/smoke/$v/logs/run_$RUN.log
-  if [[ -f $f ]]; then
-    echo "$v, last attempt: first progress line '$(grep -m1 '^t = ' "$f" || true)'; $(tail -n1 "$f")"
+  first=$(grep -m1 '^t = ' "$f" 2>/dev/null || true)
+  bench=$(awk 'NR == 2 { print $1 }' "results/smoke/$v/benchmarks/run_$RUN.tsv" 2>/dev/null || true)
+  echo "$v, last attempt: ${bench:-?} s of wall clock (its benchmark file); first progress line" \
+    "'${first:-none: it ran under 5 s}'; $(tail -n1 "$f")"
+  t_first=$(sed -n 's/^t = \([0-9.]*\) .*/\1/p' <<<"$first")
+  if [[ -n $first && -n $t_stop ]] &&
+    awk -v a="$t_first" -v b="$t_stop" 'BEGIN { exit !(a < b) }'; then
+    problems+=("$v: the last attempt's first progress line (t = $t_first) is before the checkpoint ($t_stop): not resumed?")
   fi
 done
 echo "(chute prints 'stopped by a signal: checkpoint at t = ...' only as it exits with status 4;"
-echo " the last attempt starts at that t: it resumed from the checkpoint, --resume)"
+echo " the last attempt resumed there, --resume: its progress starts beyond that t, and its 'done'"
+echo " line counts the measured seconds of every attempt, more than its own wall clock)"
 
 step "the run files: through SLURM against the local run (results/smoke/runs/ vs $work/local-runs/)"
 $PY envs/slurm-local/compare.py results/smoke/runs "$work/local-runs" ||
