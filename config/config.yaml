@@ -80,7 +80,7 @@ scales:
     duration_sweep: 150.0
     seeds: [1, 2]
     seeds3d: [1, 2]
-    seeds_sweep: [1]
+    seeds_sweep: [1, 2, 3]  # of the five wanted: seeds 4 and 5 are the next runs
     sweep: [0.01, 0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
     checkpoint: 100.0
     # The three runs of the headline readings have five seeds (Student-t intervals over seeds).

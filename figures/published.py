@@ -166,11 +166,11 @@ DEVIATIONS = {
         "a tenth of the mode (0.47) P(|J|) falls as |J|^1.00 (beta = -1.00 "
         "+- 0.04, 3,159 collisions) towards small |J|"
     ),
-    "slope_dv_vy": "measured slope 0.775 +- 0.021 over the six sweep points with a glass (p = "
-    "0.6-0.995, |v_y| = 0.27-1.73, 0.8 decades; dv of all components; 0.75 for "
-    "dv_y) in an 8a x 8a chute (2,700 spheres), 150 time units each, one seed "
-    "per p; over all nine points 0.81 +- 0.01 (0.82 for dv_y). The error is the "
-    "fit's (one run per point)",
+    "slope_dv_vy": "measured slope 0.762 [0.702, 0.823] (three seeds, 95% t-interval: 0.775, "
+    "0.753, 0.759; not settled, the bound 0.74 inside) over the six sweep points with a glass "
+    "(p = 0.6-0.995, |v_y| = 0.26-1.72, 0.8 decades; dv of all components) in an 8a x 8a chute "
+    "(2,700 spheres), 150 time units each; the three seeds pooled give 0.758 +- 0.009 (0.73 for "
+    "dv_y), over all nine points 0.81 +- 0.01 (0.85 for dv_y)",
     "phi_glass_poly15": (
         "measured phi = 0.5802 [0.5798, 0.5807] (" + S5 + "; 16a x 16a, 10,800 "
         "spheres, 180 time units) over the glass 23-137a, and flat: flat as "

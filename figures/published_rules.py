@@ -72,11 +72,13 @@ DEVIATIONS_CAPPED = {
         "beta = -1.00 below a tenth of the mode of P(|J|): no low-impulse "
         "upturn, and Vuong's test prefers neither law in the tail (" + CAP.rstrip(", ") + ")"
     ),
-    "slope_dv_vy": "slope 0.761 +- 0.012 over the seven sweep points with a glass (p = 0.4-0.995; "
+    "slope_dv_vy": "slope 0.758 [0.708, 0.809] (three seeds, 95% t-interval: 0.761, 0.758, "
+    "0.756; not settled, the bound 0.74 inside) over the seven sweep points with a glass (p = "
+    "0.4-0.995; "
     + CAP
-    + "one seed each; 0.79 over all nine); the reflected fraction is "
-    "0.48-0.50 "
-    "at p = 0.01 and 0.1, far above p",
+    + "150 time units each); the three seeds pooled give 0.803 +- 0.005, the fit weighted by the "
+    "seed spread of each point, which three seeds estimate poorly; the reflected fraction is "
+    "0.48-0.50 at p = 0.01 and 0.1, far above p",
     "phi_bulk_poly01": "phi = 0.597 in the glass of the 8a 1% chute (" + CAP + "one seed), below "
     "0.64: no crystal",
     "freefall_accel": (

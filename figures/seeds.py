@@ -35,7 +35,7 @@ HEADLINE = {
     "wall_weight_local": "spheres3d_poly15",
     "pressure_jamming": "spheres3d_poly15",
     "fluid_layer": "spheres3d_poly15",
-    # "slope_dv_vy": SWEEP,  (with the sweep seeds)
+    "slope_dv_vy": SWEEP,
 }
 PHI_C_SHIFT = 0.005  # the pressure ratio is also read at phi_c -+ this
 
