@@ -23,7 +23,7 @@ reentry_rules:
 
 # Each scale: widths (x, and z in 3D) of the 3D chutes, the 2D chutes and the Fig. 3 sweep, in a;
 # the height in a; warm-up and measured time (units of sqrt(a/g)) of the 3D, 2D and sweep runs;
-# seeds of the 2D and 3D runs (the sweep uses seed 1); the p values of the sweep; `checkpoint`,
+# seeds of the 2D, 3D and sweep runs; the p values of the sweep; `checkpoint`,
 # the simulated time between checkpoints (a killed run is resumed by the next snakemake call);
 # `skip`, runs the scale leaves out; and `runs`, settings of single runs that differ. The paper's
 # widths are 32a (16a for the sweep) and its height 400a.
@@ -47,6 +47,7 @@ scales:
     duration_sweep: 4.0
     seeds: [1]
     seeds3d: [1]
+    seeds_sweep: [1]
     sweep: [0.1, 0.9]
   # The default: the whole figure set in well under an hour on two cores.
   quick:
@@ -62,6 +63,7 @@ scales:
     duration_sweep: 60.0
     seeds: [1]
     seeds3d: [1]
+    seeds_sweep: [1]
     sweep: [0.01, 0.1, 0.6, 0.995]
     skip: [spheres2d_mono]
   # The committed runs of paper/data/ (about four core-hours here).
@@ -78,6 +80,7 @@ scales:
     duration_sweep: 150.0
     seeds: [1, 2]
     seeds3d: [1, 2]
+    seeds_sweep: [1, 2, 3, 4, 5]
     sweep: [0.01, 0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
     checkpoint: 100.0
     # The three runs of the headline readings have five seeds (Student-t intervals over seeds).
@@ -103,6 +106,7 @@ scales:
     duration_sweep: 10000.0
     seeds: [1]
     seeds3d: [1]
+    seeds_sweep: [1]
     sweep: [0.01, 0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.99, 0.995]
     checkpoint: 500.0
 

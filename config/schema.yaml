@@ -30,6 +30,7 @@ definitions:
     duration_sweep: {$ref: "#/definitions/length"}
     seeds: {$ref: "#/definitions/seeds"}
     seeds3d: {$ref: "#/definitions/seeds"}
+    seeds_sweep: {$ref: "#/definitions/seeds"}
     checkpoint: {$ref: "#/definitions/length"}
     reentry: {type: string}
 properties:
@@ -46,7 +47,7 @@ properties:
     additionalProperties:
       type: object
       required: [width3d, width2d, width_sweep, height, warmup3d, duration3d, warmup2d,
-                 duration2d, warmup_sweep, duration_sweep, seeds, seeds3d, sweep]
+                 duration2d, warmup_sweep, duration_sweep, seeds, seeds3d, seeds_sweep, sweep]
       properties:
         <<: *settings
         sweep:

@@ -81,9 +81,8 @@ def variant_runs(variant, scale):
 
 
 def seeds(run, scale, variant=None):
-    if run.startswith("sweep"):
-        return [1]
-    return param(run, scale, "seeds3d" if is_3d_chute(run) else "seeds", variant)
+    kind = "sweep" if run.startswith("sweep") else ("3d" if is_3d_chute(run) else "")
+    return param(run, scale, "seeds" + ("_" + kind if kind == "sweep" else kind), variant)
 
 
 def scene_source(run):
