@@ -163,6 +163,19 @@ variants:
     runs: [disks_poly15, spheres2d_poly15]
     settings: {duration2d: 300.0, seeds: [1]}
     set: [walls.bottom.p=0.99]
+  # The same under the capped re-entry, committed in paper/data/capped/flux2d/.
+  flux2d_p06_capped:
+    runs: [disks_poly15, spheres2d_poly15]
+    settings: {duration2d: 300.0, seeds: [1], reentry: capped}
+    set: [walls.bottom.p=0.6]
+  flux2d_p09_capped:
+    runs: [disks_poly15, spheres2d_poly15]
+    settings: {duration2d: 300.0, seeds: [1], reentry: capped}
+    set: [walls.bottom.p=0.9]
+  flux2d_p099_capped:
+    runs: [disks_poly15, spheres2d_poly15]
+    settings: {duration2d: 300.0, seeds: [1], reentry: capped}
+    set: [walls.bottom.p=0.99]
   # The experiments of the target `claims` (figures/claims.py; run at the long scale): each
   # differs from a committed run of paper/data/ in the settings named. The 2D experiments measure
   # 750 time units after the warm-up, half the committed runs' 1500 (their cost here), so their

@@ -25,6 +25,7 @@ import runs  # noqa: E402
 from published import CHECKS  # noqa: E402
 
 LEVEL = 0.95
+SWEEP = "sweep16"  # the Fig. 3 sweep: its runs sweep16_p<p> of one seed read together
 # The headline checks and the run each is read on.
 HEADLINE = {
     "alpha_window_disks": "disks_poly15",
@@ -36,8 +37,16 @@ HEADLINE = {
     "wall_weight_local": "spheres3d_poly15",
     "pressure_jamming": "spheres3d_poly15",
     "fluid_layer": "spheres3d_poly15",
+    "slope_dv_vy": SWEEP,
 }
 PHI_C_SHIFT = 0.005  # the pressure ratio is also read at phi_c -+ this
+
+
+def seed_files(runs_dir, seed):
+    """{run: path} of one seed: the headline runs and the sweep runs present."""
+    names = [r for r in set(HEADLINE.values()) if r != SWEEP] + [r for _, r in runs.sweep(runs_dir)]
+    files = {r: os.path.join(runs_dir, f"{r}_s{seed}.h5") for r in names}
+    return {r: p for r, p in files.items() if os.path.exists(p)}
 
 
 def seed_numbers(files):
@@ -56,6 +65,8 @@ def seed_numbers(files):
                 fl["err"] = prof["dy"] / math.sqrt(12.0)
             n.out["pressure_shifted"] = [cp.pressure_jamming(prof, cp.PHI_C + s)[0]
                                          for s in (-PHI_C_SHIFT, PHI_C_SHIFT)]
+        if any(r.startswith(SWEEP + "_p") for r in files):
+            measure.fig3(d, n)
         for g in measure.GEOMETRIES:
             if f"{g}_poly15" in files and measure.glass_region(d, n, f"{g}_poly15"):
                 measure.window_fit(d, n, f"{g}_poly15", f"alpha_window_{g}")
@@ -98,12 +109,10 @@ def verdict(key, iv):
 
 def measure_seeds(runs_dir):
     """{check: interval and verdict} over the seeds present for each headline run."""
-    seeds = sorted({int(p.rsplit("_s", 1)[1][:-3]) for r in set(HEADLINE.values())
+    names = [r for r in set(HEADLINE.values()) if r != SWEEP] + [r for _, r in runs.sweep(runs_dir)]
+    seeds = sorted({int(p.rsplit("_s", 1)[1][:-3]) for r in names
                     for p in runs.seed_files(runs_dir, r)})
-    per = {}
-    for s in seeds:
-        files = {r: os.path.join(runs_dir, f"{r}_s{s}.h5") for r in set(HEADLINE.values())}
-        per[s] = seed_numbers({r: p for r, p in files.items() if os.path.exists(p)})
+    per = {s: seed_numbers(seed_files(runs_dir, s)) for s in seeds}
     out = {}
     for key, run in HEADLINE.items():
         got = [(s, per[s]["checks"].get(key)) for s in seeds]

@@ -58,7 +58,8 @@ rule figure_flux:
 rule seeds_committed:
     input:
         runs=lambda w: [ancient(f"{committed_dir(w)}/{r}_s{s}.h5")
-                        for r in HEADLINE_RUNS for s in seeds(r, LONG)],
+                        for r in list(HEADLINE_RUNS) + scales.sweep_runs(LONG)
+                        for s in seeds(r, LONG)],
         script="figures/seeds.py",
         measure="figures/measure.py",
         checks=CHECK_SCRIPTS,

@@ -54,4 +54,4 @@ def test_headline_runs_agree_with_the_workflow():
     """rules/common.smk reads the same runs for the rule seeds_committed."""
     text = open(os.path.join(ROOT, "rules", "common.smk")).read()
     line = next(x for x in text.splitlines() if x.startswith("HEADLINE_RUNS"))
-    assert set(eval(line.split("=", 1)[1])) == set(seeds.HEADLINE.values())
+    assert set(eval(line.split("=", 1)[1])) == set(seeds.HEADLINE.values()) - {seeds.SWEEP}
