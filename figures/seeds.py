@@ -40,10 +40,14 @@ HEADLINE = {
 PHI_C_SHIFT = 0.005  # the pressure ratio is also read at phi_c -+ this
 
 
+def run_names(runs_dir):
+    """The headline runs and the sweep runs present in runs_dir."""
+    return [r for r in set(HEADLINE.values()) if r != SWEEP] + [r for _, r in runs.sweep(runs_dir)]
+
+
 def seed_files(runs_dir, seed):
     """{run: path} of one seed: the headline runs and the sweep runs present."""
-    names = [r for r in set(HEADLINE.values()) if r != SWEEP] + [r for _, r in runs.sweep(runs_dir)]
-    files = {r: os.path.join(runs_dir, f"{r}_s{seed}.h5") for r in names}
+    files = {r: os.path.join(runs_dir, f"{r}_s{seed}.h5") for r in run_names(runs_dir)}
     return {r: p for r, p in files.items() if os.path.exists(p)}
 
 
@@ -118,9 +122,12 @@ def verdict(key, iv):
 
 def measure_seeds(runs_dir):
     """{check: interval and verdict} over the seeds present for each headline run."""
-    names = [r for r in set(HEADLINE.values()) if r != SWEEP] + [r for _, r in runs.sweep(runs_dir)]
     seeds = sorted(
-        {int(p.rsplit("_s", 1)[1][:-3]) for r in names for p in runs.seed_files(runs_dir, r)}
+        {
+            int(p.rsplit("_s", 1)[1][:-3])
+            for r in run_names(runs_dir)
+            for p in runs.seed_files(runs_dir, r)
+        }
     )
     per = {s: seed_numbers(seed_files(runs_dir, s)) for s in seeds}
     out = {}
